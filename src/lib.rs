@@ -30,6 +30,7 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
+pub mod aa;
 pub mod ldbn;
 pub mod parts;
 

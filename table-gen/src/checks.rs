@@ -8,7 +8,8 @@ use crate::format::{ElemType, SamplerKind, Table};
 pub fn check(table: &Table) -> Result<(), String> {
     match table.header.sampler {
         SamplerKind::Ldbn => check_ldbn(table),
-        SamplerKind::Art | SamplerKind::Aa => Ok(()),
+        SamplerKind::Aa => check_aa(table),
+        SamplerKind::Art => Ok(()),
     }
 }
 
@@ -60,6 +61,77 @@ pub fn check_ldbn(table: &Table) -> Result<(), String> {
                 seen_y[ly] = true;
             }
         }
+    }
+    Ok(())
+}
+
+fn values(table: &Table, name: &str, elem: ElemType) -> Result<Vec<u64>, String> {
+    let a = table.array(name).ok_or_else(|| format!("missing array `{name}`"))?;
+    if a.elem != elem {
+        return Err(format!("`{name}` must hold {}, found {}", elem.rust_name(), a.elem.rust_name()));
+    }
+    Ok(a.values_u64())
+}
+
+/// The direct ID table of an AA Pattern: the smallest power-of-two bucket
+/// width 2⁻ᵇ (b ≤ 24) with at most one threshold per bucket over [0, t);
+/// per bucket the ID at its lower edge and its threshold (`u64::MAX` if
+/// none). table-gen writes it and the build re-derives it to check it.
+pub fn aa_buckets(thresholds: &[u64], t: u64) -> Result<(u32, Vec<u16>, Vec<u64>), String> {
+    'width: for b in 1..=24u32 {
+        let shift = 64 - b;
+        let nb = (t >> shift) as usize + 1;
+        let mut base = vec![0u16; nb];
+        let mut thr = vec![u64::MAX; nb];
+        let mut j = 0;
+        for k in 0..nb {
+            let lo = (k as u64) << shift;
+            while j < thresholds.len() && thresholds[j] <= lo {
+                j += 1;
+            }
+            base[k] = j as u16;
+            let hi = if k + 1 < nb { ((k + 1) as u64) << shift } else { t };
+            match thresholds[j..].iter().take_while(|&&v| v < hi).count() {
+                0 => {}
+                1 => thr[k] = thresholds[j],
+                _ => continue 'width,
+            }
+        }
+        return Ok((b, base, thr));
+    }
+    Err("thresholds too close for a 2^24-bucket table".into())
+}
+
+/// AA: α/2 in (0.75, 1), thresholds strictly increasing inside (0, t) with
+/// N ≤ 4096 IDs per axis, the bucket tables equal to [`aa_buckets`] of the
+/// thresholds, and 2·N² displacements.
+pub fn check_aa(table: &Table) -> Result<(), String> {
+    let alpha = values(table, "alpha_half", ElemType::U64)?;
+    let &[a] = alpha.as_slice() else { return Err("`alpha_half` must hold one value".into()) };
+    if a <= 3 << 62 {
+        return Err(format!("alpha_half = {a:#x} puts α outside (1.5, 2)"));
+    }
+    let t = a - (1 << 63);
+    let th = values(table, "thresholds", ElemType::U64)?;
+    if th.iter().any(|&v| v == 0 || v >= t) || th.windows(2).any(|w| w[0] >= w[1]) {
+        return Err("thresholds must increase strictly inside (0, t)".into());
+    }
+    let n = th.len() + 1;
+    if n > 4096 {
+        return Err(format!("{n} IDs per axis; at most 4096"));
+    }
+    let (b, base, thr) = aa_buckets(&th, t)?;
+    if param(table, "bucket_bits")? != b as i64 {
+        return Err(format!("bucket_bits must be {b} for these thresholds"));
+    }
+    let stored_base = values(table, "bucket_base", ElemType::U16)?;
+    let stored_thr = values(table, "bucket_thr", ElemType::U64)?;
+    if stored_base.iter().map(|&v| v as u16).ne(base.iter().copied()) || stored_thr != thr {
+        return Err("bucket tables do not match the thresholds".into());
+    }
+    let d = values(table, "displacements", ElemType::I16)?;
+    if d.len() != 2 * n * n {
+        return Err(format!("`displacements` must hold 2·N² = {} values, found {}", 2 * n * n, d.len()));
     }
     Ok(())
 }

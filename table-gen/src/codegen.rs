@@ -41,8 +41,8 @@ fn write_array(out: &mut String, name: &str, elem: ElemType, dims: &[u32], value
         out.push_str("       ");
         for &v in line {
             match elem {
-                // i32 is stored widened; print it signed so the source reads naturally.
-                ElemType::I32 => {
+                // Signed values are stored widened; print them signed so the source reads naturally.
+                ElemType::I32 | ElemType::I16 => {
                     let _ = write!(out, " {},", v as i64 as i32);
                 }
                 _ => {

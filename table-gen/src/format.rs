@@ -55,6 +55,8 @@ pub enum ElemType {
     U64,
     /// `i32`
     I32,
+    /// `i16`
+    I16,
 }
 
 impl ElemType {
@@ -62,7 +64,7 @@ impl ElemType {
     pub fn size(self) -> usize {
         match self {
             ElemType::U8 => 1,
-            ElemType::U16 => 2,
+            ElemType::U16 | ElemType::I16 => 2,
             ElemType::U32 | ElemType::I32 => 4,
             ElemType::U64 => 8,
         }
@@ -75,6 +77,7 @@ impl ElemType {
             ElemType::U32 => "u32",
             ElemType::U64 => "u64",
             ElemType::I32 => "i32",
+            ElemType::I16 => "i16",
         }
     }
 }
@@ -143,6 +146,11 @@ impl Array {
         let data = values.iter().flat_map(|v| v.to_le_bytes()).collect();
         Array { name: name.into(), elem: ElemType::I32, dims, data }
     }
+    /// An array of `i16`.
+    pub fn from_i16(name: &str, dims: Vec<u32>, values: &[i16]) -> Array {
+        let data = values.iter().flat_map(|v| v.to_le_bytes()).collect();
+        Array { name: name.into(), elem: ElemType::I16, dims, data }
+    }
     /// Number of elements the dimensions promise.
     pub fn len(&self) -> Option<usize> {
         self.dims.iter().try_fold(1usize, |acc, &d| acc.checked_mul(d as usize))
@@ -151,7 +159,7 @@ impl Array {
     pub fn is_empty(&self) -> bool {
         self.data.is_empty()
     }
-    /// Elements widened to `u64` (`i32` sign-extended then reinterpreted).
+    /// Elements widened to `u64` (`i16`/`i32` sign-extended then reinterpreted).
     pub fn values_u64(&self) -> Vec<u64> {
         let size = self.elem.size();
         self.data
@@ -161,6 +169,7 @@ impl Array {
                 ElemType::U16 => u16::from_le_bytes([c[0], c[1]]) as u64,
                 ElemType::U32 => u32::from_le_bytes([c[0], c[1], c[2], c[3]]) as u64,
                 ElemType::I32 => i32::from_le_bytes([c[0], c[1], c[2], c[3]]) as i64 as u64,
+                ElemType::I16 => i16::from_le_bytes([c[0], c[1]]) as i64 as u64,
                 ElemType::U64 => u64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]]),
             })
             .collect()

@@ -9,6 +9,7 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
+pub mod aa;
 pub mod checks;
 pub mod codegen;
 pub mod discrepancy;
@@ -24,6 +25,7 @@ pub mod pointset;
 pub mod report;
 pub mod samplers;
 pub mod spatial;
+pub mod spectral;
 pub mod spectrum;
 pub mod strat;
 pub mod torus;

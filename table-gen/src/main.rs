@@ -108,6 +108,31 @@ enum Command {
         #[arg(long, default_value = "tables")]
         out_dir: PathBuf,
     },
+    /// Make an AA Patterns table: Algorithm 3.1 IDs, Algorithm 3.2 on AA(p/q).
+    Aa {
+        /// Noise profile: pushpull, fpo or step.
+        #[arg(long, default_value = "pushpull")]
+        profile: String,
+        /// IDs per axis (Algorithm 3.1 stops at this or one more); other than
+        /// 63 it suffixes the table name, e.g. `aa-fpo16`.
+        #[arg(long, default_value_t = 63)]
+        ids: usize,
+        /// Context steps the periodic pattern must share beyond the ID window.
+        #[arg(long, default_value_t = 4)]
+        context: u32,
+        /// Smallest periodic optimisation set.
+        #[arg(long, default_value_t = 4096)]
+        min_points: usize,
+        /// Seed.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Output folder.
+        #[arg(long, default_value = "tables")]
+        out_dir: PathBuf,
+        /// Also write a summary image of the runtime output (≈4096 points).
+        #[arg(long)]
+        png: Option<PathBuf>,
+    },
     /// LDBN speed/accuracy trade: t in 32..=256, m in 1..=32 (writes a table).
     LdbnTrade {
         /// Largest table size.
@@ -272,6 +297,53 @@ fn run(cli: Cli) -> Result<(), String> {
             std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
             let path = out_dir.join(format!("ldbn-{profile}.bin"));
             std::fs::write(&path, bytes).map_err(|e| format!("{}: {e}", path.display()))?;
+            println!("wrote {}", path.display());
+            Ok(())
+        }
+        Command::Aa { profile, ids, context, min_points, seed, out_dir, png } => {
+            use table_gen::aa;
+            let opts = aa::Options { profile: aa::Profile::parse(&profile)?, ids, context, min_points, seed };
+            let bar = indicatif::ProgressBar::new(1);
+            bar.set_style(
+                indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} {msg} [{elapsed}]")
+                    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+            );
+            bar.set_message(format!("Algorithm 3.2, {}", opts.profile.describe()));
+            let t = std::time::Instant::now();
+            let made = aa::make(&opts, |p| {
+                bar.set_length(p.of as u64);
+                bar.set_position(p.iteration as u64);
+            })?;
+            bar.finish_and_clear();
+            let per = &made.periodic;
+            eprintln!(
+                "{} IDs per axis (window ±{}), {} with several {context}-step contexts; AA({}/{}): {} points; {:.1} s",
+                made.structure.ids(),
+                made.structure.half_width,
+                made.structure.multi_context_ids(context),
+                per.p,
+                per.q,
+                per.grid.len(),
+                t.elapsed().as_secs_f64()
+            );
+            let reference = aa::Quality::of(&made.points, true)?;
+            let tables = made.tables();
+            let runtime = bluegrid::aa::Aa::new(made.structure.a, tables).map_err(|e| e.to_string())?;
+            let pts = aa::window_points(&runtime, 4096, [1 << 31, -(1 << 33)])?;
+            let out = aa::Quality::of(&pts, false)?;
+            eprintln!(
+                "periodic optimised set: dmin {:.4}, nu_eff {:.4}; runtime window of {} points (plane): dmin {:.4}, nu_eff {:.4}, anisotropy {:.2} dB; table {} bytes",
+                reference.dmin, reference.nu_eff, out.n, out.dmin, out.nu_eff, out.anisotropy, runtime.table_bytes()
+            );
+            let bytes = aa::encode(&made, &opts, &reference)?;
+            std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+            let path = out_dir.join(format!("aa-{}.bin", opts.table_name()));
+            std::fs::write(&path, bytes).map_err(|e| format!("{}: {e}", path.display()))?;
+            if let Some(img) = png {
+                let s = spectrum::spectrum(&pts, spectrum::default_fmax(pts.len()));
+                plot::summary(&pts, [1.0, 1.0], &s).save(&img).map_err(|e| format!("{}: {e}", img.display()))?;
+                eprintln!("wrote {}", img.display());
+            }
             println!("wrote {}", path.display());
             Ok(())
         }

@@ -471,6 +471,20 @@ impl Optimiser {
         farthest_in_hull(&self.tri.star(i))
     }
 
+    /// Moves group `g` by the mean of `target` over its members (Alg. 3.2).
+    fn group_step(&mut self, g: usize, target: fn(&Optimiser, usize) -> Point) {
+        let m = &self.members[g];
+        let Some(&first) = m.first() else { return };
+        let (mut sx, mut sy) = (0.0, 0.0);
+        for &i in m {
+            let c = target(self, i as usize);
+            sx += c[0];
+            sy += c[1];
+        }
+        let k = m.len() as f64;
+        self.shift(first as usize, [sx / k, sy / k]);
+    }
+
     /// One serial Lloyd pass: each point (or group) moves to its centroid; a
     /// group moves by the average of its members' displacements (Alg. 3.2).
     pub fn lloyd_iteration(&mut self) -> usize {
@@ -482,35 +496,33 @@ impl Optimiser {
             }
         } else {
             for g in 0..self.members.len() {
-                let m = &self.members[g];
-                if m.is_empty() {
-                    continue;
-                }
-                let (mut sx, mut sy) = (0.0, 0.0);
-                for &i in m {
-                    let c = self.lloyd_target(i as usize);
-                    sx += c[0];
-                    sy += c[1];
-                }
-                let k = m.len() as f64;
-                let first = m[0] as usize;
-                self.shift(first, [sx / k, sy / k]);
+                self.group_step(g, Optimiser::lloyd_target);
             }
         }
         self.moves - before
     }
 
     /// One Lloyd–FPO pass (§5.4.1): each visited point takes an FPO step,
-    /// then a Lloyd step in its new cell.
+    /// then a Lloyd step in its new cell. With groups, groups are visited
+    /// instead and each step is the mean over the group's members.
     pub fn lloyd_fpo_iteration(&mut self, seed: u64) -> usize {
         let before = self.moves;
-        let mut order: Vec<usize> = (0..self.len()).collect();
-        order.shuffle(&mut rng(seed));
-        for i in order {
-            let f = self.fpo_target(i);
-            self.shift(i, f);
-            let c = self.lloyd_target(i);
-            self.shift(i, c);
+        if self.members.iter().all(|m| m.len() == 1) {
+            let mut order: Vec<usize> = (0..self.len()).collect();
+            order.shuffle(&mut rng(seed));
+            for i in order {
+                let f = self.fpo_target(i);
+                self.shift(i, f);
+                let c = self.lloyd_target(i);
+                self.shift(i, c);
+            }
+        } else {
+            let mut order: Vec<usize> = (0..self.members.len()).collect();
+            order.shuffle(&mut rng(seed));
+            for g in order {
+                self.group_step(g, Optimiser::fpo_target);
+                self.group_step(g, Optimiser::lloyd_target);
+            }
         }
         self.moves - before
     }

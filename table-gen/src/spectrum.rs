@@ -58,7 +58,7 @@ const RESTART: usize = 32;
 
 /// Fills `re`/`im` (row-major, `len` columns per point) with e^{−2πi k c}
 /// for k = first, first+1, … where c is the point's coordinate.
-fn phases(coords: &[f64], first: i64, len: usize, re: &mut [f64], im: &mut [f64]) {
+pub(crate) fn phases(coords: &[f64], first: i64, len: usize, re: &mut [f64], im: &mut [f64]) {
     re.par_chunks_mut(len).zip(im.par_chunks_mut(len)).zip(coords.par_iter()).for_each(|((re, im), &c)| {
         let (s1, c1) = libm::sincos(TAU * c);
         let (mut a, mut b) = (0.0, 0.0);

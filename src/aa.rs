@@ -1,0 +1,640 @@
+//! AA Patterns (thesis ch. 3): optimised, non-periodic points on the
+//! integer grid, identified from the coordinates alone.
+//!
+//! The pattern AA(α) (Eq. 3.4–3.5) holds the grid points (x, y) whose indices
+//!
+//! ```text
+//! dX = {(α·x + y)/2},   dY = {(α·y + x)/2}
+//! ```
+//!
+//! both fall in the set range [0, t), t = (α − 1)/2, so it has density t².
+//! Points whose index lies in the same interval between consecutive
+//! thresholds (Algorithm 3.1) share an ID and hence the layout of their
+//! neighbours; a table made offline (Algorithm 3.2) holds one displacement
+//! per ID pair, and Algorithm 3.3 outputs every set point moved by its
+//! displacement.
+//!
+//! **Exact indices.** α/2 is held as a 64-bit fixed-point fraction `a`
+//! (value a / 2⁶⁴), so dX = a·x + 2⁶³·y with wrapping `u64` arithmetic: the
+//! index of any `i64` grid point is exact — the pattern is AA(a / 2⁶³)
+//! everywhere, where an `f64` evaluation loses one bit of index per bit of
+//! coordinate. Along a row only one parity of x can be set (dY alternates by
+//! ½ and t < ½), and between set points the index advances by one of at most
+//! three known steps (the three-gap theorem for first returns), so unset
+//! points cost nothing. The column ID comes from a direct bucket table.
+//!
+//! ```
+//! # #[cfg(feature = "aa-pushpull")] {
+//! use bluegrid::aa::{AaWindow, PUSHPULL};
+//! // A 200×200 window of the grid far from the origin holds ≈ t²·200² points.
+//! let w = AaWindow::new([-(1 << 40), 1 << 35], [200, 200]).unwrap();
+//! let mut pts = [[0.0f32; 2]; 8192];
+//! let n = PUSHPULL.fill_unit_f32(&w, &mut pts);
+//! assert_eq!(n, PUSHPULL.count(&w));
+//! assert!(pts[..n].iter().all(|p| (0.0..1.0).contains(&p[0]) && (0.0..1.0).contains(&p[1])));
+//! # }
+//! ```
+
+/// Fractional bits of a stored displacement: `i16` in units of 2⁻¹² grid
+/// steps, so a displacement is below 8 grid steps in each axis.
+pub const FRAC_BITS: u32 = 12;
+
+/// Largest displacement in grid steps that [`FRAC_BITS`] can express,
+/// rounded up.
+pub const MAX_MARGIN: i64 = 8;
+
+/// Headroom a window keeps from the `i64` limits, in grid steps: the
+/// margin plus the longest stride between set points, with room to spare.
+pub const HEADROOM: i64 = 256;
+
+/// Largest window side in grid steps; relative fixed-point positions then
+/// fit an `i64` with room to spare.
+pub const MAX_SIDE: u64 = 1 << 40;
+
+const HALF: u64 = 1 << 63;
+/// One grid step in displacement units, as `f64`.
+const ONE: f64 = (1u64 << FRAC_BITS) as f64;
+
+/// Why an [`Aa`] or an [`AaWindow`] cannot be made.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AaError {
+    /// α is not in the open interval (1.5, 2) (or is not a number).
+    AlphaOutOfRange,
+    /// α is within 2⁻¹⁶/q² of a fraction p/q with q < 2¹⁶: the pattern would
+    /// repeat with period 2q over windows of practical size.
+    NearlyRational {
+        /// Denominator of the fraction α is too close to.
+        q: u32,
+    },
+    /// Thresholds are not strictly increasing inside (0, t).
+    BadThresholds,
+    /// The bucket tables do not reproduce the thresholds.
+    BadBuckets,
+    /// The displacement map does not hold 2·N² values for N IDs per axis.
+    BadDisplacements,
+    /// A window of zero width or height, wider than [`MAX_SIDE`], or whose
+    /// corners come within [`HEADROOM`] of the `i64` limits.
+    BadWindow,
+}
+
+impl core::fmt::Display for AaError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            AaError::AlphaOutOfRange => f.write_str("α must lie in the open interval (1.5, 2)"),
+            AaError::NearlyRational { q } => write!(
+                f,
+                "α is too close to a fraction with denominator {q}: the pattern would repeat every {} grid steps",
+                2 * *q as u64
+            ),
+            AaError::BadThresholds => f.write_str("thresholds must increase strictly inside (0, t)"),
+            AaError::BadBuckets => f.write_str("the bucket tables do not match the thresholds"),
+            AaError::BadDisplacements => f.write_str("the displacement map must hold 2·N² values for N IDs per axis"),
+            AaError::BadWindow => {
+                f.write_str("a window needs a side in 1..=2^40 and corners 256 steps clear of the i64 limits")
+            }
+        }
+    }
+}
+
+impl core::error::Error for AaError {}
+
+/// The tables of an optimised pattern, as `table-gen aa` writes them.
+#[derive(Clone, Copy, Debug)]
+pub struct AaTables<'a> {
+    /// The N − 1 thresholds of Algorithm 3.1 in 2⁻⁶⁴ units, sorted.
+    pub thresholds: &'a [u64],
+    /// Bucket width 2⁻ᵇ: at most one threshold per bucket.
+    pub bucket_bits: u32,
+    /// Per bucket: the ID at the bucket's lower edge.
+    pub bucket_base: &'a [u16],
+    /// Per bucket: the threshold inside it, or `u64::MAX` if none.
+    pub bucket_thr: &'a [u64],
+    /// N×N displacements `[row = ID(dY)][col = ID(dX)][x, y]` in 2⁻¹² steps.
+    pub displacements: &'a [i16],
+}
+
+/// The two-bucket table of the pattern without IDs: every index has ID 0.
+const VANILLA: AaTables<'static> =
+    AaTables { thresholds: &[], bucket_bits: 1, bucket_base: &[0], bucket_thr: &[u64::MAX], displacements: &[0, 0] };
+
+/// An AA Pattern with its displacement map.
+#[derive(Clone, Copy, Debug)]
+pub struct Aa<'a> {
+    a: u64,
+    t: u64,
+    ids: u16,
+    tables: AaTables<'a>,
+    shift: u32,
+    margin: i64,
+    /// Index advances between consecutive set points of a row, ascending in
+    /// grid steps: `(advance, steps of 2)`.
+    steps: [(u64, u32); 8],
+    nsteps: usize,
+}
+
+/// α as a fixed-point `a = α/2 · 2⁶⁴`, from an `f64` (exactly: the scaling
+/// is by a power of two).
+///
+/// ```
+/// use bluegrid::aa::alpha_fixed;
+/// assert_eq!(alpha_fixed(1.75), Ok(7 << 61));
+/// assert!(alpha_fixed(2.0).is_err() && alpha_fixed(f64::NAN).is_err());
+/// ```
+pub const fn alpha_fixed(alpha: f64) -> Result<u64, AaError> {
+    if !(alpha > 1.5 && alpha < 2.0) {
+        return Err(AaError::AlphaOutOfRange);
+    }
+    // alpha/2 in (0.75, 1): 2^64 times it is below 2^64 and has ≤ 53 bits.
+    Ok((alpha * 9_223_372_036_854_775_808.0) as u64)
+}
+
+/// Checks that α/2 = `a`/2⁶⁴ lies in (0.75, 1) and is not nearly rational
+/// (see [`AaError::NearlyRational`]), by its continued fraction in exact
+/// integer arithmetic.
+pub const fn check_alpha(a: u64) -> Result<(), AaError> {
+    if a <= 3 << 62 {
+        return Err(AaError::AlphaOutOfRange);
+    }
+    // α = a / 2^63 = [1; a1, a2, ...]; |α − p_k/q_k| < 1/(a_{k+1}·q_k²).
+    let mut den = HALF as u128;
+    let mut r = a as u128 % den;
+    let (mut q_prev, mut q) = (0u128, 1u128);
+    loop {
+        if r == 0 {
+            return Err(AaError::NearlyRational { q: q as u32 });
+        }
+        let next = den / r;
+        if next >= 1 << 16 {
+            return Err(AaError::NearlyRational { q: q as u32 });
+        }
+        let q_next = next * q + q_prev;
+        if q_next >= 1 << 16 {
+            return Ok(());
+        }
+        let r_next = den % r;
+        den = r;
+        r = r_next;
+        q_prev = q;
+        q = q_next;
+    }
+}
+
+impl<'a> Aa<'a> {
+    /// The pattern AA(2a/2⁶⁴) with `tables`; checks α and every table.
+    pub const fn new(a: u64, tables: AaTables<'a>) -> Result<Aa<'a>, AaError> {
+        if let Err(e) = check_alpha(a) {
+            return Err(e);
+        }
+        let t = a - HALF;
+        let th = tables.thresholds;
+        let mut i = 0;
+        while i < th.len() {
+            if th[i] == 0 || th[i] >= t || (i > 0 && th[i] <= th[i - 1]) {
+                return Err(AaError::BadThresholds);
+            }
+            i += 1;
+        }
+        let ids = th.len() + 1;
+        if ids > u16::MAX as usize {
+            return Err(AaError::BadThresholds);
+        }
+        if tables.displacements.len() != 2 * ids * ids {
+            return Err(AaError::BadDisplacements);
+        }
+        let b = tables.bucket_bits;
+        if b == 0 || b > 24 {
+            return Err(AaError::BadBuckets);
+        }
+        let shift = 64 - b;
+        let nb = (t >> shift) as usize + 1;
+        if tables.bucket_base.len() != nb || tables.bucket_thr.len() != nb {
+            return Err(AaError::BadBuckets);
+        }
+        // Every bucket must name the ID at its lower edge and its one
+        // threshold, so the lookup equals counting thresholds ≤ index.
+        let mut k = 0;
+        let mut j = 0;
+        while k < nb {
+            let lo = (k as u64) << shift;
+            while j < th.len() && th[j] <= lo {
+                j += 1;
+            }
+            if tables.bucket_base[k] as usize != j {
+                return Err(AaError::BadBuckets);
+            }
+            let hi = if k + 1 < nb { ((k + 1) as u64) << shift } else { t };
+            let inside = j < th.len() && th[j] < hi;
+            if (inside && tables.bucket_thr[k] != th[j]) || (!inside && tables.bucket_thr[k] != u64::MAX) {
+                return Err(AaError::BadBuckets);
+            }
+            if inside && j + 1 < th.len() && th[j + 1] < hi {
+                return Err(AaError::BadBuckets);
+            }
+            k += 1;
+        }
+        let mut margin = 0i64;
+        let mut m = 0;
+        while m < tables.displacements.len() {
+            let v = tables.displacements[m] as i64;
+            let v = if v < 0 { -v } else { v };
+            let steps = (v + (1 << FRAC_BITS) - 1) >> FRAC_BITS;
+            if steps > margin {
+                margin = steps;
+            }
+            m += 1;
+        }
+        let (steps, nsteps) = return_steps(t);
+        Ok(Aa { a, t, ids: ids as u16, tables, shift, margin, steps, nsteps })
+    }
+
+    /// The plain pattern AA(2a/2⁶⁴): set points, undisplaced, all of ID 0.
+    pub const fn vanilla(a: u64) -> Result<Aa<'static>, AaError> {
+        Aa::new(a, VANILLA)
+    }
+
+    /// α/2 in 2⁻⁶⁴ units.
+    pub const fn alpha_half(&self) -> u64 {
+        self.a
+    }
+
+    /// α as `f64` (rounded).
+    pub const fn alpha(&self) -> f64 {
+        self.a as f64 / HALF as f64
+    }
+
+    /// Set range t = (α − 1)/2 in 2⁻⁶⁴ units.
+    pub const fn set_range(&self) -> u64 {
+        self.t
+    }
+
+    /// Expected set points per grid point, t².
+    pub const fn density(&self) -> f64 {
+        let t = self.t as f64 / 18_446_744_073_709_551_616.0;
+        t * t
+    }
+
+    /// IDs per axis, N.
+    pub const fn ids_per_axis(&self) -> u16 {
+        self.ids
+    }
+
+    /// Largest displacement, rounded up to whole grid steps.
+    pub const fn margin(&self) -> i64 {
+        self.margin
+    }
+
+    /// Bytes of table data the pattern reads (thresholds, buckets, map).
+    pub const fn table_bytes(&self) -> usize {
+        let t = &self.tables;
+        8 * t.thresholds.len() + 2 * t.bucket_base.len() + 8 * t.bucket_thr.len() + 2 * t.displacements.len()
+    }
+
+    /// The indices (dX, dY) of grid point (x, y), exact for every `i64`.
+    #[inline]
+    pub const fn indices(&self, x: i64, y: i64) -> [u64; 2] {
+        let (x, y) = (x as u64, y as u64);
+        [self.a.wrapping_mul(x).wrapping_add(y << 63), self.a.wrapping_mul(y).wrapping_add(x << 63)]
+    }
+
+    /// Whether grid point (x, y) belongs to the pattern.
+    #[inline]
+    pub const fn is_set(&self, x: i64, y: i64) -> bool {
+        let [dx, dy] = self.indices(x, y);
+        dx < self.t && dy < self.t
+    }
+
+    /// ID of an index in [0, t): the number of thresholds at or below it.
+    #[inline]
+    pub fn id_of_index(&self, d: u64) -> u16 {
+        let b = (d >> self.shift) as usize;
+        let base = self.tables.bucket_base.get(b).copied().unwrap_or(0);
+        let thr = self.tables.bucket_thr.get(b).copied().unwrap_or(u64::MAX);
+        base + (d >= thr) as u16
+    }
+
+    /// `[ID(dX), ID(dY)]` of a set grid point, `None` if (x, y) is unset.
+    pub fn id(&self, x: i64, y: i64) -> Option<[u16; 2]> {
+        let [dx, dy] = self.indices(x, y);
+        if dx < self.t && dy < self.t {
+            Some([self.id_of_index(dx), self.id_of_index(dy)])
+        } else {
+            None
+        }
+    }
+
+    /// Displacement `[x, y]` of an ID pair `[col, row]` in 2⁻¹² grid steps
+    /// (`[0, 0]` for an ID outside the table).
+    #[inline]
+    pub fn displacement(&self, id: [u16; 2]) -> [i16; 2] {
+        let k = 2 * (id[1] as usize * self.ids as usize + id[0] as usize);
+        let d = self.tables.displacements;
+        match (d.get(k), d.get(k + 1)) {
+            (Some(&x), Some(&y)) => [x, y],
+            _ => [0, 0],
+        }
+    }
+
+    /// The sample of grid point (x, y), if set.
+    pub fn sample(&self, x: i64, y: i64) -> Option<AaPoint> {
+        let id = self.id(x, y)?;
+        Some(AaPoint { grid: [x, y], offset: self.displacement(id), id, rel: [0, 0] })
+    }
+
+    /// Calls `f` for every sample whose displaced position lies in the
+    /// window, row by row (rows and points in increasing order of the grid
+    /// point). `rel` is the position relative to the window origin.
+    #[inline]
+    pub fn for_each(&self, w: &AaWindow, mut f: impl FnMut(AaPoint)) {
+        let m = self.margin;
+        let one = 1i64 << FRAC_BITS;
+        let (wf, hf) = ((w.size[0] as i64) << FRAC_BITS, (w.size[1] as i64) << FRAC_BITS);
+        let n = self.ids as usize;
+        let disp = self.tables.displacements;
+        let (x_lo, x_hi) = (w.origin[0] - m, w.origin[0] + w.size[0] as i64 + m);
+        let mut y = w.origin[1] - m;
+        let y_hi = w.origin[1] + w.size[1] as i64 + m;
+        while y < y_hi {
+            let c = self.a.wrapping_mul(y as u64);
+            // dY(x, y) = c + x·2^63: only one parity of x can have dY < t < ½.
+            let (dy, parity) = if c < self.t {
+                (c, 0)
+            } else if c ^ HALF < self.t {
+                (c ^ HALF, 1)
+            } else {
+                y += 1;
+                continue;
+            };
+            let row = self.id_of_index(dy) as usize;
+            let ry = (y - w.origin[1]) * one;
+            let mut x = x_lo + ((x_lo ^ parity) & 1);
+            let step = self.a.wrapping_mul(2);
+            let mut d = self.a.wrapping_mul(x as u64).wrapping_add((y as u64) << 63);
+            // First set point of the row: a bounded number of steps (the
+            // largest return time), guarded anyway.
+            let mut guard = 0;
+            while d >= self.t && guard < 64 {
+                d = d.wrapping_add(step);
+                x += 2;
+                guard += 1;
+            }
+            let base = row * n;
+            while x < x_hi {
+                let col = self.id_of_index(d);
+                let k = 2 * (base + col as usize);
+                let off = match (disp.get(k), disp.get(k + 1)) {
+                    (Some(&a), Some(&b)) => [a, b],
+                    _ => [0, 0],
+                };
+                let rel = [(x - w.origin[0]) * one + off[0] as i64, ry + off[1] as i64];
+                if rel[0] >= 0 && rel[0] < wf && rel[1] >= 0 && rel[1] < hf {
+                    f(AaPoint { grid: [x, y], offset: off, id: [col, row as u16], rel });
+                }
+                // Next set point: the first of the known advances that lands
+                // in [0, t).
+                let mut s = 0;
+                loop {
+                    let (adv, k2) = self.steps[s];
+                    let nd = d.wrapping_add(adv);
+                    if nd < self.t || s + 1 >= self.nsteps {
+                        d = nd;
+                        x += 2 * k2 as i64;
+                        break;
+                    }
+                    s += 1;
+                }
+                // Never taken (the three-gap bound); keeps unset points out
+                // should a table ever break it.
+                let mut guard = 0;
+                while d >= self.t && guard < 64 {
+                    d = d.wrapping_add(step);
+                    x += 2;
+                    guard += 1;
+                }
+            }
+            y += 1;
+        }
+    }
+
+    /// Number of samples in the window.
+    pub fn count(&self, w: &AaWindow) -> usize {
+        let mut n = 0;
+        self.for_each(w, |_| n += 1);
+        n
+    }
+
+    /// Writes the window's samples into `out` mapped to [0, 1)² (x by the
+    /// window width, y by its height) and returns how many were written;
+    /// stops when `out` is full (size it with [`Aa::count`]).
+    pub fn fill_unit_f32(&self, w: &AaWindow, out: &mut [[f32; 2]]) -> usize {
+        let s = [1.0 / ((w.size[0] as f64) * ONE), 1.0 / ((w.size[1] as f64) * ONE)];
+        let below_one = 1.0 - f32::EPSILON / 2.0;
+        let mut i = 0;
+        let len = out.len();
+        self.for_each(w, |p| {
+            if i < len {
+                out[i] = [
+                    ((p.rel[0] as f64 * s[0]) as f32).min(below_one),
+                    ((p.rel[1] as f64 * s[1]) as f32).min(below_one),
+                ];
+                i += 1;
+            }
+        });
+        i
+    }
+
+    /// As [`Aa::fill_unit_f32`], in `f64`.
+    pub fn fill_unit_f64(&self, w: &AaWindow, out: &mut [[f64; 2]]) -> usize {
+        let s = [1.0 / ((w.size[0] as f64) * ONE), 1.0 / ((w.size[1] as f64) * ONE)];
+        let mut i = 0;
+        let len = out.len();
+        self.for_each(w, |p| {
+            if i < len {
+                out[i] = [p.rel[0] as f64 * s[0], p.rel[1] as f64 * s[1]];
+                i += 1;
+            }
+        });
+        i
+    }
+}
+
+/// Advances of the index between consecutive set points of a row (x steps
+/// of 2, index step s = 2a = 2t mod 1): every k with k·s mod 1 in (−t, t),
+/// ascending, up to k₁ + k₂. By the three-gap theorem the first return to
+/// [0, t) takes at most three values, k₁, k₂ and k₁ + k₂, so trying these in
+/// order finds the next set point.
+const fn return_steps(t: u64) -> ([(u64, u32); 8], usize) {
+    let s = t.wrapping_mul(2);
+    let mut out = [(0u64, 0u32); 8];
+    let mut n = 0;
+    let mut first = [0u32; 2];
+    let mut k = 1u32;
+    while k < 64 && n < 8 {
+        let off = s.wrapping_mul(k as u64);
+        if off < t || off.wrapping_neg() < t {
+            if n < 2 {
+                first[n] = k;
+            }
+            if n >= 2 && k > first[0] + first[1] {
+                break;
+            }
+            out[n] = (off, k);
+            n += 1;
+        }
+        k += 1;
+    }
+    (out, n)
+}
+
+/// A rectangle of the grid `[x0, x0 + w) × [y0, y0 + h)`; a sample belongs
+/// to it when its displaced position does, so adjacent windows tile without
+/// gaps or duplicates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct AaWindow {
+    origin: [i64; 2],
+    size: [u64; 2],
+}
+
+impl AaWindow {
+    /// Window at `origin` of `size` grid steps.
+    pub const fn new(origin: [i64; 2], size: [u64; 2]) -> Result<AaWindow, AaError> {
+        let mut k = 0;
+        while k < 2 {
+            if size[k] == 0 || size[k] > MAX_SIDE {
+                return Err(AaError::BadWindow);
+            }
+            let lo = origin[k].checked_sub(HEADROOM);
+            let hi = match origin[k].checked_add(size[k] as i64) {
+                Some(v) => v.checked_add(HEADROOM),
+                None => None,
+            };
+            if lo.is_none() || hi.is_none() {
+                return Err(AaError::BadWindow);
+            }
+            k += 1;
+        }
+        Ok(AaWindow { origin, size })
+    }
+
+    /// A square window at `origin` expected to hold about `n` samples of a
+    /// pattern with the given density (side ⌈√(n/density)⌉).
+    pub fn for_count(origin: [i64; 2], n: u64, density: f64) -> Result<AaWindow, AaError> {
+        if !(density > 0.0 && density <= 1.0) {
+            return Err(AaError::BadWindow);
+        }
+        let side = ceil_sqrt(n as f64 / density);
+        AaWindow::new(origin, [side, side])
+    }
+
+    /// Origin in grid steps.
+    pub const fn origin(&self) -> [i64; 2] {
+        self.origin
+    }
+
+    /// Width and height in grid steps.
+    pub const fn size(&self) -> [u64; 2] {
+        self.size
+    }
+}
+
+/// ⌈√v⌉ for v ≥ 0 without libm: Newton in integers from an f64 guess.
+fn ceil_sqrt(v: f64) -> u64 {
+    if v.is_nan() || v < 1.0 {
+        return 1;
+    }
+    let target = if v > (MAX_SIDE as f64) * (MAX_SIDE as f64) { (MAX_SIDE as f64) * (MAX_SIDE as f64) } else { v };
+    let mut s: u64 = 1;
+    // Doubling then bisection: exact and branch-light enough for set-up code.
+    while ((s * 2) as f64) * ((s * 2) as f64) < target {
+        s *= 2;
+    }
+    let (mut lo, mut hi) = (s, s * 2);
+    while lo < hi {
+        let mid = lo + (hi - lo) / 2;
+        if (mid as f64) * (mid as f64) >= target {
+            hi = mid;
+        } else {
+            lo = mid + 1;
+        }
+    }
+    lo
+}
+
+/// One sample of an AA Pattern.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct AaPoint {
+    /// The set grid point.
+    pub grid: [i64; 2],
+    /// Its displacement in 2⁻¹² grid steps.
+    pub offset: [i16; 2],
+    /// `[ID(dX), ID(dY)]`.
+    pub id: [u16; 2],
+    /// Displaced position relative to the window origin, in 2⁻¹² grid steps
+    /// (`[0, 0]` from [`Aa::sample`]).
+    pub rel: [i64; 2],
+}
+
+impl AaPoint {
+    /// Displaced position in grid units (rounded to `f64`).
+    pub fn position(&self) -> [f64; 2] {
+        let s = 1.0 / (1u64 << FRAC_BITS) as f64;
+        [self.grid[0] as f64 + self.offset[0] as f64 * s, self.grid[1] as f64 + self.offset[1] as f64 * s]
+    }
+}
+
+macro_rules! profile {
+    ($feature:literal, $name:ident, $module:ident, $doc:literal) => {
+        #[cfg(feature = $feature)]
+        #[doc = $doc]
+        pub const $name: Aa<'static> = {
+            use crate::tables::$module as t;
+            let tables = AaTables {
+                thresholds: &t::THRESHOLDS,
+                bucket_bits: t::BUCKET_BITS as u32,
+                bucket_base: &t::BUCKET_BASE,
+                bucket_thr: &t::BUCKET_THR,
+                displacements: &t::DISPLACEMENTS,
+            };
+            match Aa::new(t::ALPHA_HALF[0], tables) {
+                Ok(a) => a,
+                Err(_) => panic!("build.rs validated this table"),
+            }
+        };
+    };
+}
+
+profile!(
+    "aa-pushpull",
+    PUSHPULL,
+    aa_pushpull,
+    "AA(α), α = (5 − √3)/2, displacements from push-pull (table `tables/aa-pushpull.bin`, feature `aa-pushpull`)."
+);
+profile!(
+    "aa-fpo",
+    FPO,
+    aa_fpo,
+    "AA(α), α = (5 − √3)/2, displacements from Lloyd + local FPO (table `tables/aa-fpo.bin`, feature `aa-fpo`)."
+);
+profile!(
+    "aa-step",
+    STEP,
+    aa_step,
+    "AA(α), α = (5 − √3)/2, displacements from a spectral step-profile optimiser (table `tables/aa-step.bin`, feature `aa-step`)."
+);
+profile!(
+    "aa-fpo16",
+    FPO16,
+    aa_fpo16,
+    "As [`FPO`] with 17 IDs per axis (≈1.7 KB of tables; table `tables/aa-fpo16.bin`, feature `aa-fpo16`)."
+);
+profile!(
+    "aa-fpo32",
+    FPO32,
+    aa_fpo32,
+    "As [`FPO`] with 33 IDs per axis (≈5.4 KB; table `tables/aa-fpo32.bin`, feature `aa-fpo32`)."
+);
+profile!(
+    "aa-fpo128",
+    FPO128,
+    aa_fpo128,
+    "As [`FPO`] with 129 IDs per axis (≈74 KB; table `tables/aa-fpo128.bin`, feature `aa-fpo128`)."
+);
