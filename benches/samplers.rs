@@ -1,9 +1,11 @@
 //! 2D f32 points per second, bluegrid beside its peers in one run.
 //!
 //! Every sampler writes `[f32; 2]` points into the same caller-owned slice,
-//! so the numbers compare like with like. Run with `cargo bench`; later
-//! samplers (LDBN, ART, AA) join the same groups.
+//! so the numbers compare like with like. Run with
+//! `cargo bench --bench samplers --all-features` (the AA table-size trade
+//! needs the non-default `aa-fpo16`, `aa-fpo32`, `aa-fpo128` tables).
 
+use bluegrid::aa::{self, AaWindow};
 use bluegrid::ldbn::{LdbnHashed, Window, LLOYDFPO, PUSHPULL};
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use rand::rngs::SmallRng;
@@ -69,6 +71,19 @@ fn batched(c: &mut Criterion) {
             black_box(&buf);
         })
     });
+    // AA Patterns: a window holding ≈4096 samples; throughput is its count.
+    let aw = AaWindow::for_count([1 << 31, -(1 << 33)], BATCH as u64, aa::PUSHPULL.density()).unwrap();
+    for (name, pattern) in aa_patterns() {
+        let n = pattern.count(&aw);
+        let mut abuf = vec![[0.0f32; 2]; n];
+        g.throughput(Throughput::Elements(n as u64));
+        g.bench_function(BenchmarkId::new(format!("aa_{name}"), BATCH), |b| {
+            b.iter(|| {
+                pattern.fill_unit_f32(black_box(&aw), &mut abuf);
+                black_box(&abuf);
+            })
+        });
+    }
     g.throughput(Throughput::Elements(BATCH as u64));
     g.bench_function(BenchmarkId::new("hammersley_parts", BATCH), |b| {
         b.iter(|| {
@@ -86,6 +101,63 @@ fn batched(c: &mut Criterion) {
     g.bench_function(BenchmarkId::new("white_smallrng", BATCH), |b| {
         b.iter(|| {
             white_fill(&mut buf, &mut rng);
+            black_box(&buf);
+        })
+    });
+    g.finish();
+}
+
+/// The AA patterns compiled into this build: the plain pattern, the shipped
+/// profiles, and the table-size trade when its features are on.
+fn aa_patterns() -> Vec<(&'static str, aa::Aa<'static>)> {
+    #[allow(unused_mut)]
+    let mut v = vec![("plain", aa::Aa::vanilla(aa::PUSHPULL.alpha_half()).unwrap()), ("pushpull_63", aa::PUSHPULL)];
+    #[cfg(feature = "aa-fpo16")]
+    v.push(("fpo_17", aa::FPO16));
+    #[cfg(feature = "aa-fpo32")]
+    v.push(("fpo_33", aa::FPO32));
+    v.push(("fpo_63", aa::FPO));
+    #[cfg(feature = "aa-fpo128")]
+    v.push(("fpo_129", aa::FPO128));
+    v
+}
+
+/// ≈1M points per call: AA windows beside an LDBN window of the same count
+/// and white noise, the thesis' "large window" setting.
+fn large_window(c: &mut Criterion) {
+    const N: usize = 1 << 20;
+    let mut g = c.benchmark_group("2d_f32_large_window");
+    g.sample_size(20);
+    let mut buf = vec![[0.0f32; 2]; N];
+    let aw = AaWindow::for_count([-(1 << 40), 1 << 35], N as u64, aa::PUSHPULL.density()).unwrap();
+    for (name, pattern) in aa_patterns() {
+        let n = pattern.count(&aw).min(N);
+        g.throughput(Throughput::Elements(n as u64));
+        g.bench_function(BenchmarkId::new(format!("aa_{name}"), N), |b| {
+            b.iter(|| {
+                pattern.fill_unit_f32(black_box(&aw), &mut buf[..n]);
+                black_box(&buf);
+            })
+        });
+    }
+    g.throughput(Throughput::Elements(N as u64));
+    let w = Window::random(3, 1 << 10).unwrap();
+    g.bench_function(BenchmarkId::new("ldbn_pushpull_m8", N), |b| {
+        b.iter(|| {
+            PUSHPULL.fill(black_box(&w), &mut buf);
+            black_box(&buf);
+        })
+    });
+    let mut rng = SmallRng::seed_from_u64(1);
+    g.bench_function(BenchmarkId::new("white_smallrng", N), |b| {
+        b.iter(|| {
+            white_fill(&mut buf, &mut rng);
+            black_box(&buf);
+        })
+    });
+    g.bench_function(BenchmarkId::new("sobol_burley", N), |b| {
+        b.iter(|| {
+            sobol_fill(&mut buf, black_box(7));
             black_box(&buf);
         })
     });
@@ -116,5 +188,5 @@ fn per_point(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, batched, per_point);
+criterion_group!(benches, batched, large_window, per_point);
 criterion_main!(benches);

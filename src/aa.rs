@@ -126,10 +126,9 @@ pub struct Aa<'a> {
     tables: AaTables<'a>,
     shift: u32,
     margin: i64,
-    /// Index advances between consecutive set points of a row, ascending in
-    /// grid steps: `(advance, steps of 2)`.
-    steps: [(u64, u32); 8],
-    nsteps: usize,
+    /// The three index advances between consecutive set points of a row
+    /// (Slater's theorem), ascending: `(advance, strides of 2 grid steps)`.
+    steps: [(u64, u64); 3],
 }
 
 /// α as a fixed-point `a = α/2 · 2⁶⁴`, from an `f64` (exactly: the scaling
@@ -243,8 +242,11 @@ impl<'a> Aa<'a> {
             }
             m += 1;
         }
-        let (steps, nsteps) = return_steps(t);
-        Ok(Aa { a, t, ids: ids as u16, tables, shift, margin, steps, nsteps })
+        let steps = match return_steps(t) {
+            Some(s) => s,
+            None => return Err(AaError::NearlyRational { q: 0 }),
+        };
+        Ok(Aa { a, t, ids: ids as u16, tables, shift, margin, steps })
     }
 
     /// The plain pattern AA(2a/2⁶⁴): set points, undisplaced, all of ID 0.
@@ -346,73 +348,88 @@ impl<'a> Aa<'a> {
     #[inline]
     pub fn for_each(&self, w: &AaWindow, mut f: impl FnMut(AaPoint)) {
         let m = self.margin;
-        let one = 1i64 << FRAC_BITS;
-        let (wf, hf) = ((w.size[0] as i64) << FRAC_BITS, (w.size[1] as i64) << FRAC_BITS);
-        let n = self.ids as usize;
-        let disp = self.tables.displacements;
-        let (x_lo, x_hi) = (w.origin[0] - m, w.origin[0] + w.size[0] as i64 + m);
-        let mut y = w.origin[1] - m;
-        let y_hi = w.origin[1] + w.size[1] as i64 + m;
-        while y < y_hi {
+        let [ox, oy] = w.origin;
+        let (sx, sy) = (w.size[0] as i64, w.size[1] as i64);
+        let t = self.t;
+        let mut y = oy - m;
+        while y < oy + sy + m {
             let c = self.a.wrapping_mul(y as u64);
             // dY(x, y) = c + x·2^63: only one parity of x can have dY < t < ½.
-            let (dy, parity) = if c < self.t {
+            let (dy, parity) = if c < t {
                 (c, 0)
-            } else if c ^ HALF < self.t {
+            } else if c ^ HALF < t {
                 (c ^ HALF, 1)
             } else {
                 y += 1;
                 continue;
             };
-            let row = self.id_of_index(dy) as usize;
-            let ry = (y - w.origin[1]) * one;
+            let row = Row { y, ry: (y - oy) << FRAC_BITS, row: self.id_of_index(dy) };
+            let (x_lo, x_hi) = (ox - m, ox + sx + m);
             let mut x = x_lo + ((x_lo ^ parity) & 1);
             let step = self.a.wrapping_mul(2);
             let mut d = self.a.wrapping_mul(x as u64).wrapping_add((y as u64) << 63);
-            // First set point of the row: a bounded number of steps (the
-            // largest return time), guarded anyway.
-            let mut guard = 0;
-            while d >= self.t && guard < 64 {
+            // First set point of the row at or after x_lo.
+            while d >= t && x < x_hi {
                 d = d.wrapping_add(step);
                 x += 2;
-                guard += 1;
             }
-            let base = row * n;
-            while x < x_hi {
-                let col = self.id_of_index(d);
-                let k = 2 * (base + col as usize);
-                let off = match (disp.get(k), disp.get(k + 1)) {
-                    (Some(&a), Some(&b)) => [a, b],
-                    _ => [0, 0],
-                };
-                let rel = [(x - w.origin[0]) * one + off[0] as i64, ry + off[1] as i64];
-                if rel[0] >= 0 && rel[0] < wf && rel[1] >= 0 && rel[1] < hf {
-                    f(AaPoint { grid: [x, y], offset: off, id: [col, row as u16], rel });
-                }
-                // Next set point: the first of the known advances that lands
-                // in [0, t).
-                let mut s = 0;
-                loop {
-                    let (adv, k2) = self.steps[s];
-                    let nd = d.wrapping_add(adv);
-                    if nd < self.t || s + 1 >= self.nsteps {
-                        d = nd;
-                        x += 2 * k2 as i64;
-                        break;
-                    }
-                    s += 1;
-                }
-                // Never taken (the three-gap bound); keeps unset points out
-                // should a table ever break it.
-                let mut guard = 0;
-                while d >= self.t && guard < 64 {
-                    d = d.wrapping_add(step);
-                    x += 2;
-                    guard += 1;
-                }
+            // Only samples within `m` of an edge can fall outside: the
+            // interior of interior rows skips the test.
+            if y >= oy + m && y < oy + sy - m && sx > 2 * m {
+                self.scan::<true>(w, &row, &mut x, &mut d, ox + m, &mut f);
+                self.scan::<false>(w, &row, &mut x, &mut d, ox + sx - m, &mut f);
+                self.scan::<true>(w, &row, &mut x, &mut d, x_hi, &mut f);
+            } else {
+                self.scan::<true>(w, &row, &mut x, &mut d, x_hi, &mut f);
             }
             y += 1;
         }
+    }
+
+    /// Emits the set points of one row from (x, d) up to `x_end`, testing
+    /// the displaced position against the window when `CHECK`.
+    #[inline(always)]
+    fn scan<const CHECK: bool>(
+        &self,
+        w: &AaWindow,
+        row: &Row,
+        x: &mut i64,
+        d: &mut u64,
+        x_end: i64,
+        f: &mut impl FnMut(AaPoint),
+    ) {
+        let t = self.t;
+        let [s0, s1, s2] = self.steps;
+        let (wf, hf) = ((w.size[0] as i64) << FRAC_BITS, (w.size[1] as i64) << FRAC_BITS);
+        let base = row.row as usize * self.ids as usize;
+        let disp = self.tables.displacements;
+        let (mut xx, mut dd) = (*x, *d);
+        while xx < x_end {
+            let col = self.id_of_index(dd);
+            let k = 2 * (base + col as usize);
+            let off = match disp.get(k..k + 2) {
+                Some(&[a, b]) => [a, b],
+                _ => [0, 0],
+            };
+            let rel = [((xx - w.origin[0]) << FRAC_BITS) + off[0] as i64, row.ry + off[1] as i64];
+            if !CHECK || (rel[0] >= 0 && rel[0] < wf && rel[1] >= 0 && rel[1] < hf) {
+                f(AaPoint { grid: [xx, row.y], offset: off, id: [col, row.row], rel });
+            }
+            // Next set point: the smallest of the three returns landing in
+            // [0, t), chosen by selects rather than branches (the gaps are
+            // quasi-random, so a branch would mispredict often).
+            let (c0, c1, c2) = (dd.wrapping_add(s0.0), dd.wrapping_add(s1.0), dd.wrapping_add(s2.0));
+            let (mut nd, mut nk) = (c2, s2.1);
+            let h1 = c1 < t;
+            nd = if h1 { c1 } else { nd };
+            nk = if h1 { s1.1 } else { nk };
+            let h0 = c0 < t;
+            nd = if h0 { c0 } else { nd };
+            nk = if h0 { s0.1 } else { nk };
+            dd = nd;
+            xx = xx.saturating_add(2 * nk as i64);
+        }
+        (*x, *d) = (xx, dd);
     }
 
     /// Number of samples in the window.
@@ -426,16 +443,17 @@ impl<'a> Aa<'a> {
     /// window width, y by its height) and returns how many were written;
     /// stops when `out` is full (size it with [`Aa::count`]).
     pub fn fill_unit_f32(&self, w: &AaWindow, out: &mut [[f32; 2]]) -> usize {
-        let s = [1.0 / ((w.size[0] as f64) * ONE), 1.0 / ((w.size[1] as f64) * ONE)];
-        let below_one = 1.0 - f32::EPSILON / 2.0;
+        // One multiply per coordinate by 1/width shrunk by 2⁻²²: the three
+        // roundings (integer to f32, the scale, the product) stay within
+        // 3·2⁻²⁴ relative, so rel < width·2¹² maps below 1.0 without a clamp.
+        // The shrink moves points by under 2.4·10⁻⁷ of the window.
+        let scale = |side: u64| (1.0 / (side as f64 * ONE) * (1.0 - 1.0 / 4_194_304.0)) as f32;
+        let s = [scale(w.size[0]), scale(w.size[1])];
+        let mut slots = out.iter_mut();
         let mut i = 0;
-        let len = out.len();
         self.for_each(w, |p| {
-            if i < len {
-                out[i] = [
-                    ((p.rel[0] as f64 * s[0]) as f32).min(below_one),
-                    ((p.rel[1] as f64 * s[1]) as f32).min(below_one),
-                ];
+            if let Some(o) = slots.next() {
+                *o = [p.rel[0] as f32 * s[0], p.rel[1] as f32 * s[1]];
                 i += 1;
             }
         });
@@ -457,32 +475,44 @@ impl<'a> Aa<'a> {
     }
 }
 
-/// Advances of the index between consecutive set points of a row (x steps
-/// of 2, index step s = 2a = 2t mod 1): every k with k·s mod 1 in (−t, t),
-/// ascending, up to k₁ + k₂. By the three-gap theorem the first return to
-/// [0, t) takes at most three values, k₁, k₂ and k₁ + k₂, so trying these in
-/// order finds the next set point.
-const fn return_steps(t: u64) -> ([(u64, u32); 8], usize) {
+/// Per-row constants of a scan.
+struct Row {
+    y: i64,
+    ry: i64,
+    row: u16,
+}
+
+/// Longest search for the two basic returns; α that needs more is treated
+/// as nearly rational.
+const MAX_RETURN: u64 = 1 << 22;
+
+/// The first-return times of a row's set points (x strides of 2, index step
+/// s = 2a ≡ 2t mod 1) to the set range [0, t). By Slater's theorem they take
+/// at most three values: k_a, the first k with {k·s} in [0, t) (a small
+/// forward shift), k_b, the first with {k·s} in (1 − t, 1) (a small backward
+/// shift), and k_a + k_b. The next set point is the smallest of the three
+/// that lands in [0, t).
+const fn return_steps(t: u64) -> Option<[(u64, u64); 3]> {
     let s = t.wrapping_mul(2);
-    let mut out = [(0u64, 0u32); 8];
-    let mut n = 0;
-    let mut first = [0u32; 2];
-    let mut k = 1u32;
-    while k < 64 && n < 8 {
-        let off = s.wrapping_mul(k as u64);
-        if off < t || off.wrapping_neg() < t {
-            if n < 2 {
-                first[n] = k;
-            }
-            if n >= 2 && k > first[0] + first[1] {
-                break;
-            }
-            out[n] = (off, k);
-            n += 1;
+    let (mut ka, mut kb) = (0u64, 0u64);
+    let mut k = 1u64;
+    let mut off = s;
+    while (ka == 0 || kb == 0) && k <= MAX_RETURN {
+        if ka == 0 && off < t {
+            ka = k;
+        }
+        if kb == 0 && off != 0 && off.wrapping_neg() < t {
+            kb = k;
         }
         k += 1;
+        off = off.wrapping_add(s);
     }
-    (out, n)
+    if ka == 0 || kb == 0 {
+        return None;
+    }
+    let (a, b) = (s.wrapping_mul(ka), s.wrapping_mul(kb));
+    let (lo, hi) = if ka < kb { ((a, ka), (b, kb)) } else { ((b, kb), (a, ka)) };
+    Some([lo, hi, (a.wrapping_add(b), ka + kb)])
 }
 
 /// A rectangle of the grid `[x0, x0 + w) × [y0, y0 + h)`; a sample belongs

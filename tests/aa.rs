@@ -103,6 +103,35 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+    /// The three-return skipping (Slater's theorem) holds for every α the
+    /// constructor accepts, including near 1.5 and 2 where a row's gaps run
+    /// to hundreds of steps.
+    #[test]
+    fn skipping_is_exact_for_any_accepted_alpha(
+        a in (3u64 << 62) + 1..u64::MAX, x in -(1i64 << 50)..(1i64 << 50), y in -(1i64 << 50)..(1i64 << 50)
+    ) {
+        if let Ok(plain) = Aa::vanilla(a) {
+            let w = AaWindow::new([x, y], [300, 40]).unwrap();
+            prop_assert_eq!(collect(&plain, &w), brute(&plain, &[], &w));
+        }
+    }
+}
+
+#[test]
+fn skipping_is_exact_near_the_ends_of_the_range() {
+    for alpha in
+        [1.5 + 1e-4 * 2f64.sqrt(), 1.5 + 3e-3 * 3f64.sqrt(), 2.0 - 1e-4 * 5f64.sqrt(), 1.75 + 1e-3 * 2f64.sqrt()]
+    {
+        let plain = Aa::vanilla(alpha_fixed(alpha).unwrap()).unwrap();
+        let w = AaWindow::new([-(1 << 33), 1 << 20], [3000, 60]).unwrap();
+        let got = collect(&plain, &w);
+        assert_eq!(got, brute(&plain, &[], &w), "α = {alpha}");
+        assert!(!got.is_empty());
+    }
+}
+
 /// Why the indices are integers: at 2⁴⁰ an f64 index keeps only 12
 /// fractional bits, so the naive float formula gets IDs (intervals of about
 /// 1/200) and memberships wrong, while at moderate coordinates it agrees.

@@ -11,7 +11,7 @@ use crate::optimise::{Optimiser, PushPull};
 use crate::peers::rng;
 use crate::pointset::{Domain, Point};
 use crate::spatial::spatial_stats;
-use crate::spectrum::{default_fmax, spectrum};
+use crate::spectrum::spectrum;
 use bluegrid::aa::{Aa, AaTables, AaWindow, FRAC_BITS};
 use rand::Rng;
 
@@ -509,7 +509,9 @@ impl Quality {
     pub fn of(points: &[Point], wrap: bool) -> Result<Quality, String> {
         let domain = Domain { width: 1.0, height: 1.0, wrap };
         let st = spatial_stats(points, domain).map_err(|e| e.to_string())?;
-        let sp = spectrum(points, default_fmax(points.len()));
+        // ν_eff is decided where the disk mean first exceeds ½, near √n:
+        // 2.5·√n covers it at a fraction of the full periodogram's cost.
+        let sp = spectrum(points, ((2.5 * (points.len() as f64).sqrt()).ceil() as usize).max(8));
         let hi = ((2.0 * (points.len() as f64).sqrt()) as usize).min(sp.fmax);
         let an: Vec<f64> = sp.anisotropy[1..=hi].iter().copied().filter(|v| v.is_finite()).collect();
         let anisotropy = an.iter().sum::<f64>() / an.len().max(1) as f64;
@@ -620,4 +622,93 @@ impl Loaded {
         };
         Aa::new(self.a, tables).map_err(|e| e.to_string())
     }
+}
+
+/// One row of the AA table-size trade (thesis Fig. 3.16).
+#[derive(Clone, Debug)]
+pub struct TradeRow {
+    /// Table name, e.g. `fpo16`.
+    pub profile: String,
+    /// IDs per axis.
+    pub ids: u16,
+    /// Bytes of runtime tables.
+    pub bytes: usize,
+    /// Largest displacement in grid steps.
+    pub margin: i64,
+    /// The periodic set the table was learnt from, AA(p/q).
+    pub p_q: (i64, i64),
+    /// dmin and ν_eff of that set (on its torus).
+    pub reference: (f64, f64),
+    /// Runtime windows of ≈4096 and ≈65536 points (in the plane).
+    pub runtime: [Quality; 2],
+    /// Quick in-process rate of `fill_unit_f32` over a ≈1M-point window.
+    pub points_per_second: f64,
+}
+
+/// Measures every AA table in `tables/` named in `profiles`.
+pub fn trade_study(profiles: &[&str], origin: [i64; 2]) -> Result<Vec<TradeRow>, String> {
+    let mut rows = Vec::new();
+    for &profile in profiles {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../tables").join(format!("aa-{profile}.bin"));
+        let table = format::decode(&std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?)
+            .map_err(|e| e.to_string())?;
+        let l = Loaded::from_table(&table)?;
+        let a = l.pattern()?;
+        let p = |k: &str| table.param(k).unwrap_or(0);
+        let runtime = [
+            Quality::of(&window_points(&a, 4096, origin)?, false)?,
+            Quality::of(&window_points(&a, 65536, origin)?, false)?,
+        ];
+        let w = AaWindow::for_count(origin, 1 << 20, a.density()).map_err(|e| e.to_string())?;
+        let mut buf = vec![[0.0f32; 2]; a.count(&w)];
+        let mut best = f64::INFINITY;
+        for _ in 0..5 {
+            let t = std::time::Instant::now();
+            std::hint::black_box(a.fill_unit_f32(&w, &mut buf));
+            best = best.min(t.elapsed().as_secs_f64());
+        }
+        rows.push(TradeRow {
+            profile: profile.to_string(),
+            ids: a.ids_per_axis(),
+            bytes: a.table_bytes(),
+            margin: a.margin(),
+            p_q: (p("p"), p("q")),
+            reference: (p("reference_dmin_e4") as f64 / 1e4, p("reference_nu_eff_e4") as f64 / 1e4),
+            runtime,
+            points_per_second: buf.len() as f64 / best,
+        });
+    }
+    Ok(rows)
+}
+
+/// Markdown table of [`trade_study`] rows.
+pub fn trade_markdown(rows: &[TradeRow]) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::from(
+        "| table | IDs/axis | bytes | margin | learnt on | ref dmin | ref ν_eff | dmin 4k | ν_eff 4k | anis. 4k (dB) | dmin 65k | ν_eff 65k | anis. 65k (dB) | points/s (quick) |\n\
+         |---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+    );
+    for r in rows {
+        let [a, b] = &r.runtime;
+        let _ = writeln!(
+            s,
+            "| aa-{} | {} | {} | {} | AA({}/{}) | {:.3} | {:.3} | {:.3} | {:.3} | {:.2} | {:.3} | {:.3} | {:.2} | {:.3e} |",
+            r.profile,
+            r.ids,
+            r.bytes,
+            r.margin,
+            r.p_q.0,
+            r.p_q.1,
+            r.reference.0,
+            r.reference.1,
+            a.dmin,
+            a.nu_eff,
+            a.anisotropy,
+            b.dmin,
+            b.nu_eff,
+            b.anisotropy,
+            r.points_per_second
+        );
+    }
+    s
 }

@@ -261,7 +261,7 @@ pub fn pushpull_markdown(rows: &[PushPullRow], scaling: &[(usize, usize, f64)], 
 pub fn run(opts: &ReportOptions, show_progress: bool) -> Result<PathBuf, String> {
     std::fs::create_dir_all(&opts.out).map_err(|e| format!("{}: {e}", opts.out.display()))?;
     let names = samplers::names();
-    let bar = if show_progress { ProgressBar::new(names.len() as u64 + 3) } else { ProgressBar::hidden() };
+    let bar = if show_progress { ProgressBar::new(names.len() as u64 + 4) } else { ProgressBar::hidden() };
     bar.set_style(
         ProgressStyle::with_template("{bar:30} {pos}/{len} {msg} [{elapsed}]")
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
@@ -282,6 +282,8 @@ pub fn run(opts: &ReportOptions, show_progress: bool) -> Result<PathBuf, String>
         crate::ldbn::trade_study(&[32, 64, 128], &[1, 2, 4, 8, 16, 32], 1, Some(&opts.out.join("cache")), |m| {
             bar.set_message(format!("LDBN trade study: {m}"))
         })?;
+    bar.set_message("AA Patterns: table sizes and profiles");
+    let aa = crate::aa::trade_study(&["fpo16", "fpo32", "fpo", "fpo128", "pushpull", "step"], [1 << 31, -(1 << 33)])?;
     bar.finish_and_clear();
     let path = opts.out.join("report.md");
     let ldbn = format!(
@@ -292,7 +294,15 @@ pub fn run(opts: &ReportOptions, show_progress: bool) -> Result<PathBuf, String>
         opts.out.join("cache").display(),
         crate::ldbn::trade_markdown(&trade)
     );
-    write(&path, &(markdown(&rows, opts) + &pushpull_markdown(&table, &scaling, opts.n) + &ldbn))?;
+    let aa = format!(
+        "\n## AA Patterns: table size against quality (compare thesis Fig. 3.15–3.16)\n\n\
+         α = (5 − √3)/2. Each table was learnt on the periodic AA(p/q) shown; \"ref\" is that optimised set on its \
+         torus, the runtime columns are windows of the non-periodic AA(α) at grid origin (2³¹, −2³³), measured in \
+         the plane. Anisotropy is the mean over rings 1…2√n. Points/s is a quick timing of `fill_unit_f32` over a \
+         ≈1M-point window; `cargo bench` has the criterion figures.\n\n{}",
+        crate::aa::trade_markdown(&aa)
+    );
+    write(&path, &(markdown(&rows, opts) + &pushpull_markdown(&table, &scaling, opts.n) + &ldbn + &aa))?;
     Ok(path)
 }
 

@@ -10,7 +10,42 @@ use bluegrid::ldbn::{LdbnHashed, Window, LLOYDFPO, PUSHPULL};
 pub fn names() -> Vec<&'static str> {
     let mut v = peers::PEERS.to_vec();
     v.extend(["pushpull", "ldbn", "ldbn-pushpull", "ldbn-lloydfpo", "ldbn-hashed"]);
+    v.extend(AA_SAMPLERS);
     v
+}
+
+/// AA Patterns: the plain pattern and one sampler per table in `tables/`.
+pub const AA_SAMPLERS: [&str; 7] = ["aa", "aa-pushpull", "aa-fpo", "aa-step", "aa-fpo16", "aa-fpo32", "aa-fpo128"];
+
+/// The grid origin an AA window uses for a seed: the origin for seed 0,
+/// else a point of [−2⁴⁰, 2⁴⁰)² drawn from the seed.
+pub fn aa_origin(seed: u64) -> [i64; 2] {
+    if seed == 0 {
+        return [0, 0];
+    }
+    let mix = |mut z: u64| {
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    };
+    let r = |k: u64| (mix(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15).wrapping_add(k)) >> 23) as i64 - (1 << 40);
+    [r(1), r(2)]
+}
+
+/// About `n` points of an AA sampler: the square window whose expected
+/// count is `n` (side ⌈√(n/t²)⌉), holding exactly what it holds.
+fn aa_points(name: &str, n: usize, seed: u64) -> Result<Vec<Point>, String> {
+    let origin = aa_origin(seed);
+    match name.strip_prefix("aa-") {
+        Some(profile) => {
+            let l = crate::aa::Loaded::from_profile(profile)?;
+            crate::aa::window_points(&l.pattern()?, n, origin)
+        }
+        None => {
+            let plain = bluegrid::aa::Aa::vanilla(crate::aa::default_alpha_half()).map_err(|e| e.to_string())?;
+            crate::aa::window_points(&plain, n, origin)
+        }
+    }
 }
 
 /// The window an LDBN sampler uses for `n` points and a seed: seed 0 is the
@@ -72,6 +107,7 @@ pub fn generate(name: &str, n: usize, seed: u64) -> Result<Vec<Point>, String> {
     match name {
         "pushpull" => pushpull(n, seed),
         "ldbn" | "ldbn-pushpull" | "ldbn-lloydfpo" | "ldbn-hashed" => ldbn_points(name, n, seed),
+        _ if name == "aa" || name.starts_with("aa-") => aa_points(name, n, seed),
         _ => peers::generate(name, n, seed),
     }
 }

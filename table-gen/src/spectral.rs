@@ -110,6 +110,12 @@ fn group_mean(v: &mut [Point], groups: &[u32]) {
     }
 }
 
+/// The band energy E and its gradient per point, for a cut-off in √n units.
+pub fn band_gradient(pts: &[Point], cutoff: f64) -> (f64, Vec<Point>) {
+    let (rr, ks) = band(cutoff * (pts.len() as f64).sqrt());
+    energy_gradient(pts, rr, &ks)
+}
+
 /// Band power of a set, E / |band| (mean P over the band; 1 for white noise).
 pub fn band_power(pts: &[Point], cutoff: f64) -> f64 {
     let (rr, ks) = band(cutoff * (pts.len() as f64).sqrt());

@@ -102,6 +102,10 @@ fn grouped_points_move_identically() {
         o.lloyd_iteration();
         same(&o);
     }
+    for k in 0..3 {
+        o.lloyd_fpo_iteration(k);
+        same(&o);
+    }
     o.push_pull(&PushPull { rf: 0.8, rc: 0.7, capacity: Some(0.05), max_iters: 20 }, 1, |_| {}).unwrap();
     same(&o);
     assert!(o.radii().0 > 0.5, "the pair still relaxes: dmin {}", o.radii().0);
