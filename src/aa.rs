@@ -44,8 +44,9 @@ pub const FRAC_BITS: u32 = 12;
 pub const MAX_MARGIN: i64 = 8;
 
 /// Headroom a window keeps from the `i64` limits, in grid steps: the
-/// margin plus the longest stride between set points, with room to spare.
-pub const HEADROOM: i64 = 256;
+/// margin plus the longest stride between set points (at most 2²⁴), so
+/// the scan's coordinate arithmetic cannot overflow.
+pub const HEADROOM: i64 = 1 << 25;
 
 /// Largest window side in grid steps; relative fixed-point positions then
 /// fit an `i64` with room to spare.
@@ -90,7 +91,7 @@ impl core::fmt::Display for AaError {
             AaError::BadBuckets => f.write_str("the bucket tables do not match the thresholds"),
             AaError::BadDisplacements => f.write_str("the displacement map must hold 2·N² values for N IDs per axis"),
             AaError::BadWindow => {
-                f.write_str("a window needs a side in 1..=2^40 and corners 256 steps clear of the i64 limits")
+                f.write_str("a window needs a side in 1..=2^40 and corners 2^25 steps clear of the i64 limits")
             }
         }
     }
@@ -427,7 +428,8 @@ impl<'a> Aa<'a> {
             nd = if h0 { c0 } else { nd };
             nk = if h0 { s0.1 } else { nk };
             dd = nd;
-            xx = xx.saturating_add(2 * nk as i64);
+            // nk ≤ 2·MAX_RETURN: within HEADROOM of the window, no overflow.
+            xx += 2 * nk as i64;
         }
         (*x, *d) = (xx, dd);
     }

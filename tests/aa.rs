@@ -58,7 +58,7 @@ fn thresholds() -> &'static [u64] {
 
 #[test]
 fn fast_path_equals_exact_arithmetic_at_extreme_origins() {
-    let lim = i64::MAX - (1 << 20);
+    let lim = i64::MAX - (1 << 26);
     let origins: [[i64; 2]; 9] = [
         [0, 0],
         [-37, -51],
@@ -68,7 +68,7 @@ fn fast_path_equals_exact_arithmetic_at_extreme_origins() {
         [1 << 52, -(1 << 53)],
         [lim, lim],
         [-lim, 12345],
-        [i64::MIN + 4096, i64::MIN + 4096],
+        [i64::MIN + (1 << 25), i64::MIN + (1 << 25)],
     ];
     for o in origins {
         let w = AaWindow::new(o, [96, 80]).unwrap();
@@ -296,7 +296,7 @@ fn adjacent_windows_tile_without_gaps_or_duplicates() {
 #[test]
 fn unit_coordinates_stay_below_one_and_agree_between_f32_and_f64() {
     for side in [1u64, 7, 300, 1 << 20] {
-        let w = AaWindow::new([i64::MAX - (1 << 21) - 300, -(1 << 50)], [side, side.min(300)]).unwrap();
+        let w = AaWindow::new([i64::MAX - (1 << 26) - (1 << 20), -(1 << 50)], [side, side.min(300)]).unwrap();
         let n = PUSHPULL.count(&w).min(100_000);
         let mut f = vec![[0.0f32; 2]; n];
         let mut d = vec![[0.0f64; 2]; n];
@@ -349,8 +349,9 @@ fn bad_input_is_an_error_not_a_panic() {
     // Windows.
     assert_eq!(AaWindow::new([0, 0], [0, 5]), Err(AaError::BadWindow));
     assert_eq!(AaWindow::new([0, 0], [5, (1 << 40) + 1]), Err(AaError::BadWindow));
-    assert_eq!(AaWindow::new([i64::MAX - 100, 0], [10, 10]), Err(AaError::BadWindow));
-    assert_eq!(AaWindow::new([0, i64::MIN + 10], [10, 10]), Err(AaError::BadWindow));
+    assert_eq!(AaWindow::new([i64::MAX - (1 << 25), 0], [10, 10]), Err(AaError::BadWindow));
+    assert_eq!(AaWindow::new([0, i64::MIN + (1 << 25) - 1], [10, 10]), Err(AaError::BadWindow));
+    assert!(AaWindow::new([0, i64::MIN + (1 << 25)], [10, 10]).is_ok());
     assert_eq!(AaWindow::for_count([0, 0], 100, f64::NAN), Err(AaError::BadWindow));
     assert_eq!(AaWindow::for_count([0, 0], 100, 0.0), Err(AaError::BadWindow));
     // Tables that break the invariants.

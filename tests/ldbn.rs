@@ -43,7 +43,9 @@ fn shipped_tables_are_valid() {
         assert_eq!(l.validate(), Ok(()));
         assert_eq!((l.table_size(), l.chunk(), l.table_bytes()), (t, m, (t * t) as usize));
     }
-    assert_eq!(bluegrid::tables::COMPILED_TABLES, ["ldbn-lloydfpo", "ldbn-pushpull"]);
+    for id in ["ldbn-lloydfpo", "ldbn-pushpull"] {
+        assert!(bluegrid::tables::COMPILED_TABLES.contains(&id));
+    }
 }
 
 #[test]

@@ -67,8 +67,18 @@ proptest! {
 #[test]
 fn compiled_tables_are_exactly_the_enabled_features() {
     let compiled = bluegrid::tables::COMPILED_TABLES;
-    assert_eq!(compiled.contains(&"ldbn-pushpull"), cfg!(feature = "ldbn-pushpull"));
-    assert_eq!(compiled.contains(&"ldbn-lloydfpo"), cfg!(feature = "ldbn-lloydfpo"));
-    let enabled = [cfg!(feature = "ldbn-pushpull"), cfg!(feature = "ldbn-lloydfpo")].iter().filter(|&&b| b).count();
-    assert_eq!(compiled.len(), enabled);
+    let features = [
+        ("ldbn-pushpull", cfg!(feature = "ldbn-pushpull")),
+        ("ldbn-lloydfpo", cfg!(feature = "ldbn-lloydfpo")),
+        ("aa-pushpull", cfg!(feature = "aa-pushpull")),
+        ("aa-fpo", cfg!(feature = "aa-fpo")),
+        ("aa-step", cfg!(feature = "aa-step")),
+        ("aa-fpo16", cfg!(feature = "aa-fpo16")),
+        ("aa-fpo32", cfg!(feature = "aa-fpo32")),
+        ("aa-fpo128", cfg!(feature = "aa-fpo128")),
+    ];
+    for (name, on) in features {
+        assert_eq!(compiled.contains(&name), on, "{name}");
+    }
+    assert_eq!(compiled.len(), features.iter().filter(|f| f.1).count());
 }
