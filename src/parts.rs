@@ -44,3 +44,56 @@ pub const fn van_der_corput(i: u32) -> u32 {
 pub const fn thue_morse(i: u32) -> u32 {
     i.count_ones() & 1
 }
+
+/// The Thue–Morse word T as a 32-bit pattern: bit j (LSB first) is T(j).
+const TM_BLOCK: u32 = {
+    let mut w = 0u32;
+    let mut j = 0;
+    while j < 32 {
+        w |= thue_morse(j) << j;
+        j += 1;
+    }
+    w
+};
+
+/// Block q of 32 letters of T, LSB first.
+const fn tm_block(q: u32) -> u32 {
+    if thue_morse(q) == 1 {
+        !TM_BLOCK
+    } else {
+        TM_BLOCK
+    }
+}
+
+/// The `n` letters of the Thue–Morse word ending at position `x`,
+/// T(x − n + 1) … T(x), read as a binary number with T(x − n + 1) the most
+/// significant bit — the string-based ID of column `x` (thesis §5.3, e.g.
+/// `0b01101` = A of Table 5.1 at x = 4, n = 5). Positions wrap modulo 2³²,
+/// which keeps every window a factor of T. `n` is clamped to 1..=32.
+///
+/// O(1): the 32-letter block q of T is the block at 0 complemented when
+/// T(q) = 1, so a window depends only on x mod 32 and the parities of the
+/// two blocks it spans.
+///
+/// ```
+/// use bluegrid::parts::thue_morse_window;
+/// assert_eq!(thue_morse_window(4, 5), 0b01101);
+/// assert_eq!(thue_morse_window(5, 5), 0b11010);
+/// ```
+#[inline]
+#[must_use]
+pub const fn thue_morse_window(x: u32, n: u32) -> u32 {
+    let n = if n == 0 {
+        1
+    } else if n > 32 {
+        32
+    } else {
+        n
+    };
+    let (q, r) = (x >> 5, x & 31);
+    // Blocks q − 1 and q side by side, LSB first: bit 32 + r is T(x).
+    let pair = (tm_block(q.wrapping_sub(1) & (u32::MAX >> 5)) as u64) | ((tm_block(q) as u64) << 32);
+    let bits = (pair >> (32 + r + 1 - n)) as u32;
+    // LSB-first window to MSB-first string.
+    bits.reverse_bits() >> (32 - n)
+}

@@ -1,6 +1,6 @@
 //! The runtime's building blocks against their definitions, at the extremes.
 
-use bluegrid::parts::{thue_morse, to_f32, to_f64, to_f64_from_u64, van_der_corput};
+use bluegrid::parts::{thue_morse, thue_morse_window, to_f32, to_f64, to_f64_from_u64, van_der_corput};
 use proptest::prelude::*;
 
 #[test]
@@ -25,6 +25,20 @@ fn radical_inverse(mut i: u32) -> f64 {
         f *= 0.5;
     }
     r
+}
+
+/// The window by its definition: n letters of T ending at x, modulo 2³².
+fn window_by_definition(x: u32, n: u32) -> u32 {
+    (0..n).fold(0, |acc, k| (acc << 1) | thue_morse(x.wrapping_sub(n - 1 - k)))
+}
+
+#[test]
+fn thue_morse_windows_equal_the_definition_for_every_x_below_2_20() {
+    for n in [1, 5, 21, 32] {
+        for x in 0..1u32 << 20 {
+            assert_eq!(thue_morse_window(x, n), window_by_definition(x, n), "x {x}, n {n}");
+        }
+    }
 }
 
 fn thue_morse_recursive(i: u32) -> u32 {
@@ -56,6 +70,11 @@ proptest! {
     #[test]
     fn van_der_corput_is_eq_4_4(i in any::<u32>()) {
         prop_assert_eq!(to_f64(van_der_corput(i)), radical_inverse(i));
+    }
+
+    #[test]
+    fn thue_morse_windows_equal_the_definition_for_random_x(x in any::<u32>(), n in 1u32..=32) {
+        prop_assert_eq!(thue_morse_window(x, n), window_by_definition(x, n));
     }
 
     #[test]

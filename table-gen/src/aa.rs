@@ -323,6 +323,9 @@ pub struct Options {
     pub profile: Profile,
     /// IDs per axis requested (Algorithm 3.1 stops at or just above it).
     pub ids: usize,
+    /// How far Algorithm 3.1 looks: `Limit::Ids(ids)` by default, or an ID
+    /// window half-width.
+    pub limit: Limit,
     /// Context steps the periodic pattern must share beyond the ID window.
     pub context: u32,
     /// Smallest optimisation set.
@@ -334,7 +337,7 @@ pub struct Options {
 impl Default for Options {
     /// The thesis set-up of §3.5.1: 63 IDs per axis, 4-step contexts.
     fn default() -> Self {
-        Options { profile: Profile::PushPull, ids: 63, context: 4, min_points: 4096, seed: 1 }
+        Options { profile: Profile::PushPull, ids: 63, limit: Limit::Ids(63), context: 4, min_points: 4096, seed: 1 }
     }
 }
 
@@ -396,10 +399,17 @@ pub fn make(opts: &Options, mut progress: impl FnMut(Progress)) -> Result<Made, 
 
 /// [`make`] for any α/2 = `a`/2⁶⁴.
 pub fn make_with_alpha(a: u64, opts: &Options, progress: &mut dyn FnMut(Progress)) -> Result<Made, String> {
+    let limit = match opts.limit {
+        Limit::Ids(_) => Limit::Ids(opts.ids),
+        w => w,
+    };
     if opts.ids < 2 || opts.ids > 4096 {
         return Err(format!("--ids must be in 2..=4096, got {}", opts.ids));
     }
-    let s = structure(a, Limit::Ids(opts.ids))?;
+    let s = structure(a, limit)?;
+    if s.ids() > 4096 {
+        return Err(format!("the window gives {} IDs per axis; at most 4096", s.ids()));
+    }
     let per = periodic(&s, opts.context, opts.min_points)?;
     let n = s.ids();
     let m = per.period() as f64;
@@ -531,12 +541,13 @@ pub fn window_points(aa: &Aa<'_>, n: usize, origin: [i64; 2]) -> Result<Vec<Poin
 
 impl Options {
     /// The table's profile name: the profile, suffixed with the requested
-    /// IDs per axis unless it is the default 63 (e.g. `fpo16`).
+    /// IDs per axis unless it is the default 63 (e.g. `fpo16`), or with the
+    /// window width when the window was given (e.g. `fpow99`).
     pub fn table_name(&self) -> String {
-        if self.ids == Options::default().ids {
-            self.profile.name().to_string()
-        } else {
-            format!("{}{}", self.profile.name(), self.ids)
+        match self.limit {
+            Limit::HalfWidth(h) => format!("{}w{}", self.profile.name(), 2 * h + 1),
+            Limit::Ids(_) if self.ids == Options::default().ids => self.profile.name().to_string(),
+            Limit::Ids(_) => format!("{}{}", self.profile.name(), self.ids),
         }
     }
 }

@@ -10,6 +10,7 @@
 #![deny(missing_docs)]
 
 pub mod aa;
+pub mod art;
 pub mod checks;
 pub mod codegen;
 pub mod discrepancy;

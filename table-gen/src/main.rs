@@ -117,6 +117,10 @@ enum Command {
         /// 63 it suffixes the table name, e.g. `aa-fpo16`.
         #[arg(long, default_value_t = 63)]
         ids: usize,
+        /// Instead of --ids: the ID window width W (offsets ±W/2), as
+        /// Algorithm 3.1 allows; names the table `<profile>w<W>`.
+        #[arg(long, conflicts_with = "ids")]
+        window: Option<u32>,
         /// Context steps the periodic pattern must share beyond the ID window.
         #[arg(long, default_value_t = 4)]
         context: u32,
@@ -300,9 +304,14 @@ fn run(cli: Cli) -> Result<(), String> {
             println!("wrote {}", path.display());
             Ok(())
         }
-        Command::Aa { profile, ids, context, min_points, seed, out_dir, png } => {
+        Command::Aa { profile, ids, window, context, min_points, seed, out_dir, png } => {
             use table_gen::aa;
-            let opts = aa::Options { profile: aa::Profile::parse(&profile)?, ids, context, min_points, seed };
+            let limit = match window {
+                Some(w) if w >= 2 => aa::Limit::HalfWidth(w / 2),
+                Some(w) => return Err(format!("--window must be at least 2, got {w}")),
+                None => aa::Limit::Ids(ids),
+            };
+            let opts = aa::Options { profile: aa::Profile::parse(&profile)?, ids, limit, context, min_points, seed };
             let bar = indicatif::ProgressBar::new(1);
             bar.set_style(
                 indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} {msg} [{elapsed}]")

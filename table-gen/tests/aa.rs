@@ -106,9 +106,9 @@ fn pushpull_keeps_its_quality_at_4096_and_65536() {
 }
 
 #[test]
-fn fpo_and_step_keep_their_quality_at_4096() {
-    keeps_quality("fpo", &[4096]);
-    keeps_quality("step", &[4096]);
+fn fpo_and_step_keep_their_quality_at_4096_and_65536() {
+    keeps_quality("fpo", &[4096, 65536]);
+    keeps_quality("step", &[4096, 65536]);
 }
 
 #[test]
@@ -160,6 +160,8 @@ fn bad_input_is_an_error() {
         let opts = Options { ids, ..Options::default() };
         assert!(aa::make(&opts, |_| {}).is_err(), "ids {ids}");
     }
+    let opts = Options { limit: Limit::HalfWidth(5000), ..Options::default() };
+    assert!(aa::make(&opts, |_| {}).is_err(), "a 10001-step window gives too many IDs");
     assert!(aa::structure(0, Limit::Ids(10)).is_err());
     assert!(minimise_band(&mut [[0.1, 0.2]], &[0], &Band::default(), |_, _| {}).is_err());
     // A table whose buckets do not match its thresholds fails the build check.

@@ -1,0 +1,116 @@
+//! Adaptive Regular Tiles, offline (thesis ch. 5) — the string-based
+//! identification of §5.3 so far: IDs are the n-letter factors of the
+//! Thue–Morse word T, a column's ID is the factor ending at it, and
+//! subdivision applies the morphism μ: 0 ↦ 01, 1 ↦ 10.
+//!
+//! Strings are held MSB first in a `u64` (n ≤ 32), as
+//! [`bluegrid::parts::thue_morse_window`] returns them.
+
+use bluegrid::parts::{thue_morse, thue_morse_window};
+
+/// The n-letter factors of T, in order of first appearance along T.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct StringIds {
+    /// Length of an ID string.
+    pub n: u32,
+    /// ID strings; the index is the ID.
+    pub ids: Vec<u32>,
+}
+
+/// Letters of T scanned for factors: every factor of length n ≤ 32 occurs
+/// within the first 2¹² positions (T's recurrence is linear), and the
+/// result is checked to be stable under doubling the scan.
+const SCAN: u32 = 1 << 12;
+
+fn factors_up_to(n: u32, end: u32) -> Vec<u32> {
+    let mut ids: Vec<u32> = Vec::new();
+    for x in n - 1..end {
+        let w = thue_morse_window(x, n);
+        if !ids.contains(&w) {
+            ids.push(w);
+        }
+    }
+    ids
+}
+
+/// The string IDs of length `n` (1..=32).
+pub fn string_ids(n: u32) -> Result<StringIds, String> {
+    if !(1..=32).contains(&n) {
+        return Err(format!("ID strings must have 1 to 32 letters, got {n}"));
+    }
+    let ids = factors_up_to(n, SCAN);
+    if factors_up_to(n, 2 * SCAN).len() != ids.len() {
+        return Err(format!("factors of length {n} not all found in {SCAN} letters"));
+    }
+    Ok(StringIds { n, ids })
+}
+
+/// T morphed `k` times: letter b becomes the 2ᵏ-letter block b ⊕ T(0..2ᵏ).
+pub fn morph(bits: &[u8], k: u32) -> Vec<u8> {
+    bits.iter().flat_map(|&b| (0..1u32 << k).map(move |j| b ^ thue_morse(j) as u8)).collect()
+}
+
+fn to_bits(s: u32, n: u32) -> Vec<u8> {
+    (0..n).rev().map(|k| ((s >> k) & 1) as u8).collect()
+}
+
+fn from_bits(bits: &[u8]) -> u32 {
+    bits.iter().fold(0, |acc, &b| (acc << 1) | b as u32)
+}
+
+impl StringIds {
+    /// Number of IDs.
+    pub fn len(&self) -> usize {
+        self.ids.len()
+    }
+
+    /// Always false: T has factors of every length.
+    pub fn is_empty(&self) -> bool {
+        self.ids.is_empty()
+    }
+
+    /// The ID of an n-letter string, if it is a factor of T.
+    pub fn id_of(&self, s: u32) -> Option<usize> {
+        self.ids.iter().position(|&v| v == s)
+    }
+
+    /// The ID of column `x` of T.
+    pub fn column(&self, x: u32) -> Option<usize> {
+        self.id_of(thue_morse_window(x, self.n))
+    }
+
+    /// Successors on reading a 0 and on reading a 1 ("On 0/1" of Table 5.1):
+    /// the ID of the string shifted left by one letter with that letter
+    /// appended, where that is a factor of T.
+    pub fn successors(&self, id: usize) -> [Option<usize>; 2] {
+        let mask = if self.n == 32 { u32::MAX } else { (1 << self.n) - 1 };
+        let s = self.ids[id];
+        [0, 1].map(|b| self.id_of(((s << 1) | b) & mask))
+    }
+
+    /// The parent's string morphed `k` times (n·2ᵏ letters, MSB first).
+    pub fn morphed(&self, id: usize, k: u32) -> Vec<u8> {
+        morph(&to_bits(self.ids[id], self.n), k)
+    }
+
+    /// The 2ᵏ children of a column under `k` subdivisions: the IDs of the
+    /// windows ending at each of the last 2ᵏ letters of the morphed string.
+    pub fn children(&self, id: usize, k: u32) -> Vec<Option<usize>> {
+        let m = self.morphed(id, k);
+        let (len, n) = (m.len(), self.n as usize);
+        (0..1usize << k)
+            .map(|c| self.id_of(from_bits(&m[len - (1 << k) + c + 1 - n..len - (1 << k) + c + 1])))
+            .collect()
+    }
+
+    /// Whether the cyclic word formed by T's first `len` letters holds
+    /// every factor of T of length `m` (the optimisation torus of §5.8.1).
+    pub fn prefix_holds_all_factors(len: u32, m: u32) -> bool {
+        let word: Vec<u8> = (0..len).map(|i| thue_morse(i) as u8).collect();
+        let all = factors_up_to(m, SCAN);
+        let found: std::collections::HashSet<u32> = (0..len as usize)
+            .map(|i| from_bits(&(0..m as usize).map(|k| word[(i + k) % len as usize]).collect::<Vec<_>>()))
+            .collect();
+        all.iter().all(|f| found.contains(f)) && found.len() == all.len()
+    }
+}

@@ -1,0 +1,72 @@
+//! ART string-based identification (thesis §5.3): Table 5.1 exactly, the
+//! 64 IDs of n = 21, and the 96-letter optimisation torus of §5.8.1.
+
+use table_gen::art::{string_ids, StringIds};
+
+const NAMES: &str = "ABCDEFGHIJKL";
+
+fn name(id: Option<usize>) -> String {
+    id.map_or("-".into(), |i| NAMES[i..=i].to_string())
+}
+
+#[test]
+fn table_5_1_is_reproduced_for_n_5() {
+    let t = string_ids(5).unwrap();
+    // (ID string, On 0, On 1, morphed string, children), rows A..L.
+    let table = [
+        ("01101", "B", "-", "0110100110", "EF"),
+        ("11010", "C", "-", "1010011001", "GH"),
+        ("10100", "-", "D", "1001100101", "IJ"),
+        ("01001", "I", "E", "0110010110", "KL"),
+        ("10011", "F", "-", "1001011010", "AB"),
+        ("00110", "G", "A", "0101101001", "CD"),
+        ("01100", "-", "H", "0110100101", "IJ"),
+        ("11001", "I", "E", "1010010110", "KL"),
+        ("10010", "-", "J", "1001011001", "GH"),
+        ("00101", "-", "K", "0101100110", "EF"),
+        ("01011", "L", "-", "0110011010", "AB"),
+        ("10110", "G", "A", "1001101001", "CD"),
+    ];
+    assert_eq!(t.len(), 12);
+    for (id, (s, on0, on1, morphed, children)) in table.iter().enumerate() {
+        assert_eq!(format!("{:05b}", t.ids[id]), *s, "ID {}", name(Some(id)));
+        let [a, b] = t.successors(id);
+        assert_eq!((name(a), name(b)), (on0.to_string(), on1.to_string()), "successors of {}", name(Some(id)));
+        let m: String = t.morphed(id, 1).iter().map(|b| char::from(b'0' + b)).collect();
+        assert_eq!(m, *morphed);
+        let c: String = t.children(id, 1).into_iter().map(name).collect();
+        assert_eq!(c, *children);
+    }
+    // §5.3.1: C → IJ → GHEF → IJKLABCD.
+    let c = t.id_of(0b10100).unwrap();
+    let seq: String = t.children(c, 3).into_iter().map(name).collect();
+    assert_eq!(seq, "IJKLABCD");
+}
+
+#[test]
+fn twenty_one_letters_give_64_ids_with_4x4_children() {
+    let t = string_ids(21).unwrap();
+    assert_eq!(t.len(), 64, "thesis §5.8.1: 64 × 64 IDs");
+    for id in 0..t.len() {
+        let c = t.children(id, 2);
+        assert_eq!(c.len(), 4);
+        assert!(c.iter().all(|c| c.is_some()), "children of {id} are IDs");
+        assert!(t.successors(id).iter().filter(|s| s.is_some()).count() >= 1);
+    }
+    // Every column of T has an ID.
+    assert!((20..100_000).all(|x| t.column(x).is_some()));
+}
+
+#[test]
+fn ninety_six_letters_hold_every_21_letter_id_and_six_neighbours_a_side() {
+    // §5.8.1: the first 96 letters of T, wrapped, contain all 21-bit IDs and
+    // all combinations of six neighbours on each side (length 33).
+    assert!(StringIds::prefix_holds_all_factors(96, 21));
+    assert!(StringIds::prefix_holds_all_factors(96, 33));
+    assert!(!StringIds::prefix_holds_all_factors(48, 33));
+}
+
+#[test]
+fn bad_lengths_are_errors() {
+    assert!(string_ids(0).is_err() && string_ids(33).is_err());
+}
