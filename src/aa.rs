@@ -64,7 +64,9 @@ pub enum AaError {
     /// α is within 2⁻¹⁶/q² of a fraction p/q with q < 2¹⁶: the pattern would
     /// repeat with period 2q over windows of practical size.
     NearlyRational {
-        /// Denominator of the fraction α is too close to.
+        /// Denominator of the fraction α is too close to; 0 when no such
+        /// fraction was found but the gaps between a row's set points would
+        /// exceed 2²³ steps (α closer to a fraction than the search sees).
         q: u32,
     },
     /// Thresholds are not strictly increasing inside (0, t).
@@ -82,6 +84,9 @@ impl core::fmt::Display for AaError {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match self {
             AaError::AlphaOutOfRange => f.write_str("α must lie in the open interval (1.5, 2)"),
+            AaError::NearlyRational { q: 0 } => {
+                f.write_str("α is too close to a fraction: a row's set points would lie over 2^23 steps apart")
+            }
             AaError::NearlyRational { q } => write!(
                 f,
                 "α is too close to a fraction with denominator {q}: the pattern would repeat every {} grid steps",
