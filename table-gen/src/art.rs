@@ -114,3 +114,46 @@ impl StringIds {
         all.iter().all(|f| found.contains(f)) && found.len() == all.len()
     }
 }
+
+/// The O(1) column-ID table of §5.3: the window of n ≤ 32 letters ending
+/// at x depends only on r = x mod 32 and the parities T(q − 1), T(q) of the
+/// 32-letter blocks it spans (q = x / 32), so `table[r][2·T(q−1) + T(q)]`
+/// is the ID. Entries are `u8::MAX` where a combination never occurs.
+pub fn column_id_table(ids: &StringIds) -> Result<[[u8; 4]; 32], String> {
+    if ids.len() > u8::MAX as usize {
+        return Err(format!("{} IDs do not fit a byte", ids.len()));
+    }
+    let mut table = [[u8::MAX; 4]; 32];
+    // Blocks q with each parity pair occur early in T: q = 1 (0,1), 2 (1,1),
+    // 3 (1,0), 6 (0,0) cover all four.
+    for q in [1u32, 2, 3, 6] {
+        let p = 2 * thue_morse(q - 1) + thue_morse(q);
+        for r in 0..32 {
+            let x = 32 * q + r;
+            if let Some(id) = ids.column(x) {
+                table[r as usize][p as usize] = id as u8;
+            }
+        }
+    }
+    Ok(table)
+}
+
+/// The column ID of x by [`column_id_table`]: two popcounts and a lookup.
+pub fn column_id_fast(table: &[[u8; 4]; 32], x: u32) -> u8 {
+    let q = x >> 5;
+    let p = 2 * thue_morse(q.wrapping_sub(1) & (u32::MAX >> 5)) + thue_morse(q);
+    table[(x & 31) as usize][p as usize]
+}
+
+/// Column IDs over the periodic substring T(0..period) (the optimisation
+/// torus, §5.8.1): column x reads the cyclic word, so IDs repeat every
+/// `period` columns. `None` where the cyclic window is not an ID.
+pub fn periodic_column_ids(ids: &StringIds, period: u32) -> Vec<Option<usize>> {
+    let n = ids.n;
+    (0..period)
+        .map(|x| {
+            let s = (0..n).fold(0u32, |acc, k| (acc << 1) | thue_morse((x + period * n - (n - 1 - k)) % period));
+            ids.id_of(s)
+        })
+        .collect()
+}

@@ -70,3 +70,29 @@ fn ninety_six_letters_hold_every_21_letter_id_and_six_neighbours_a_side() {
 fn bad_lengths_are_errors() {
     assert!(string_ids(0).is_err() && string_ids(33).is_err());
 }
+
+#[test]
+fn o1_column_ids_equal_the_definition() {
+    use table_gen::art::{column_id_fast, column_id_table, periodic_column_ids};
+    for n in [5, 21] {
+        let ids = string_ids(n).unwrap();
+        let table = column_id_table(&ids).unwrap();
+        for x in 0..1u32 << 20 {
+            assert_eq!(Some(column_id_fast(&table, x) as usize), ids.column(x), "n {n}, x {x}");
+        }
+        let mut s = 0x2545_f491_4f6c_dd1du64;
+        for _ in 0..100_000 {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            let x = (s >> 32) as u32;
+            assert_eq!(Some(column_id_fast(&table, x) as usize), ids.column(x), "n {n}, x {x}");
+        }
+    }
+    // The 96-column torus names every one of the 64 IDs, each a real ID.
+    let ids = string_ids(21).unwrap();
+    let torus = periodic_column_ids(&ids, 96);
+    assert!(torus.iter().all(|i| i.is_some()));
+    let distinct: std::collections::HashSet<_> = torus.iter().flatten().collect();
+    assert_eq!(distinct.len(), 64);
+}
