@@ -96,3 +96,39 @@ fn o1_column_ids_equal_the_definition() {
     let distinct: std::collections::HashSet<_> = torus.iter().flatten().collect();
     assert_eq!(distinct.len(), 64);
 }
+
+#[test]
+fn snapped_points_coincide_bit_exactly_with_a_child_and_ranks_start_there() {
+    use table_gen::art::{optimise, Environment, SUB};
+    let env = Environment::new(21, 96).unwrap();
+    assert_eq!((env.per_axis(), env.col.len()), (64, 96));
+    let a = optimise(env.clone(), 4, 7, |_, _| {}).unwrap();
+    for (p, u) in a.points.iter().enumerate() {
+        let (cx, cy) = ((u[0] >> 30) as usize, (u[1] >> 30) as usize);
+        let c = a.points[env.child(p, cx, cy)];
+        // The parent's point, in the parent's 32-bit frame, is the child's.
+        assert_eq!([((cx as u32) << 30) | (c[0] >> 2), ((cy as u32) << 30) | (c[1] >> 2)], *u, "pair {p}");
+        let mut seen = [false; 16];
+        for &k in &a.order[p] {
+            assert!(!seen[k as usize]);
+            seen[k as usize] = true;
+        }
+        assert_eq!(a.order[p][0] as usize, cy * SUB + cx, "rank 0 is the child holding the point");
+    }
+    // Same seed, same tiles.
+    let b = optimise(env, 4, 7, |_, _| {}).unwrap();
+    assert_eq!(a.points, b.points);
+    assert_eq!(a.order, b.order);
+}
+
+#[test]
+fn lloyd_fpo_with_snapping_gives_blue_noise_on_the_torus() {
+    use table_gen::art::{optimise, Environment};
+    let t = optimise(Environment::new(21, 96).unwrap(), 10, 1, |_, _| {}).unwrap();
+    let q = table_gen::aa::Quality::of(&t.torus, true).unwrap();
+    eprintln!(
+        "96×96 torus after 10 iterations: dmin {:.4}, nu_eff {:.4}, anisotropy {:.2} dB",
+        q.dmin, q.nu_eff, q.anisotropy
+    );
+    assert!(q.dmin > 0.55 && q.nu_eff > 0.8, "dmin {} nu_eff {}", q.dmin, q.nu_eff);
+}
