@@ -75,17 +75,17 @@ fn main() {
         tables.iter().map(|(path, table)| codegen::Source { path, table }).collect();
     let code = codegen::generate(&sources, |t| {
         let name = &t.header.profile;
-        let (profile, extra) = match t.header.sampler {
-            format::SamplerKind::Ldbn => (name.as_str(), format!(" --m {}", t.param("m").unwrap_or(16))),
+        let args = match t.header.sampler {
+            format::SamplerKind::Ldbn => format!("ldbn --profile {name} --m {}", t.param("m").unwrap_or(16)),
             // `aa-fpo16` is profile `fpo` with 16 IDs requested.
             format::SamplerKind::Aa => {
                 let base = name.trim_end_matches(|c: char| c.is_ascii_digit());
                 let ids = &name[base.len()..];
-                (base, if ids.is_empty() { String::new() } else { format!(" --ids {ids}") })
+                format!("aa --profile {base}{}", if ids.is_empty() { String::new() } else { format!(" --ids {ids}") })
             }
-            format::SamplerKind::Art => (name.as_str(), String::new()),
+            format::SamplerKind::Art => "art".to_string(),
         };
-        format!("cargo run --release -p table-gen -- {} --profile {profile}{extra}", t.header.sampler.name())
+        format!("cargo run --release -p table-gen -- {args}")
     });
     let out = PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR")).join("tables.rs");
     std::fs::write(&out, code).unwrap_or_else(|e| fail(&out, &e));

@@ -31,6 +31,7 @@
 #![deny(missing_docs)]
 
 pub mod aa;
+pub mod art;
 pub mod ldbn;
 pub mod parts;
 

@@ -2,8 +2,8 @@
 //! string-based identification of §5.3 (IDs are the n-letter factors of the
 //! Thue–Morse word T, a column's ID is the factor ending at it, subdivision
 //! applies the morphism μ: 0 ↦ 01, 1 ↦ 10), the 96×96 optimisation torus,
-//! Algorithm 5.1 with Lloyd–FPO and snapping (§5.5), and ranking (§5.6).
-//! Not yet: the table file and the runtime samplers.
+//! Algorithm 5.1 with Lloyd–FPO and snapping (§5.5), ranking (§5.6) and
+//! the table file; helpers that sample the runtime tile set for `points`.
 //!
 //! Strings are held MSB first in a `u64` (n ≤ 32), as
 //! [`bluegrid::parts::thue_morse_window`] returns them.
@@ -241,7 +241,7 @@ impl Environment {
     /// child cells that contain the wanted positions, each pair nominates the
     /// child whose current self-similar point is closest to its wanted
     /// position, and the points are re-derived; a few rounds settle it.
-    pub fn snap_nearest(&self, want: &[[f64; 2]]) -> Vec<[u32; 2]> {
+    pub fn snap_nearest(&self, want: &[[f64; 2]]) -> (Vec<[u8; 2]>, Vec<[u32; 2]>) {
         let f = |v: u32| v as f64 / 4_294_967_296.0;
         let mut digits: Vec<[u8; 2]> = want.iter().map(|u| [digit(u[0]), digit(u[1])]).collect();
         let mut pts = self.snap(&digits);
@@ -262,7 +262,7 @@ impl Environment {
             }
             pts = self.snap(&digits);
         }
-        pts
+        (digits, pts)
     }
 }
 
@@ -339,19 +339,33 @@ pub fn optimise(
         let (x, y) = (i % period, i / period);
         [q[0] * period as f64 - x as f64, q[1] * period as f64 - y as f64]
     };
+    let move_to = |o: &mut Optimiser, snapped: &[[u32; 2]]| {
+        for (p, &i) in first.iter().enumerate() {
+            let u = in_tile(o, i);
+            let target = [snapped[p][0] as f64 / 4_294_967_296.0, snapped[p][1] as f64 / 4_294_967_296.0];
+            o.shift(i, [(target[0] - u[0]) * s, (target[1] - u[1]) * s]);
+        }
+    };
     let mut snapped = Vec::new();
+    let mut digits = Vec::new();
     for it in 0..iterations.max(1) {
         if it < iterations {
             o.lloyd_fpo_iteration(seed.wrapping_add(it as u64));
         }
         let want: Vec<[f64; 2]> = first.iter().map(|&i| in_tile(&o, i)).collect();
-        snapped = env.snap_nearest(&want);
-        for (p, &i) in first.iter().enumerate() {
-            let u = in_tile(&o, i);
-            let target = [snapped[p][0] as f64 / 4_294_967_296.0, snapped[p][1] as f64 / 4_294_967_296.0];
-            o.shift(i, [(target[0] - u[0]) * s, (target[1] - u[1]) * s]);
-        }
+        (digits, snapped) = env.snap_nearest(&want);
+        move_to(&mut o, &snapped);
         progress(it + 1, iterations);
+    }
+    // Snapping jitters points by up to a child's coverage radius, which
+    // costs conflict radius; repair the closest conflicts by nominating
+    // another child where that widens the pair's nearest distance.
+    for _ in 0..REPAIR_PASSES {
+        if repair(&env, &mut o, &first, &group, &mut digits, period) == 0 {
+            break;
+        }
+        snapped = env.snap(&digits);
+        move_to(&mut o, &snapped);
     }
     let torus: Vec<Point> = (0..period * period)
         .map(|i| {
@@ -363,45 +377,327 @@ pub fn optimise(
             ]
         })
         .collect();
-    let order = rank(&env, &snapped);
+    let order = rank_on_torus(&env, &snapped, period);
     Ok(TileSet { env, points: snapped, order, torus })
 }
 
-/// Ranking (§5.6): the first child is the one holding the parent's point;
-/// then, like the void step of void-and-cluster, each next child is the one
-/// whose point lies farthest from those already chosen, on the parent tile
-/// taken as a torus (its neighbours are tiles of the same set).
-pub fn rank(env: &Environment, points: &[[u32; 2]]) -> Vec<[u8; 16]> {
+/// Passes of the conflict repair after the last snap.
+const REPAIR_PASSES: usize = 6;
+/// Conflicts below this distance (relative to r_max) are repaired.
+const REPAIR_BELOW: f64 = 0.8;
+
+/// One pass of conflict repair: for each pair with a member closer than
+/// `REPAIR_BELOW`·r_max to a neighbour, tries the 16 child points (with the
+/// current child points) and keeps the one with the widest nearest
+/// distance. Returns the number of pairs changed.
+fn repair(
+    env: &Environment,
+    o: &mut Optimiser,
+    first: &[usize],
+    group: &[u32],
+    digits: &mut [[u8; 2]],
+    period: usize,
+) -> usize {
     let f = |v: u32| v as f64 / 4_294_967_296.0;
-    (0..points.len())
-        .map(|p| {
-            let child_pos: Vec<[f64; 2]> = (0..16)
-                .map(|c| {
-                    let (cx, cy) = (c % SUB, c / SUB);
-                    let q = points[env.child(p, cx, cy)];
-                    [(cx as f64 + f(q[0])) / SUB as f64, (cy as f64 + f(q[1])) / SUB as f64]
-                })
-                .collect();
-            let own = [digit(f(points[p][0])), digit(f(points[p][1]))];
-            let mut order = vec![own[1] as usize * SUB + own[0] as usize];
-            while order.len() < 16 {
-                let best = (0..16)
-                    .filter(|c| !order.contains(c))
-                    .map(|c| {
-                        let d = order
-                            .iter()
-                            .map(|&k| Domain::UNIT_TORUS.distance(child_pos[c], child_pos[k]))
-                            .fold(f64::INFINITY, f64::min);
-                        (d, c)
-                    })
-                    .fold((f64::NEG_INFINITY, 0), |a, b| if b.0 > a.0 { b } else { a });
-                order.push(best.1);
+    let r_max = Domain::UNIT_TORUS.r_max(o.len());
+    let s = 1.0 / period as f64;
+    let pts = env.snap(digits);
+    let mut members = vec![Vec::new(); first.len()];
+    for (i, &g) in group.iter().enumerate() {
+        members[g as usize].push(i);
+    }
+    let mut changed = 0;
+    for p in 0..first.len() {
+        let nearest = |o: &Optimiser, u: [f64; 2]| {
+            let mut m = f64::INFINITY;
+            for &i in &members[p] {
+                let (x, y) = (i % period, i / period);
+                let q = [(x as f64 + u[0]) * s, (y as f64 + u[1]) * s];
+                for j in o.triangulation().neighbours(i) {
+                    if group[j] as usize != p || j != i {
+                        m = m.min(Domain::UNIT_TORUS.distance(q, o.positions()[j]));
+                    }
+                }
             }
+            m
+        };
+        let cur = [f(pts[p][0]), f(pts[p][1])];
+        let now = nearest(o, cur);
+        if now >= REPAIR_BELOW * r_max {
+            continue;
+        }
+        let mut best = (now, digits[p], cur);
+        for cy in 0..SUB {
+            for cx in 0..SUB {
+                let q = pts[env.child(p, cx, cy)];
+                let u = [(cx as f64 + f(q[0])) / SUB as f64, (cy as f64 + f(q[1])) / SUB as f64];
+                let m = nearest(o, u);
+                if m > best.0 {
+                    best = (m, [cx as u8, cy as u8], u);
+                }
+            }
+        }
+        if best.1 != digits[p] {
+            digits[p] = best.1;
+            let i = first[p];
+            let (x, y) = (i % period, i / period);
+            let q = o.positions()[i];
+            let now_u = [q[0] * period as f64 - x as f64, q[1] * period as f64 - y as f64];
+            o.shift(i, [(best.2[0] - now_u[0]) * s, (best.2[1] - now_u[1]) * s]);
+            changed += 1;
+        }
+    }
+    changed
+}
+
+/// Ranking (§5.6) on the whole optimisation torus, void-and-cluster style:
+/// rank 0 of every pair is the child holding its point; then rank by rank,
+/// each pair (in a fixed order) takes the unchosen child whose point, in
+/// every tile of that pair, lies farthest from all points chosen so far on
+/// the torus — so partial octaves are spread across tile borders too.
+pub fn rank_on_torus(env: &Environment, points: &[[u32; 2]], period: usize) -> Vec<[u8; 16]> {
+    let f = |v: u32| v as f64 / 4_294_967_296.0;
+    let side = SUB * period;
+    let pairs = points.len();
+    let mut tiles_of = vec![Vec::new(); pairs];
+    for y in 0..period {
+        for x in 0..period {
+            tiles_of[env.pair(env.col[x], env.col[y])].push((x, y));
+        }
+    }
+    // Child point of tile (x, y), cell c, in child-cell units of the torus.
+    let child_at = |p: usize, x: usize, y: usize, c: usize| {
+        let (cx, cy) = (c % SUB, c / SUB);
+        let q = points[env.child(p, cx, cy)];
+        [(SUB * x + cx) as f64 + f(q[0]), (SUB * y + cy) as f64 + f(q[1])]
+    };
+    let mut grid: Vec<Option<[f64; 2]>> = vec![None; side * side];
+    let put = |grid: &mut Vec<Option<[f64; 2]>>, q: [f64; 2]| {
+        let (i, j) = ((q[0] as usize) % side, (q[1] as usize) % side);
+        grid[j * side + i] = Some(q);
+    };
+    let nearest = |grid: &[Option<[f64; 2]>], q: [f64; 2], radius: i64| {
+        let (ci, cj) = (q[0] as i64, q[1] as i64);
+        let mut best = f64::INFINITY;
+        for dj in -radius..=radius {
+            for di in -radius..=radius {
+                let (i, j) = ((ci + di).rem_euclid(side as i64) as usize, (cj + dj).rem_euclid(side as i64) as usize);
+                if let Some(o) = grid[j * side + i] {
+                    let half = side as f64 / 2.0;
+                    let wrap = |d: f64| {
+                        if d > half {
+                            d - side as f64
+                        } else if d < -half {
+                            d + side as f64
+                        } else {
+                            d
+                        }
+                    };
+                    let (dx, dy) = (wrap(o[0] - q[0]), wrap(o[1] - q[1]));
+                    best = best.min(dx * dx + dy * dy);
+                }
+            }
+        }
+        best
+    };
+    let mut order: Vec<Vec<usize>> =
+        (0..pairs).map(|p| vec![(points[p][1] >> 30) as usize * SUB + (points[p][0] >> 30) as usize]).collect();
+    for p in 0..pairs {
+        for &(x, y) in &tiles_of[p] {
+            put(&mut grid, child_at(p, x, y, order[p][0]));
+        }
+    }
+    for r in 1..16 {
+        // Points chosen so far are about 4/√r child cells apart.
+        let radius = (8.0 / (r as f64).sqrt()).ceil() as i64 + 1;
+        for p in 0..pairs {
+            let mut best = (f64::NEG_INFINITY, 0);
+            for c in (0..16).filter(|c| !order[p].contains(c)) {
+                let score = tiles_of[p]
+                    .iter()
+                    .map(|&(x, y)| nearest(&grid, child_at(p, x, y, c), radius))
+                    .fold(f64::INFINITY, f64::min);
+                if score > best.0 {
+                    best = (score, c);
+                }
+            }
+            order[p].push(best.1);
+            for &(x, y) in &tiles_of[p] {
+                put(&mut grid, child_at(p, x, y, best.1));
+            }
+        }
+    }
+    order
+        .into_iter()
+        .map(|o| {
             let mut out = [0u8; 16];
-            for (slot, c) in out.iter_mut().zip(order) {
+            for (slot, c) in out.iter_mut().zip(o) {
                 *slot = c as u8;
             }
             out
         })
         .collect()
+}
+
+/// Packs a child order into a `u64`, rank r in nibble r.
+pub fn pack_order(order: &[u8; 16]) -> u64 {
+    order.iter().enumerate().fold(0u64, |acc, (r, &c)| acc | ((c as u64 & 15) << (4 * r)))
+}
+
+/// Encodes a tile set as `tables/art-<profile>.bin`, with the measures of
+/// the optimised torus as parameters.
+pub fn encode(
+    t: &TileSet,
+    profile: &str,
+    iterations: usize,
+    seed: u64,
+    reference: &crate::aa::Quality,
+) -> Result<Vec<u8>, String> {
+    use crate::format::{self, Array, Param, SamplerKind};
+    let n = t.env.per_axis() as u32;
+    let table = column_id_table(&t.env.ids)?;
+    let flat_table: Vec<u8> = table.iter().flatten().copied().collect();
+    let kids: Vec<u8> = t.env.kids.iter().flatten().map(|&k| k as u8).collect();
+    let points: Vec<u32> = t.points.iter().flatten().copied().collect();
+    let order: Vec<u64> = t.order.iter().map(pack_order).collect();
+    let params = vec![
+        Param { name: "n".into(), value: t.env.ids.n as i64 },
+        Param { name: "ids".into(), value: n as i64 },
+        Param { name: "period".into(), value: t.env.col.len() as i64 },
+        Param { name: "iterations".into(), value: iterations as i64 },
+        Param { name: "seed".into(), value: seed as i64 },
+        Param { name: "reference_dmin_e4".into(), value: (reference.dmin * 1e4).round() as i64 },
+        Param { name: "reference_nu_eff_e4".into(), value: (reference.nu_eff * 1e4).round() as i64 },
+    ];
+    let arrays = vec![
+        Array::from_u8("column_ids", vec![32, 4], &flat_table),
+        Array::from_u8("kids", vec![n, SUB as u32], &kids),
+        Array::from_u32("points", vec![n * n, 2], &points),
+        Array::from_u64("order", vec![n * n], &order),
+    ];
+    format::encode(SamplerKind::Art, profile, params, arrays).map_err(|e| e.to_string())
+}
+
+/// The arrays of a decoded ART table, owned, ready to lend to [`Art::new`].
+#[derive(Clone, Debug)]
+pub struct Loaded {
+    /// 32×4 column-ID table.
+    pub column_ids: Vec<u8>,
+    /// N×4 child IDs.
+    pub kids: Vec<u8>,
+    /// N²×2 points.
+    pub points: Vec<u32>,
+    /// N² child orders.
+    pub order: Vec<u64>,
+    /// dmin and ν_eff of the optimised torus.
+    pub reference: (f64, f64),
+}
+
+impl Loaded {
+    /// Reads `tables/art-<profile>.bin` of the workspace.
+    pub fn from_profile(profile: &str) -> Result<Loaded, String> {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("..")
+            .join("tables")
+            .join(format!("art-{profile}.bin"));
+        let bytes = std::fs::read(&path).map_err(|e| format!("{}: {e} (run `table-gen art`)", path.display()))?;
+        let table = crate::format::decode(&bytes).map_err(|e| format!("{}: {e}", path.display()))?;
+        crate::checks::check_art(&table)?;
+        let get = |name: &str| table.array(name).map(|a| a.values_u64()).unwrap_or_default();
+        let p = |k: &str| table.param(k).unwrap_or(0) as f64 / 1e4;
+        Ok(Loaded {
+            column_ids: get("column_ids").into_iter().map(|v| v as u8).collect(),
+            kids: get("kids").into_iter().map(|v| v as u8).collect(),
+            points: get("points").into_iter().map(|v| v as u32).collect(),
+            order: get("order"),
+            reference: (p("reference_dmin_e4"), p("reference_nu_eff_e4")),
+        })
+    }
+
+    /// The runtime tile set over these arrays.
+    pub fn tiles(&self) -> Result<Art<'_>, String> {
+        let t = ArtTables { column_ids: &self.column_ids, kids: &self.kids, points: &self.points, order: &self.order };
+        Art::new(t).map_err(|e| e.to_string())
+    }
+}
+
+use bluegrid::art::{Art, ArtTables, ArtWindow, FnDensity};
+
+/// The window origin of a seed: the origin for seed 0, else a tile drawn
+/// from the seed.
+pub fn origin(seed: u64) -> [u32; 2] {
+    if seed == 0 {
+        return [0, 0];
+    }
+    let z = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    [(z >> 32) as u32, z as u32]
+}
+
+/// `n` uniform samples: the first n tiles, row by row, of a window ⌈√n⌉
+/// tiles wide and just tall enough (exactly square when n is).
+pub fn uniform_points(a: &Art<'_>, n: usize, seed: u64) -> Result<Vec<Point>, String> {
+    let k = ((n as f64).sqrt().ceil() as u32).max(1);
+    let rows = (n.div_ceil(k as usize) as u32).max(1);
+    let w = ArtWindow::new(origin(seed), [k, rows]).map_err(|e| e.to_string())?;
+    let mut out = vec![[0.0f32; 2]; n];
+    a.fill_uniform(&w, &mut out);
+    Ok(out.iter().map(|p| [p[0] as f64, p[1] as f64]).collect())
+}
+
+/// The first `n` progressive samples of the top tile the seed picks.
+pub fn progressive_points(a: &Art<'_>, n: usize, seed: u64) -> Vec<Point> {
+    let t = origin(seed);
+    (0..n as u32).map(|i| a.progressive(t, i)).map(|p| [p[0] as f64, p[1] as f64]).collect()
+}
+
+/// Densities of `table-gen points art-adaptive`, scaled to integrate to n.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DensityKind {
+    /// ρ ∝ x.
+    Ramp,
+    /// A Gaussian blob, σ = 0.15, at the centre.
+    Gauss,
+}
+
+impl DensityKind {
+    /// Parses `ramp` or `gauss`.
+    pub fn parse(s: &str) -> Result<DensityKind, String> {
+        match s {
+            "ramp" => Ok(DensityKind::Ramp),
+            "gauss" => Ok(DensityKind::Gauss),
+            _ => Err(format!("unknown density {s:?}; expected ramp or gauss")),
+        }
+    }
+
+    /// The unscaled shape.
+    pub fn shape(self, p: [f64; 2]) -> f64 {
+        match self {
+            DensityKind::Ramp => p[0],
+            DensityKind::Gauss => (-((p[0] - 0.5).powi(2) + (p[1] - 0.5).powi(2)) / (2.0 * 0.15 * 0.15)).exp(),
+        }
+    }
+
+    /// ∫ shape over [0, 1)², by a 512² midpoint rule.
+    pub fn integral(self) -> f64 {
+        let m = 512;
+        let mut s = 0.0;
+        for j in 0..m {
+            for i in 0..m {
+                s += self.shape([(i as f64 + 0.5) / m as f64, (j as f64 + 0.5) / m as f64]);
+            }
+        }
+        s / (m * m) as f64
+    }
+}
+
+/// Adaptive samples over an 8×8-tile window, density scaled so its
+/// integral is `n` (the count is then n on average).
+pub fn adaptive_points(a: &Art<'_>, n: usize, seed: u64, kind: DensityKind) -> Result<Vec<Point>, String> {
+    let w = ArtWindow::new(origin(seed), [8, 8]).map_err(|e| e.to_string())?;
+    let scale = n as f64 / kind.integral();
+    // Both shapes peak at 1 on [0, 1)².
+    let d = FnDensity::new(move |p| scale * kind.shape(p), scale).map_err(|e| e.to_string())?;
+    let mut out = Vec::new();
+    a.adaptive(&w, &d, |p| out.push(p));
+    Ok(out)
 }

@@ -9,7 +9,7 @@ pub fn check(table: &Table) -> Result<(), String> {
     match table.header.sampler {
         SamplerKind::Ldbn => check_ldbn(table),
         SamplerKind::Aa => check_aa(table),
-        SamplerKind::Art => Ok(()),
+        SamplerKind::Art => check_art(table),
     }
 }
 
@@ -132,6 +132,45 @@ pub fn check_aa(table: &Table) -> Result<(), String> {
     let d = values(table, "displacements", ElemType::I16)?;
     if d.len() != 2 * n * n {
         return Err(format!("`displacements` must hold 2·N² = {} values, found {}", 2 * n * n, d.len()));
+    }
+    Ok(())
+}
+
+/// ART: N ≤ 255 IDs per axis; the 32×4 column-ID table and the N×4 child
+/// IDs name IDs; 2·N² points; and for each of the N² ID pairs a child order
+/// (16 nibbles) that is a permutation of 0..16 whose first entry is the
+/// child cell holding the pair's own point (top two bits per axis).
+pub fn check_art(table: &Table) -> Result<(), String> {
+    let n = param(table, "ids")?;
+    if !(1..=255).contains(&n) {
+        return Err(format!("ids = {n} must be in 1..=255"));
+    }
+    let n = n as u64;
+    let col = values(table, "column_ids", ElemType::U8)?;
+    if col.len() != 128 || col.iter().any(|&c| c >= n && c != 255) {
+        return Err("`column_ids` must hold 32×4 IDs below `ids` (255 for combinations that never occur)".into());
+    }
+    let kids = values(table, "kids", ElemType::U8)?;
+    if kids.len() as u64 != 4 * n || kids.iter().any(|&k| k >= n) {
+        return Err(format!("`kids` must hold 4·{n} IDs below {n}"));
+    }
+    let points = values(table, "points", ElemType::U32)?;
+    let order = values(table, "order", ElemType::U64)?;
+    if points.len() as u64 != 2 * n * n || order.len() as u64 != n * n {
+        return Err(format!("`points` must hold 2·{n}² values and `order` {n}²"));
+    }
+    for (p, &o) in order.iter().enumerate() {
+        let mut seen = 0u16;
+        for r in 0..16 {
+            seen |= 1 << ((o >> (4 * r)) & 15);
+        }
+        if seen != u16::MAX {
+            return Err(format!("the child order of pair {p} is not a permutation of 0..16"));
+        }
+        let own = ((points[2 * p + 1] >> 30) << 2) | (points[2 * p] >> 30);
+        if o & 15 != own {
+            return Err(format!("pair {p}: rank 0 must be the child holding the point (cell {own})"));
+        }
     }
     Ok(())
 }

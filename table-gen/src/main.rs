@@ -29,6 +29,10 @@ enum Command {
         /// List the available samplers.
         #[arg(long)]
         list: bool,
+        /// Density of `art-adaptive`: ramp or gauss (scaled so its integral
+        /// is N; the count is then about N).
+        #[arg(long, default_value = "ramp")]
+        density: String,
     },
     /// Measure a point file (`x y` per line in [0,1)²).
     Eval {
@@ -137,6 +141,26 @@ enum Command {
         #[arg(long)]
         png: Option<PathBuf>,
     },
+    /// Make an ART table: 21-letter Thue–Morse IDs on the 96×96 torus,
+    /// Algorithm 5.1 (Lloyd–FPO) with snapping, ranking.
+    Art {
+        /// Length of the ID strings (21 gives 64 IDs per axis).
+        #[arg(long, default_value_t = 21)]
+        ids_bits: u32,
+        /// Torus period in tiles (a prefix of T that holds every factor of
+        /// length n + 2r; 96 for n = 21, r = 6).
+        #[arg(long, default_value_t = 96)]
+        period: u32,
+        /// Lloyd–FPO iterations, each followed by snapping.
+        #[arg(long, default_value_t = 20)]
+        iterations: usize,
+        /// Seed.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Output folder.
+        #[arg(long, default_value = "tables")]
+        out_dir: PathBuf,
+    },
     /// LDBN speed/accuracy trade: t in 32..=256, m in 1..=32 (writes a table).
     LdbnTrade {
         /// Largest table size.
@@ -170,13 +194,13 @@ enum Init {
 
 fn run(cli: Cli) -> Result<(), String> {
     match cli.command.unwrap_or(Command::Report { n: 4096, out: PathBuf::from("out"), seed: 0 }) {
-        Command::Points { sampler, n, seed, list } => {
+        Command::Points { sampler, n, seed, list, density } => {
             if list {
                 println!("{}", samplers::names().join("\n"));
                 return Ok(());
             }
             let name = sampler.unwrap_or_default();
-            let pts = samplers::generate(&name, n, seed)?;
+            let pts = samplers::generate_with(&name, n, seed, &density)?;
             let mut out = std::io::BufWriter::new(std::io::stdout().lock());
             out.write_all(pointset::format_points(&pts).as_bytes()).map_err(|e| e.to_string())?;
             out.flush().map_err(|e| e.to_string())
@@ -353,6 +377,37 @@ fn run(cli: Cli) -> Result<(), String> {
                 plot::summary(&pts, [1.0, 1.0], &s).save(&img).map_err(|e| format!("{}: {e}", img.display()))?;
                 eprintln!("wrote {}", img.display());
             }
+            println!("wrote {}", path.display());
+            Ok(())
+        }
+        Command::Art { ids_bits, period, iterations, seed, out_dir } => {
+            use table_gen::art;
+            let env = art::Environment::new(ids_bits, period)?;
+            if !art::StringIds::prefix_holds_all_factors(period, ids_bits + 2) {
+                return Err(format!("a {period}-letter torus misses some pairs of neighbouring {ids_bits}-letter IDs"));
+            }
+            let bar = indicatif::ProgressBar::new(iterations as u64);
+            bar.set_style(
+                indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} Lloyd–FPO + snapping [{elapsed}]")
+                    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+            );
+            let t = std::time::Instant::now();
+            let tiles = art::optimise(env, iterations, seed, |i, _| bar.set_position(i as u64))?;
+            bar.finish_and_clear();
+            let q = table_gen::aa::Quality::of(&tiles.torus, true)?;
+            eprintln!(
+                "{} IDs per axis, {period}×{period} torus: dmin {:.4}, nu_eff {:.4}, anisotropy {:.2} dB ({:.1} s)",
+                tiles.env.per_axis(),
+                q.dmin,
+                q.nu_eff,
+                q.anisotropy,
+                t.elapsed().as_secs_f64()
+            );
+            let profile = "lloydfpo";
+            let bytes = art::encode(&tiles, profile, iterations, seed, &q)?;
+            std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+            let path = out_dir.join(format!("art-{profile}.bin"));
+            std::fs::write(&path, bytes).map_err(|e| format!("{}: {e}", path.display()))?;
             println!("wrote {}", path.display());
             Ok(())
         }

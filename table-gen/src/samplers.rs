@@ -11,7 +11,19 @@ pub fn names() -> Vec<&'static str> {
     let mut v = peers::PEERS.to_vec();
     v.extend(["pushpull", "ldbn", "ldbn-pushpull", "ldbn-lloydfpo", "ldbn-hashed"]);
     v.extend(AA_SAMPLERS);
+    v.extend(["art", "art-progressive", "art-adaptive"]);
     v
+}
+
+/// ART samples: uniform, progressive, or adaptive to `density`.
+fn art_points(name: &str, n: usize, seed: u64, density: &str) -> Result<Vec<Point>, String> {
+    let l = crate::art::Loaded::from_profile("lloydfpo")?;
+    let a = l.tiles()?;
+    match name {
+        "art" => crate::art::uniform_points(&a, n, seed),
+        "art-progressive" => Ok(crate::art::progressive_points(&a, n, seed)),
+        _ => crate::art::adaptive_points(&a, n, seed, crate::art::DensityKind::parse(density)?),
+    }
 }
 
 /// AA Patterns: the plain pattern and one sampler per table in `tables/`.
@@ -98,6 +110,11 @@ pub fn is_deterministic(name: &str) -> bool {
 
 /// `n` points of sampler `name` from `seed`.
 pub fn generate(name: &str, n: usize, seed: u64) -> Result<Vec<Point>, String> {
+    generate_with(name, n, seed, "ramp")
+}
+
+/// As [`generate`]; `density` (`ramp` or `gauss`) shapes `art-adaptive`.
+pub fn generate_with(name: &str, n: usize, seed: u64, density: &str) -> Result<Vec<Point>, String> {
     if n == 0 {
         return Err("--n must be at least 1".into());
     }
@@ -108,6 +125,7 @@ pub fn generate(name: &str, n: usize, seed: u64) -> Result<Vec<Point>, String> {
         "pushpull" => pushpull(n, seed),
         "ldbn" | "ldbn-pushpull" | "ldbn-lloydfpo" | "ldbn-hashed" => ldbn_points(name, n, seed),
         _ if name == "aa" || name.starts_with("aa-") => aa_points(name, n, seed),
+        "art" | "art-progressive" | "art-adaptive" => art_points(name, n, seed, density),
         _ => peers::generate(name, n, seed),
     }
 }

@@ -124,11 +124,59 @@ fn snapped_points_coincide_bit_exactly_with_a_child_and_ranks_start_there() {
 #[test]
 fn lloyd_fpo_with_snapping_gives_blue_noise_on_the_torus() {
     use table_gen::art::{optimise, Environment};
-    let t = optimise(Environment::new(21, 96).unwrap(), 10, 1, |_, _| {}).unwrap();
+    let t = optimise(Environment::new(21, 96).unwrap(), 20, 1, |_, _| {}).unwrap();
     let q = table_gen::aa::Quality::of(&t.torus, true).unwrap();
     eprintln!(
-        "96×96 torus after 10 iterations: dmin {:.4}, nu_eff {:.4}, anisotropy {:.2} dB",
+        "96×96 torus after 20 iterations: dmin {:.4}, nu_eff {:.4}, anisotropy {:.2} dB",
         q.dmin, q.nu_eff, q.anisotropy
     );
     assert!(q.dmin > 0.55 && q.nu_eff > 0.8, "dmin {} nu_eff {}", q.dmin, q.nu_eff);
+}
+
+fn plane_quality(pts: &[table_gen::pointset::Point]) -> table_gen::aa::Quality {
+    table_gen::aa::Quality::of(pts, false).unwrap()
+}
+
+#[test]
+fn uniform_and_full_octaves_are_blue_noise_between_octaves_degrade() {
+    // Thesis Fig. 5.17: 4,096 uniform points (a 64×64 window), in the plane.
+    let l = table_gen::art::Loaded::from_profile("lloydfpo").unwrap();
+    let a = l.tiles().unwrap();
+    let u = plane_quality(&table_gen::art::uniform_points(&a, 4096, 3).unwrap());
+    eprintln!("uniform 64×64: dmin {:.4}, nu_eff {:.4} (torus reference {:?})", u.dmin, u.nu_eff, l.reference);
+    assert!(u.dmin >= 0.70 && u.nu_eff >= 0.85, "dmin {} nu_eff {}", u.dmin, u.nu_eff);
+    // A full octave (16³ samples of one tile) is as good: self-similarity.
+    let o = plane_quality(&table_gen::art::progressive_points(&a, 4096, 3));
+    assert!(o.dmin >= 0.70 && o.nu_eff >= 0.85, "octave: dmin {} nu_eff {}", o.dmin, o.nu_eff);
+    // Between octaves (§5.6.2) quality drops; points still keep apart.
+    for n in [1000, 2000, 10000] {
+        let q = plane_quality(&table_gen::art::progressive_points(&a, n, 3));
+        eprintln!("progressive {n}: dmin {:.4}, nu_eff {:.4}", q.dmin, q.nu_eff);
+        assert!(q.dmin >= 0.35, "progressive {n}: dmin {}", q.dmin);
+    }
+}
+
+#[test]
+fn regenerating_the_table_is_bit_for_bit() {
+    use table_gen::art::{encode, optimise, Environment};
+    let t = optimise(Environment::new(21, 96).unwrap(), 20, 1, |_, _| {}).unwrap();
+    let q = table_gen::aa::Quality::of(&t.torus, true).unwrap();
+    let bytes = encode(&t, "lloydfpo", 20, 1, &q).unwrap();
+    let shipped = std::fs::read(format!("{}/../tables/art-lloydfpo.bin", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    assert!(bytes == shipped, "`table-gen art` no longer reproduces tables/art-lloydfpo.bin");
+}
+
+#[test]
+fn a_table_whose_child_orders_are_not_permutations_fails_the_check() {
+    use table_gen::format;
+    let path = format!("{}/../tables/art-lloydfpo.bin", env!("CARGO_MANIFEST_DIR"));
+    let t = format::decode(&std::fs::read(path).unwrap()).unwrap();
+    assert!(table_gen::checks::check(&t).is_ok());
+    let mut arrays = t.arrays.clone();
+    let o = arrays.iter_mut().find(|a| a.name == "order").unwrap();
+    o.data[8 * 9 + 1] ^= 0x01;
+    let bad =
+        format::decode(&format::encode(t.header.sampler, &t.header.profile, t.header.params.clone(), arrays).unwrap())
+            .unwrap();
+    assert!(table_gen::checks::check(&bad).unwrap_err().contains("permutation"));
 }

@@ -1,0 +1,530 @@
+//! Adaptive Regular Tiles (thesis ch. 5): one sample per square tile,
+//! self-similar under 4×4 subdivision, for uniform, progressive and
+//! adaptive sampling from a table of about 64 KB.
+//!
+//! Columns and rows are identified by the 21 letters of the Thue–Morse word
+//! ending at them (§5.3): an O(1) lookup from x mod 32 and two block
+//! parities. A tile with ID pair P holds the point `points[P]` (32-bit fixed
+//! point in the tile), its 4×4 children have the ID pairs of μ² applied to
+//! both strings, and that point is exactly the point of one child (§5.5), so
+//! every depth of subdivision is a valid tiling. `order[P]` ranks the
+//! children (§5.6): sample i of a tile follows the base-16 digits of i from
+//! the least significant, Algorithm 5.2, so the first 16ᵏ samples are the
+//! full octave at depth k.
+//!
+//! ```
+//! # #[cfg(feature = "art-lloydfpo")] {
+//! use bluegrid::art::{ArtWindow, LLOYDFPO};
+//! let w = ArtWindow::new([1 << 20, 77], [64, 64]).unwrap();
+//! let mut pts = [[0.0f32; 2]; 64 * 64];
+//! assert_eq!(LLOYDFPO.fill_uniform(&w, &mut pts), 4096);
+//! // The first 256 samples of one tile are its depth-2 octave.
+//! let p = LLOYDFPO.progressive([5, 9], 255);
+//! assert!(p[0] < 1.0 && p[1] < 1.0);
+//! # }
+//! ```
+
+use crate::parts::thue_morse;
+
+/// Children per axis.
+const SUB: u32 = 4;
+/// Deepest level a `u32` sample index reaches: 16⁸ = 2³².
+const MAX_DEPTH: u32 = 8;
+
+/// Why an [`Art`], an [`ArtWindow`] or a density cannot be made.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ArtError {
+    /// A table has the wrong length for its number of IDs.
+    WrongLength,
+    /// A table names an ID that does not exist.
+    BadId,
+    /// A child order is not a permutation of 0..16, or does not start with
+    /// the child that holds the tile's point.
+    NotPermutation,
+    /// A window of zero tiles, or wider than 2³¹ tiles.
+    EmptyWindow,
+    /// An image of zero size, or a mip-map buffer too small for it.
+    BadImage,
+    /// A density value that is NaN, negative or infinite.
+    BadDensity,
+}
+
+impl core::fmt::Display for ArtError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(match self {
+            ArtError::WrongLength => "an ART table has the wrong length for its number of IDs",
+            ArtError::BadId => "an ART table names an ID that does not exist",
+            ArtError::NotPermutation => "a child order is not a permutation of 0..16 starting at the point's child",
+            ArtError::EmptyWindow => "a window needs 1 to 2^31 tiles per side",
+            ArtError::BadImage => "an image needs a positive size and a mip-map buffer of ImageDensity::buffer_len",
+            ArtError::BadDensity => "density values must be finite and non-negative",
+        })
+    }
+}
+
+impl core::error::Error for ArtError {}
+
+/// The tables of an ART tile set, as `table-gen art` writes them.
+#[derive(Clone, Copy, Debug)]
+pub struct ArtTables<'a> {
+    /// 32×4: the ID of column x at `[x mod 32][2·T(q−1) + T(q)]`, q = x/32.
+    pub column_ids: &'a [u8],
+    /// N×4: the child column IDs of each column ID, left to right.
+    pub kids: &'a [u8],
+    /// N²×2: the point of each ID pair `row·N + col` in its tile.
+    pub points: &'a [u32],
+    /// N²: the child order of each ID pair, rank r in nibble r, child
+    /// `cy·4 + cx`.
+    pub order: &'a [u64],
+}
+
+/// An ART tile set.
+#[derive(Clone, Copy, Debug)]
+pub struct Art<'a> {
+    t: ArtTables<'a>,
+    n: usize,
+}
+
+impl<'a> Art<'a> {
+    /// Checks and wraps the tables.
+    pub const fn new(t: ArtTables<'a>) -> Result<Art<'a>, ArtError> {
+        let n = t.kids.len() / SUB as usize;
+        if n == 0 || n > 255 || t.kids.len() != SUB as usize * n || t.column_ids.len() != 128 {
+            return Err(ArtError::WrongLength);
+        }
+        if t.points.len() != 2 * n * n || t.order.len() != n * n {
+            return Err(ArtError::WrongLength);
+        }
+        let mut i = 0;
+        while i < t.kids.len() {
+            if t.kids[i] as usize >= n {
+                return Err(ArtError::BadId);
+            }
+            i += 1;
+        }
+        i = 0;
+        while i < 128 {
+            if t.column_ids[i] as usize >= n && t.column_ids[i] != u8::MAX {
+                return Err(ArtError::BadId);
+            }
+            i += 1;
+        }
+        let mut p = 0;
+        while p < n * n {
+            let o = t.order[p];
+            let mut seen = 0u32;
+            let mut r = 0;
+            while r < 16 {
+                seen |= 1 << ((o >> (4 * r)) & 15);
+                r += 1;
+            }
+            let own = ((t.points[2 * p + 1] >> 30) << 2) | (t.points[2 * p] >> 30);
+            if seen != 0xffff || (o & 15) as u32 != own {
+                return Err(ArtError::NotPermutation);
+            }
+            p += 1;
+        }
+        Ok(Art { t, n })
+    }
+
+    /// IDs per axis.
+    pub const fn ids_per_axis(&self) -> usize {
+        self.n
+    }
+
+    /// Bytes of tables read.
+    pub const fn table_bytes(&self) -> usize {
+        self.t.column_ids.len() + self.t.kids.len() + 4 * self.t.points.len() + 8 * self.t.order.len()
+    }
+
+    /// The ID of column (or row) `x` of the infinite tiling, O(1): two
+    /// parities and a lookup. Positions wrap modulo 2³².
+    #[inline]
+    pub fn column_id(&self, x: u32) -> usize {
+        let q = x >> 5;
+        let p = 2 * thue_morse(q.wrapping_sub(1) & (u32::MAX >> 5)) + thue_morse(q);
+        let id = self.t.column_ids.get((4 * (x & 31) + p) as usize).copied().unwrap_or(0) as usize;
+        if id < self.n {
+            id
+        } else {
+            0
+        }
+    }
+
+    /// The ID pair of top-level tile (x, y).
+    #[inline]
+    pub fn pair(&self, x: u32, y: u32) -> usize {
+        self.column_id(y) * self.n + self.column_id(x)
+    }
+
+    /// The point of an ID pair in its tile, 32-bit fixed point.
+    #[inline]
+    pub fn point(&self, pair: usize) -> [u32; 2] {
+        match self.t.points.get(2 * pair..2 * pair + 2) {
+            Some(&[x, y]) => [x, y],
+            _ => [0, 0],
+        }
+    }
+
+    /// The child pair of `pair` in child cell `c = cy·4 + cx`.
+    #[inline]
+    pub fn child(&self, pair: usize, c: u32) -> usize {
+        let (col, row) = (pair % self.n, pair / self.n);
+        let k = |id: usize, d: u32| self.t.kids.get(4 * id + d as usize).copied().unwrap_or(0) as usize;
+        k(row, c / SUB) * self.n + k(col, c % SUB)
+    }
+
+    /// The child cell of `pair` at rank `r` (0..16).
+    #[inline]
+    pub fn ranked(&self, pair: usize, r: u32) -> u32 {
+        (self.t.order.get(pair).copied().unwrap_or(0) >> (4 * (r & 15))) as u32 & 15
+    }
+
+    /// Uniform sampling: the sample of every tile of the window, row by
+    /// row, mapped to [0, 1)² (x by the window width, y by its height).
+    /// Returns how many were written (stops when `out` is full).
+    pub fn fill_uniform(&self, w: &ArtWindow, out: &mut [[f32; 2]]) -> usize {
+        let (sx, sy) = (1.0 / w.size[0] as f64, 1.0 / w.size[1] as f64);
+        let mut k = 0;
+        for j in 0..w.size[1] {
+            let row = self.column_id(w.origin[1].wrapping_add(j)) * self.n;
+            for i in 0..w.size[0] {
+                if k >= out.len() {
+                    return k;
+                }
+                let pt = self.point(row + self.column_id(w.origin[0].wrapping_add(i)));
+                out[k] = [unit(i, pt[0], sx), unit(j, pt[1], sy)];
+                k += 1;
+            }
+        }
+        k
+    }
+
+    /// Sample `i` of top-level tile `tile` (Algorithm 5.2), in the tile's
+    /// [0, 1)², 32-bit fixed point: the base-16 digits of i from the least
+    /// significant pick ranked children downwards, and the deepest tile's
+    /// point is returned. Samples 0..16ᵏ are exactly the tile's depth-k
+    /// octave.
+    #[inline]
+    pub fn progressive_fixed(&self, tile: [u32; 2], i: u32) -> [u32; 2] {
+        let mut pair = self.pair(tile[0], tile[1]);
+        let (mut i, mut shift) = (i, 0u32);
+        let mut pos = [0u32; 2];
+        while i > 0 {
+            let c = self.ranked(pair, i & 15);
+            pair = self.child(pair, c);
+            // The child cell's origin at this depth: 2 bits per level.
+            pos[0] |= (c % SUB) << (30 - shift);
+            pos[1] |= (c / SUB) << (30 - shift);
+            shift += 2;
+            i >>= 4;
+        }
+        let p = self.point(pair);
+        [pos[0] | shr(p[0], shift), pos[1] | shr(p[1], shift)]
+    }
+
+    /// As [`Art::progressive_fixed`], as `f32` in [0, 1).
+    #[inline]
+    pub fn progressive(&self, tile: [u32; 2], i: u32) -> [f32; 2] {
+        self.progressive_fixed(tile, i).map(crate::parts::to_f32)
+    }
+
+    /// The first `out.len()` samples of a tile, in [0, 1)²; the prefix of
+    /// length 16ᵏ is the full octave at depth k.
+    pub fn fill_progressive(&self, tile: [u32; 2], out: &mut [[f32; 2]]) -> usize {
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = self.progressive(tile, i as u32);
+        }
+        out.len()
+    }
+
+    /// Adaptive sampling (§5.7.2): samples of the window following
+    /// `density`, given in expected samples per unit area of the window's
+    /// [0, 1)² (so the expected count is its integral). The tiles act as an
+    /// ordered-dither matrix with unbounded thresholds: the sample of
+    /// progressive index i in its top tile is kept where i + ½ < density ·
+    /// (tile area), and a subtree is skipped when the density's bound over
+    /// its cell cannot reach its first index. Values that are NaN or
+    /// negative count as 0; a tile stops at 16⁸ samples. Calls `f` with
+    /// positions in [0, 1)².
+    pub fn adaptive(&self, w: &ArtWindow, density: &impl Density, mut f: impl FnMut([f64; 2])) {
+        let area = 1.0 / (w.size[0] as f64 * w.size[1] as f64);
+        for j in 0..w.size[1] {
+            for i in 0..w.size[0] {
+                let pair = self.pair(w.origin[0].wrapping_add(i), w.origin[1].wrapping_add(j));
+                let cell = Cell { tile: [i, j], pos: [0, 0], depth: 0, base: 0 };
+                self.descend(w, density, area, pair, &cell, true, &mut f);
+            }
+        }
+    }
+
+    /// Visits one tile of the subdivision: emits its point if it is new at
+    /// this depth and passes the threshold, then its children where the
+    /// density bound allows.
+    #[allow(clippy::too_many_arguments)]
+    fn descend(
+        &self,
+        w: &ArtWindow,
+        density: &impl Density,
+        area: f64,
+        pair: usize,
+        cell: &Cell,
+        new_point: bool,
+        f: &mut impl FnMut([f64; 2]),
+    ) {
+        let size = 1.0 / (1u64 << (2 * cell.depth)) as f64;
+        let (sx, sy) = (1.0 / w.size[0] as f64, 1.0 / w.size[1] as f64);
+        let origin = [cell.tile[0] as f64 + fx(cell.pos[0]), cell.tile[1] as f64 + fx(cell.pos[1])];
+        if new_point {
+            let p = self.point(pair);
+            let at = [(origin[0] + fx(p[0]) * size) * sx, (origin[1] + fx(p[1]) * size) * sy];
+            if (cell.base as f64 + 0.5) < clean(density.at(at)) * area {
+                f([at[0].min(ONE_BELOW), at[1].min(ONE_BELOW)]);
+            }
+        }
+        if cell.depth >= MAX_DEPTH {
+            return;
+        }
+        let step = 16u64.pow(cell.depth);
+        let lo = [origin[0] * sx, origin[1] * sy];
+        let hi = [(origin[0] + size) * sx, (origin[1] + size) * sy];
+        if (cell.base + step) as f64 + 0.5 >= clean(density.max_over(lo, hi)) * area {
+            return;
+        }
+        let shift = 30 - 2 * cell.depth;
+        for r in 0..16u32 {
+            let c = self.ranked(pair, r);
+            let child = Cell {
+                tile: cell.tile,
+                pos: [cell.pos[0] | ((c % SUB) << shift), cell.pos[1] | ((c / SUB) << shift)],
+                depth: cell.depth + 1,
+                base: cell.base + r as u64 * step,
+            };
+            // Rank 0 shares the parent's point: already decided above.
+            self.descend(w, density, area, self.child(pair, c), &child, r != 0, f);
+        }
+    }
+}
+
+/// A tile of the subdivision: its top-level tile, its origin inside it
+/// (2 bits per level), its depth and the progressive index of its point.
+struct Cell {
+    tile: [u32; 2],
+    pos: [u32; 2],
+    depth: u32,
+    base: u64,
+}
+
+const ONE_BELOW: f64 = 1.0 - f64::EPSILON / 2.0;
+
+fn fx(v: u32) -> f64 {
+    v as f64 * (1.0 / 4_294_967_296.0)
+}
+
+fn shr(v: u32, s: u32) -> u32 {
+    if s >= 32 {
+        0
+    } else {
+        v >> s
+    }
+}
+
+fn clean(v: f64) -> f64 {
+    if v.is_nan() || v < 0.0 {
+        0.0
+    } else {
+        v
+    }
+}
+
+/// (tile index + in-tile fixed point) · scale, as f32 below 1.
+#[inline]
+fn unit(i: u32, p: u32, s: f64) -> f32 {
+    let v = ((i as f64 + fx(p)) * s) as f32;
+    v.min(1.0 - f32::EPSILON / 2.0)
+}
+
+/// A window of top-level tiles, `[x0, x0 + w) × [y0, y0 + h)`; indices wrap
+/// modulo 2³².
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ArtWindow {
+    origin: [u32; 2],
+    size: [u32; 2],
+}
+
+impl ArtWindow {
+    /// A window of `size` tiles at `origin`.
+    pub const fn new(origin: [u32; 2], size: [u32; 2]) -> Result<ArtWindow, ArtError> {
+        if size[0] == 0 || size[1] == 0 || size[0] > 1 << 31 || size[1] > 1 << 31 {
+            return Err(ArtError::EmptyWindow);
+        }
+        Ok(ArtWindow { origin, size })
+    }
+
+    /// Number of tiles.
+    pub const fn tiles(&self) -> u64 {
+        self.size[0] as u64 * self.size[1] as u64
+    }
+}
+
+/// A density over the window's [0, 1)² in expected samples per unit area.
+pub trait Density {
+    /// The density at `p`.
+    fn at(&self, p: [f64; 2]) -> f64;
+    /// An upper bound of the density over the rectangle `[lo, hi)`; the
+    /// tighter, the more subtrees are skipped. It must not be below any
+    /// value of `at` there, or samples are lost.
+    fn max_over(&self, lo: [f64; 2], hi: [f64; 2]) -> f64;
+}
+
+/// A density given by a function and a global bound.
+#[derive(Clone, Copy, Debug)]
+pub struct FnDensity<F> {
+    f: F,
+    max: f64,
+}
+
+impl<F: Fn([f64; 2]) -> f64> FnDensity<F> {
+    /// `f` with `max` ≥ every value of `f`; a negative or NaN bound is 0,
+    /// an infinite one an error.
+    pub fn new(f: F, max: f64) -> Result<FnDensity<F>, ArtError> {
+        if max.is_infinite() {
+            return Err(ArtError::BadDensity);
+        }
+        Ok(FnDensity { f, max: clean(max) })
+    }
+}
+
+impl<F: Fn([f64; 2]) -> f64> Density for FnDensity<F> {
+    fn at(&self, p: [f64; 2]) -> f64 {
+        clean((self.f)(p)).min(self.max)
+    }
+    fn max_over(&self, _: [f64; 2], _: [f64; 2]) -> f64 {
+        self.max
+    }
+}
+
+/// A density from a row-major image (row 0 at the top, any size), scaled
+/// to samples per unit area, with a max mip-map in a caller's buffer so
+/// that bounds over a cell cost a few lookups and nothing is allocated.
+#[derive(Debug)]
+pub struct ImageDensity<'a> {
+    w: usize,
+    h: usize,
+    scale: f64,
+    levels: &'a [f32],
+    count: usize,
+}
+
+impl<'a> ImageDensity<'a> {
+    /// Floats the mip-map of a `w`×`h` image needs (all levels, level 0
+    /// being the image itself).
+    pub const fn buffer_len(w: usize, h: usize) -> usize {
+        let (mut w, mut h, mut n) = (w, h, 0);
+        if w == 0 || h == 0 {
+            return 0;
+        }
+        loop {
+            n += w * h;
+            if w == 1 && h == 1 {
+                return n;
+            }
+            w = w.div_ceil(2);
+            h = h.div_ceil(2);
+        }
+    }
+
+    /// Builds the max mip-map of `pixels` (`w`×`h`, values ≥ 0 and finite)
+    /// into `buffer` (at least [`ImageDensity::buffer_len`] floats). A pixel
+    /// of value v is v·`scale` samples per unit area.
+    pub fn new(pixels: &[f32], w: usize, h: usize, scale: f64, buffer: &'a mut [f32]) -> Result<Self, ArtError> {
+        if w == 0 || h == 0 || pixels.len() != w * h || buffer.len() < Self::buffer_len(w, h) {
+            return Err(ArtError::BadImage);
+        }
+        if pixels.iter().any(|v| !v.is_finite() || *v < 0.0) || !scale.is_finite() || scale < 0.0 {
+            return Err(ArtError::BadDensity);
+        }
+        buffer[..w * h].copy_from_slice(pixels);
+        let (mut lw, mut lh, mut at, mut count) = (w, h, 0, 1);
+        while lw > 1 || lh > 1 {
+            let (nw, nh) = (lw.div_ceil(2), lh.div_ceil(2));
+            let next = at + lw * lh;
+            for y in 0..nh {
+                for x in 0..nw {
+                    let mut m = 0.0f32;
+                    for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+                        let (sx, sy) = ((2 * x + dx).min(lw - 1), (2 * y + dy).min(lh - 1));
+                        m = m.max(buffer[at + sy * lw + sx]);
+                    }
+                    buffer[next + y * nw + x] = m;
+                }
+            }
+            at = next;
+            lw = nw;
+            lh = nh;
+            count += 1;
+        }
+        Ok(ImageDensity { w, h, scale, levels: buffer, count })
+    }
+
+    fn level(&self, k: usize) -> (usize, usize, usize) {
+        let (mut w, mut h, mut at) = (self.w, self.h, 0);
+        for _ in 0..k {
+            at += w * h;
+            w = w.div_ceil(2);
+            h = h.div_ceil(2);
+        }
+        (at, w, h)
+    }
+}
+
+impl Density for ImageDensity<'_> {
+    fn at(&self, p: [f64; 2]) -> f64 {
+        let x = ((p[0] * self.w as f64) as usize).min(self.w - 1);
+        let y = (((1.0 - p[1]) * self.h as f64) as usize).min(self.h - 1);
+        self.levels[y * self.w + x] as f64 * self.scale
+    }
+
+    fn max_over(&self, lo: [f64; 2], hi: [f64; 2]) -> f64 {
+        // Texel range of the rectangle at level 0 (rows flipped).
+        let px = |v: f64, n: usize| ((v * n as f64).max(0.0) as usize).min(n - 1);
+        let (x0, x1) = (px(lo[0], self.w), px(hi[0], self.w));
+        let (y0, y1) = (px(1.0 - hi[1], self.h), px(1.0 - lo[1], self.h));
+        // Climb until the range spans at most 2×2 texels.
+        let (mut k, mut r) = (0, [x0, x1, y0, y1]);
+        while k + 1 < self.count && (r[1] - r[0] > 1 || r[3] - r[2] > 1) {
+            r = r.map(|v| v / 2);
+            k += 1;
+        }
+        let (at, w, _) = self.level(k);
+        let mut m = 0.0f32;
+        for y in r[2]..=r[3] {
+            for x in r[0]..=r[1] {
+                m = m.max(self.levels[at + y * w + x]);
+            }
+        }
+        m as f64 * self.scale
+    }
+}
+
+macro_rules! profile {
+    ($feature:literal, $name:ident, $module:ident, $doc:literal) => {
+        #[cfg(feature = $feature)]
+        #[doc = $doc]
+        pub const $name: Art<'static> = {
+            use crate::tables::$module as t;
+            let tables = ArtTables { column_ids: &t::COLUMN_IDS, kids: &t::KIDS, points: &t::POINTS, order: &t::ORDER };
+            match Art::new(tables) {
+                Ok(a) => a,
+                Err(_) => panic!("build.rs validated this table"),
+            }
+        };
+    };
+}
+
+profile!(
+    "art-lloydfpo",
+    LLOYDFPO,
+    art_lloydfpo,
+    "ART with 64×64 ID pairs optimised by Lloyd–FPO with snapping (table `tables/art-lloydfpo.bin`, feature `art-lloydfpo`)."
+);

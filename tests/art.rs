@@ -1,0 +1,192 @@
+//! ART runtime: O(1) IDs, bit-exact self-similarity, progressive octaves,
+//! adaptive counts against the density's integral, and bad input.
+#![cfg(feature = "art-lloydfpo")]
+
+use bluegrid::art::{Art, ArtError, ArtTables, ArtWindow, Density, FnDensity, ImageDensity, LLOYDFPO};
+use bluegrid::parts::thue_morse_window;
+use std::collections::{HashMap, HashSet};
+
+#[test]
+fn column_ids_are_a_bijection_of_the_21_letter_windows() {
+    let mut by_window: HashMap<u32, usize> = HashMap::new();
+    let mut check = |x: u32| {
+        let id = LLOYDFPO.column_id(x);
+        let w = thue_morse_window(x, 21);
+        assert_eq!(*by_window.entry(w).or_insert(id), id, "x {x}: one window, two IDs");
+    };
+    for x in 0..1u32 << 20 {
+        check(x);
+    }
+    let mut s = 0x9e37_79b9u32;
+    for _ in 0..200_000 {
+        s ^= s << 13;
+        s ^= s >> 17;
+        s ^= s << 5;
+        check(s);
+    }
+    let ids: HashSet<usize> = by_window.values().copied().collect();
+    assert_eq!((by_window.len(), ids.len()), (64, 64), "64 windows, 64 IDs");
+}
+
+#[test]
+fn every_tile_point_is_bit_exactly_a_child_point() {
+    let n = LLOYDFPO.ids_per_axis();
+    for pair in 0..n * n {
+        let c = LLOYDFPO.ranked(pair, 0);
+        let child = LLOYDFPO.point(LLOYDFPO.child(pair, c));
+        let p = LLOYDFPO.point(pair);
+        assert_eq!(p, [((c % 4) << 30) | (child[0] >> 2), ((c / 4) << 30) | (child[1] >> 2)], "pair {pair}");
+    }
+}
+
+#[test]
+fn progressive_prefixes_of_16_to_the_k_are_full_octaves() {
+    for tile in [[0u32, 0], [12345, 678], [u32::MAX, 1 << 31]] {
+        let pair = LLOYDFPO.pair(tile[0], tile[1]);
+        for k in 1..=3u32 {
+            // Direct: every depth-k cell (path of k child cells) and its point.
+            let mut want = HashSet::new();
+            let mut stack = vec![(pair, 0u32, [0u32; 2])];
+            while let Some((p, d, pos)) = stack.pop() {
+                if d == k {
+                    let q = LLOYDFPO.point(p);
+                    want.insert([pos[0] | (q[0] >> (2 * d)), pos[1] | (q[1] >> (2 * d))]);
+                    continue;
+                }
+                for c in 0..16u32 {
+                    let shift = 30 - 2 * d;
+                    stack.push((
+                        LLOYDFPO.child(p, c),
+                        d + 1,
+                        [pos[0] | ((c % 4) << shift), pos[1] | ((c / 4) << shift)],
+                    ));
+                }
+            }
+            let got: HashSet<[u32; 2]> = (0..16u32.pow(k)).map(|i| LLOYDFPO.progressive_fixed(tile, i)).collect();
+            assert_eq!(got.len(), 16usize.pow(k), "distinct samples");
+            assert_eq!(got, want, "tile {tile:?}, depth {k}");
+        }
+    }
+}
+
+/// Counts per cell of an 8×8 grid over [0, 1)².
+fn cells(pts: &[[f64; 2]]) -> [[f64; 8]; 8] {
+    let mut c = [[0.0; 8]; 8];
+    for p in pts {
+        c[((p[1] * 8.0) as usize).min(7)][((p[0] * 8.0) as usize).min(7)] += 1.0;
+    }
+    c
+}
+
+fn adaptive(d: &impl Density, w: &ArtWindow) -> Vec<[f64; 2]> {
+    let mut v = Vec::new();
+    LLOYDFPO.adaptive(w, d, |p| v.push(p));
+    v
+}
+
+#[test]
+fn adaptive_counts_follow_the_integral_of_a_ramp_and_a_gaussian() {
+    let w = ArtWindow::new([1000, 2000], [16, 16]).unwrap();
+    let total = 200_000.0;
+    // Ramp ρ = 2N·x: cell (i, j) holds N·(x1² − x0²)/8.
+    let ramp = FnDensity::new(|p: [f64; 2]| 2.0 * total * p[0], 2.0 * total).unwrap();
+    let pts = adaptive(&ramp, &w);
+    let c = cells(&pts);
+    for (j, row) in c.iter().enumerate() {
+        for (i, &got) in row.iter().enumerate() {
+            let (x0, x1) = (i as f64 / 8.0, (i + 1) as f64 / 8.0);
+            let want = total * (x1 * x1 - x0 * x0) / 8.0;
+            assert!((got / want - 1.0).abs() < 0.03, "ramp cell ({i}, {j}): {got} vs {want:.0}");
+        }
+    }
+    assert!((pts.len() as f64 / total - 1.0).abs() < 0.01, "{} samples", pts.len());
+    // Gaussian blob, σ = 0.2 at the centre (≈620k samples, ≥ 1,100 a cell);
+    // cells are compared with the integral by a fine midpoint rule.
+    let sigma: f64 = 0.2;
+    let peak = 2_500_000.0;
+    let g = move |p: [f64; 2]| peak * (-((p[0] - 0.5).powi(2) + (p[1] - 0.5).powi(2)) / (2.0 * sigma * sigma)).exp();
+    let gauss = FnDensity::new(g, peak).unwrap();
+    let pts = adaptive(&gauss, &w);
+    assert!(pts.len() > 100_000);
+    let c = cells(&pts);
+    for (j, row) in c.iter().enumerate() {
+        for (i, &got) in row.iter().enumerate() {
+            let m = 64;
+            let mut want = 0.0;
+            for b in 0..m {
+                for a in 0..m {
+                    let p = [
+                        (i as f64 + (a as f64 + 0.5) / m as f64) / 8.0,
+                        (j as f64 + (b as f64 + 0.5) / m as f64) / 8.0,
+                    ];
+                    want += g(p) / (64.0 * (m * m) as f64);
+                }
+            }
+            assert!((got / want - 1.0).abs() < 0.03, "gauss cell ({i}, {j}): {got} vs {want:.0}");
+        }
+    }
+}
+
+#[test]
+fn zero_density_gets_no_sample_and_images_work_with_a_caller_buffer() {
+    // Left half black (density 0), right half a constant.
+    let (iw, ih) = (37, 21);
+    let px: Vec<f32> = (0..iw * ih).map(|k| if k % iw < iw / 2 { 0.0 } else { 1.0 }).collect();
+    let mut buf = vec![0.0f32; ImageDensity::buffer_len(iw, ih)];
+    let img = ImageDensity::new(&px, iw, ih, 50_000.0, &mut buf).unwrap();
+    let w = ArtWindow::new([7, 7], [8, 8]).unwrap();
+    let pts = adaptive(&img, &w);
+    let edge = (iw / 2) as f64 / iw as f64;
+    assert!(pts.iter().all(|p| p[0] >= edge), "a sample where the density is 0");
+    let want = 50_000.0 * (1.0 - edge);
+    assert!((pts.len() as f64 / want - 1.0).abs() < 0.03, "{} vs {want:.0}", pts.len());
+    // All zero: nothing.
+    let zero = vec![0.0f32; 16];
+    let mut buf = vec![0.0f32; ImageDensity::buffer_len(4, 4)];
+    let img = ImageDensity::new(&zero, 4, 4, 1e6, &mut buf).unwrap();
+    assert!(adaptive(&img, &w).is_empty());
+    // NaN or negative values of a function count as 0.
+    let nan = FnDensity::new(|p: [f64; 2]| if p[0] < 0.5 { f64::NAN } else { -1.0 }, 1e5).unwrap();
+    assert!(adaptive(&nan, &w).is_empty());
+}
+
+#[test]
+fn bad_input_is_an_error_not_a_panic() {
+    assert_eq!(ArtWindow::new([0, 0], [0, 4]), Err(ArtError::EmptyWindow));
+    assert_eq!(ArtWindow::new([0, 0], [4, (1 << 31) + 1]), Err(ArtError::EmptyWindow));
+    let mut buf = vec![0.0f32; 64];
+    assert_eq!(ImageDensity::new(&[], 0, 0, 1.0, &mut buf).err(), Some(ArtError::BadImage));
+    assert_eq!(ImageDensity::new(&[1.0; 4], 2, 2, 1.0, &mut buf[..3]).err(), Some(ArtError::BadImage));
+    assert_eq!(ImageDensity::new(&[1.0, f32::NAN, 0.0, 0.0], 2, 2, 1.0, &mut buf).err(), Some(ArtError::BadDensity));
+    assert_eq!(ImageDensity::new(&[1.0, -1.0, 0.0, 0.0], 2, 2, 1.0, &mut buf).err(), Some(ArtError::BadDensity));
+    assert_eq!(
+        ImageDensity::new(&[1.0, f32::INFINITY, 0.0, 0.0], 2, 2, 1.0, &mut buf).err(),
+        Some(ArtError::BadDensity)
+    );
+    assert_eq!(ImageDensity::new(&[1.0; 4], 2, 2, f64::NAN, &mut buf).err(), Some(ArtError::BadDensity));
+    assert_eq!(FnDensity::new(|_| 1.0, f64::INFINITY).err().map(|_| ()), Some(()));
+    // A child order that is not a permutation.
+    let t = bluegrid::tables::art_lloydfpo::ORDER;
+    let mut order = t;
+    order[5] ^= 0x10;
+    let tables = ArtTables {
+        column_ids: &bluegrid::tables::art_lloydfpo::COLUMN_IDS,
+        kids: &bluegrid::tables::art_lloydfpo::KIDS,
+        points: &bluegrid::tables::art_lloydfpo::POINTS,
+        order: &order,
+    };
+    assert_eq!(Art::new(tables).err(), Some(ArtError::NotPermutation));
+    let tables = ArtTables { order: &t, kids: &[0; 3], ..tables };
+    assert_eq!(Art::new(tables).err(), Some(ArtError::WrongLength));
+}
+
+#[test]
+fn uniform_windows_wrap_and_stay_inside() {
+    let w = ArtWindow::new([u32::MAX - 10, u32::MAX - 3], [40, 30]).unwrap();
+    let mut pts = vec![[0.0f32; 2]; 1200];
+    assert_eq!(LLOYDFPO.fill_uniform(&w, &mut pts), 1200);
+    for (k, p) in pts.iter().enumerate() {
+        let (i, j) = ((k % 40) as f32, (k / 40) as f32);
+        assert!(p[0] >= i / 40.0 && p[0] < (i + 1.0) / 40.0 && p[1] >= j / 30.0 && p[1] < (j + 1.0) / 30.0, "{k}");
+    }
+}
