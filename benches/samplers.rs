@@ -6,6 +6,7 @@
 //! needs the non-default `aa-fpo16`, `aa-fpo32`, `aa-fpo128` tables).
 
 use bluegrid::aa::{self, AaWindow};
+use bluegrid::art::{self, ArtWindow};
 use bluegrid::ldbn::{LdbnHashed, Window, LLOYDFPO, PUSHPULL};
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use rand::rngs::SmallRng;
@@ -84,6 +85,42 @@ fn batched(c: &mut Criterion) {
             })
         });
     }
+    // ART: uniform (one point per tile of a 64×64 window), progressive (the
+    // first 4096 samples of a tile, Algorithm 5.2) and adaptive stippling.
+    g.throughput(Throughput::Elements(BATCH as u64));
+    let tw = ArtWindow::new([1 << 20, 77], [64, 64]).unwrap();
+    g.bench_function(BenchmarkId::new("art_uniform", BATCH), |b| {
+        b.iter(|| {
+            art::LLOYDFPO.fill_uniform(black_box(&tw), &mut buf);
+            black_box(&buf);
+        })
+    });
+    g.bench_function(BenchmarkId::new("art_progressive", BATCH), |b| {
+        b.iter(|| {
+            art::LLOYDFPO.fill_progressive(black_box([5, 9]), &mut buf);
+            black_box(&buf);
+        })
+    });
+    let (img, iw, ih) = stipple_image();
+    let mut mip = vec![0.0f32; art::ImageDensity::buffer_len(iw, ih)];
+    let mean = img.iter().map(|&v| v as f64).sum::<f64>() / img.len() as f64;
+    let density = art::ImageDensity::new(&img, iw, ih, BATCH as f64 / mean, &mut mip).unwrap();
+    let sw = ArtWindow::new([3, 5], [8, 8]).unwrap();
+    let mut count = 0u64;
+    art::LLOYDFPO.adaptive(&sw, &density, |_| count += 1);
+    g.throughput(Throughput::Elements(count));
+    g.bench_function(BenchmarkId::new("art_adaptive_stipple", count), |b| {
+        b.iter(|| {
+            let mut k = 0usize;
+            art::LLOYDFPO.adaptive(black_box(&sw), &density, |p| {
+                if let Some(o) = buf.get_mut(k) {
+                    *o = [p[0] as f32, p[1] as f32];
+                }
+                k += 1;
+            });
+            black_box(&buf);
+        })
+    });
     g.throughput(Throughput::Elements(BATCH as u64));
     g.bench_function(BenchmarkId::new("hammersley_parts", BATCH), |b| {
         b.iter(|| {
@@ -105,6 +142,19 @@ fn batched(c: &mut Criterion) {
         })
     });
     g.finish();
+}
+
+/// A 128×128 stippling workload: darkness of a soft disc with rings.
+fn stipple_image() -> (Vec<f32>, usize, usize) {
+    let n = 128;
+    let img = (0..n * n)
+        .map(|k| {
+            let (x, y) = ((k % n) as f32 / n as f32, (k / n) as f32 / n as f32);
+            let r = ((x - 0.5).powi(2) + (y - 0.5).powi(2)).sqrt();
+            0.1 + 0.9 * (1.0 - (r / 0.4).min(1.0)) * (0.5 + 0.5 * (r * 40.0).cos())
+        })
+        .collect();
+    (img, n, n)
 }
 
 /// The AA patterns compiled into this build: the plain pattern, the shipped
@@ -176,6 +226,14 @@ fn per_point(c: &mut Criterion) {
     });
     let mut rng = SmallRng::seed_from_u64(1);
     g.bench_function("white_smallrng", |b| b.iter(|| black_box([rng.random::<f32>(), rng.random::<f32>()])));
+    // ART progressive: sample i of a tile for random i (Algorithm 5.2).
+    let mut q = 1u32;
+    g.bench_function("art_progressive_random_index", |b| {
+        b.iter(|| {
+            q = q.wrapping_mul(747_796_405).wrapping_add(2_891_336_453);
+            black_box(art::LLOYDFPO.progressive([5, 9], q))
+        })
+    });
     // Random access: a fresh stratum anywhere in the infinite set per call.
     let w = Window::new([0, 0], 1 << 16).unwrap();
     let mut k = 0u32;

@@ -169,9 +169,16 @@ impl<'a> Art<'a> {
     /// The child pair of `pair` in child cell `c = cy·4 + cx`.
     #[inline]
     pub fn child(&self, pair: usize, c: u32) -> usize {
-        let (col, row) = (pair % self.n, pair / self.n);
+        let [col, row] = self.child_ids([pair % self.n, pair / self.n], c);
+        row * self.n + col
+    }
+
+    /// The child column and row IDs of `[col, row]` in child cell `c`
+    /// (no division: the hot paths carry IDs, not pair indices).
+    #[inline]
+    fn child_ids(&self, ids: [usize; 2], c: u32) -> [usize; 2] {
         let k = |id: usize, d: u32| self.t.kids.get(4 * id + d as usize).copied().unwrap_or(0) as usize;
-        k(row, c / SUB) * self.n + k(col, c % SUB)
+        [k(ids[0], c % SUB), k(ids[1], c / SUB)]
     }
 
     /// The child cell of `pair` at rank `r` (0..16).
@@ -207,19 +214,19 @@ impl<'a> Art<'a> {
     /// octave.
     #[inline]
     pub fn progressive_fixed(&self, tile: [u32; 2], i: u32) -> [u32; 2] {
-        let mut pair = self.pair(tile[0], tile[1]);
+        let mut ids = [self.column_id(tile[0]), self.column_id(tile[1])];
         let (mut i, mut shift) = (i, 0u32);
         let mut pos = [0u32; 2];
         while i > 0 {
-            let c = self.ranked(pair, i & 15);
-            pair = self.child(pair, c);
+            let c = self.ranked(ids[1] * self.n + ids[0], i & 15);
+            ids = self.child_ids(ids, c);
             // The child cell's origin at this depth: 2 bits per level.
             pos[0] |= (c % SUB) << (30 - shift);
             pos[1] |= (c / SUB) << (30 - shift);
             shift += 2;
             i >>= 4;
         }
-        let p = self.point(pair);
+        let p = self.point(ids[1] * self.n + ids[0]);
         [pos[0] | shr(p[0], shift), pos[1] | shr(p[1], shift)]
     }
 
@@ -229,13 +236,50 @@ impl<'a> Art<'a> {
         self.progressive_fixed(tile, i).map(crate::parts::to_f32)
     }
 
-    /// The first `out.len()` samples of a tile, in [0, 1)²; the prefix of
-    /// length 16ᵏ is the full octave at depth k.
+    /// The first `out.len()` samples of a tile, in [0, 1)² (sample i in
+    /// `out[i]`, equal to [`Art::progressive`]); the prefix of length 16ᵏ is
+    /// the full octave at depth k. Walks the subdivision depth first, so
+    /// each sample costs one child step instead of a walk from the top.
     pub fn fill_progressive(&self, tile: [u32; 2], out: &mut [[f32; 2]]) -> usize {
-        for (i, o) in out.iter_mut().enumerate() {
-            *o = self.progressive(tile, i as u32);
+        let n = out.len() as u64;
+        if n == 0 {
+            return 0;
         }
+        let ids = [self.column_id(tile[0]), self.column_id(tile[1])];
+        out[0] = self.point(ids[1] * self.n + ids[0]).map(crate::parts::to_f32);
+        self.fill_below(ids, [0, 0], 0, 0, out);
         out.len()
+    }
+
+    /// Writes the samples of the subtree of a depth-`depth` tile whose point
+    /// is sample `base`: child rank r carries sample base + r·16^depth.
+    fn fill_below(&self, ids: [usize; 2], pos: [u32; 2], depth: u32, base: u64, out: &mut [[f32; 2]]) {
+        let n = out.len() as u64;
+        if depth >= MAX_DEPTH {
+            return;
+        }
+        let step = 1u64 << (4 * depth);
+        let shift = 30 - 2 * depth;
+        let pair = ids[1] * self.n + ids[0];
+        for r in 0..16u64 {
+            let idx = base + r * step;
+            if idx >= n {
+                break;
+            }
+            let c = self.ranked(pair, r as u32);
+            let kid = self.child_ids(ids, c);
+            let kpos = [pos[0] | ((c % SUB) << shift), pos[1] | ((c / SUB) << shift)];
+            if r != 0 {
+                let p = self.point(kid[1] * self.n + kid[0]);
+                let d = 2 * (depth + 1);
+                if let Some(o) = out.get_mut(idx as usize) {
+                    *o = [crate::parts::to_f32(kpos[0] | shr(p[0], d)), crate::parts::to_f32(kpos[1] | shr(p[1], d))];
+                }
+            }
+            if idx + (step << 4) < n {
+                self.fill_below(kid, kpos, depth + 1, idx, out);
+            }
+        }
     }
 
     /// Adaptive sampling (§5.7.2): samples of the window following
@@ -251,9 +295,9 @@ impl<'a> Art<'a> {
         let area = 1.0 / (w.size[0] as f64 * w.size[1] as f64);
         for j in 0..w.size[1] {
             for i in 0..w.size[0] {
-                let pair = self.pair(w.origin[0].wrapping_add(i), w.origin[1].wrapping_add(j));
+                let ids = [self.column_id(w.origin[0].wrapping_add(i)), self.column_id(w.origin[1].wrapping_add(j))];
                 let cell = Cell { tile: [i, j], pos: [0, 0], depth: 0, base: 0 };
-                self.descend(w, density, area, pair, &cell, true, &mut f);
+                self.descend(w, density, area, ids, &cell, true, &mut f);
             }
         }
     }
@@ -267,7 +311,7 @@ impl<'a> Art<'a> {
         w: &ArtWindow,
         density: &impl Density,
         area: f64,
-        pair: usize,
+        ids: [usize; 2],
         cell: &Cell,
         new_point: bool,
         f: &mut impl FnMut([f64; 2]),
@@ -275,6 +319,7 @@ impl<'a> Art<'a> {
         let size = 1.0 / (1u64 << (2 * cell.depth)) as f64;
         let (sx, sy) = (1.0 / w.size[0] as f64, 1.0 / w.size[1] as f64);
         let origin = [cell.tile[0] as f64 + fx(cell.pos[0]), cell.tile[1] as f64 + fx(cell.pos[1])];
+        let pair = ids[1] * self.n + ids[0];
         if new_point {
             let p = self.point(pair);
             let at = [(origin[0] + fx(p[0]) * size) * sx, (origin[1] + fx(p[1]) * size) * sy];
@@ -288,11 +333,17 @@ impl<'a> Art<'a> {
         let step = 16u64.pow(cell.depth);
         let lo = [origin[0] * sx, origin[1] * sy];
         let hi = [(origin[0] + size) * sx, (origin[1] + size) * sy];
-        if (cell.base + step) as f64 + 0.5 >= clean(density.max_over(lo, hi)) * area {
+        let bound = clean(density.max_over(lo, hi)) * area;
+        if (cell.base + step) as f64 + 0.5 >= bound {
             return;
         }
         let shift = 30 - 2 * cell.depth;
         for r in 0..16u32 {
+            // Ranks carry increasing indices: once one cannot pass anywhere
+            // in this cell, neither can any later rank or its subtree.
+            if (cell.base + r as u64 * step) as f64 + 0.5 >= bound {
+                break;
+            }
             let c = self.ranked(pair, r);
             let child = Cell {
                 tile: cell.tile,
@@ -301,7 +352,7 @@ impl<'a> Art<'a> {
                 base: cell.base + r as u64 * step,
             };
             // Rank 0 shares the parent's point: already decided above.
-            self.descend(w, density, area, self.child(pair, c), &child, r != 0, f);
+            self.descend(w, density, area, self.child_ids(ids, c), &child, r != 0, f);
         }
     }
 }
@@ -414,6 +465,8 @@ pub struct ImageDensity<'a> {
     scale: f64,
     levels: &'a [f32],
     count: usize,
+    /// Per mip level: offset into `levels` and width.
+    level: [(usize, usize); 64],
 }
 
 impl<'a> ImageDensity<'a> {
@@ -464,17 +517,15 @@ impl<'a> ImageDensity<'a> {
             lh = nh;
             count += 1;
         }
-        Ok(ImageDensity { w, h, scale, levels: buffer, count })
-    }
-
-    fn level(&self, k: usize) -> (usize, usize, usize) {
-        let (mut w, mut h, mut at) = (self.w, self.h, 0);
-        for _ in 0..k {
-            at += w * h;
-            w = w.div_ceil(2);
-            h = h.div_ceil(2);
+        let mut level = [(0, 0); 64];
+        let (mut lw, mut lh, mut at) = (w, h, 0);
+        for slot in level.iter_mut().take(count) {
+            *slot = (at, lw);
+            at += lw * lh;
+            lw = lw.div_ceil(2);
+            lh = lh.div_ceil(2);
         }
-        (at, w, h)
+        Ok(ImageDensity { w, h, scale, levels: buffer, count, level })
     }
 }
 
@@ -496,7 +547,7 @@ impl Density for ImageDensity<'_> {
             r = r.map(|v| v / 2);
             k += 1;
         }
-        let (at, w, _) = self.level(k);
+        let (at, w) = self.level[k];
         let mut m = 0.0f32;
         for y in r[2]..=r[3] {
             for x in r[0]..=r[1] {

@@ -69,6 +69,17 @@ fn progressive_prefixes_of_16_to_the_k_are_full_octaves() {
     }
 }
 
+#[test]
+fn batched_progressive_equals_random_access() {
+    for n in [1usize, 15, 16, 17, 255, 4097, 70_000] {
+        let mut out = vec![[0.0f32; 2]; n];
+        LLOYDFPO.fill_progressive([321, 654], &mut out);
+        for (i, p) in out.iter().enumerate() {
+            assert_eq!(*p, LLOYDFPO.progressive([321, 654], i as u32), "n {n}, sample {i}");
+        }
+    }
+}
+
 /// Counts per cell of an 8×8 grid over [0, 1)².
 fn cells(pts: &[[f64; 2]]) -> [[f64; 8]; 8] {
     let mut c = [[0.0; 8]; 8];

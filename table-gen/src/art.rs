@@ -701,3 +701,71 @@ pub fn adaptive_points(a: &Art<'_>, n: usize, seed: u64, kind: DensityKind) -> R
     a.adaptive(&w, &d, |p| out.push(p));
     Ok(out)
 }
+
+/// The ART section of the report: uniform and progressive quality in the
+/// plane, and how adaptive counts follow the density's integral.
+pub fn study_markdown(seed: u64) -> Result<String, String> {
+    use std::fmt::Write as _;
+    let l = Loaded::from_profile("lloydfpo")?;
+    let a = l.tiles()?;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "Table `art-lloydfpo` ({} bytes): the optimised 96×96 torus has dmin {:.3}, ν_eff {:.3}. \
+         Windows in the plane, seed {seed}.\n",
+        a.table_bytes(),
+        l.reference.0,
+        l.reference.1
+    );
+    let _ = writeln!(s, "| set | points | dmin | ν_eff | anisotropy (dB) |\n|---|---:|---:|---:|---:|");
+    let mut row = |name: &str, pts: &[Point]| -> Result<(), String> {
+        let q = crate::aa::Quality::of(pts, false)?;
+        let _ = writeln!(s, "| {name} | {} | {:.3} | {:.3} | {:.2} |", pts.len(), q.dmin, q.nu_eff, q.anisotropy);
+        Ok(())
+    };
+    row("uniform, 64×64 tiles", &uniform_points(&a, 4096, seed)?)?;
+    for n in [256, 1000, 2000, 4096, 10000, 65536] {
+        let label = if (n as f64).log(16.0).fract() == 0.0 {
+            "progressive, full octave"
+        } else {
+            "progressive, between octaves"
+        };
+        row(label, &progressive_points(&a, n, seed))?;
+    }
+    let _ = writeln!(
+        s,
+        "\n| density | expected | drawn | worst 8×8 cell vs its integral (cells ≥ 1,000 expected) |\n|---|---:|---:|---:|"
+    );
+    for kind in [DensityKind::Ramp, DensityKind::Gauss] {
+        let n = 200_000;
+        let pts = adaptive_points(&a, n, seed, kind)?;
+        let mut cells = [[0.0f64; 8]; 8];
+        for p in &pts {
+            cells[((p[1] * 8.0) as usize).min(7)][((p[0] * 8.0) as usize).min(7)] += 1.0;
+        }
+        let scale = n as f64 / kind.integral();
+        let mut worst = 0.0f64;
+        for (j, row) in cells.iter().enumerate() {
+            for (i, &got) in row.iter().enumerate() {
+                let m = 32;
+                let mut want = 0.0;
+                for b in 0..m {
+                    for c in 0..m {
+                        let p = [
+                            (i as f64 + (c as f64 + 0.5) / m as f64) / 8.0,
+                            (j as f64 + (b as f64 + 0.5) / m as f64) / 8.0,
+                        ];
+                        want += scale * kind.shape(p) / (64.0 * (m * m) as f64);
+                    }
+                }
+                // Sparse cells (the Gaussian's corners) measure counting
+                // noise, not the dither: judge cells with ≥ 1,000 samples.
+                if want >= 1000.0 {
+                    worst = worst.max((got / want - 1.0).abs());
+                }
+            }
+        }
+        let _ = writeln!(s, "| {kind:?} | {n} | {} | {:.2}% |", pts.len(), 100.0 * worst);
+    }
+    Ok(s)
+}

@@ -282,6 +282,11 @@ pub fn run(opts: &ReportOptions, show_progress: bool) -> Result<PathBuf, String>
         crate::ldbn::trade_study(&[32, 64, 128], &[1, 2, 4, 8, 16, 32], 1, Some(&opts.out.join("cache")), |m| {
             bar.set_message(format!("LDBN trade study: {m}"))
         })?;
+    bar.set_message("ART: uniform, progressive, adaptive");
+    let art = format!(
+        "\n## ART: uniform, progressive and adaptive (compare thesis Fig. 5.10, 5.17)\n\n{}",
+        crate::art::study_markdown(opts.seed.max(3))?
+    );
     bar.set_message("AA Patterns: table sizes and profiles");
     let aa = crate::aa::trade_study(&["fpo16", "fpo32", "fpo", "fpo128", "pushpull", "step"], [1 << 31, -(1 << 33)])?;
     bar.finish_and_clear();
@@ -302,7 +307,7 @@ pub fn run(opts: &ReportOptions, show_progress: bool) -> Result<PathBuf, String>
          ≈1M-point window; `cargo bench` has the criterion figures.\n\n{}",
         crate::aa::trade_markdown(&aa)
     );
-    write(&path, &(markdown(&rows, opts) + &pushpull_markdown(&table, &scaling, opts.n) + &ldbn + &aa))?;
+    write(&path, &(markdown(&rows, opts) + &pushpull_markdown(&table, &scaling, opts.n) + &ldbn + &aa + &art))?;
     Ok(path)
 }
 
