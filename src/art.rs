@@ -69,6 +69,9 @@ impl core::error::Error for ArtError {}
 pub struct ArtTables<'a> {
     /// 32×4: the ID of column x at `[x mod 32][2·T(q−1) + T(q)]`, q = x/32.
     pub column_ids: &'a [u8],
+    /// The column IDs of the periodic optimisation torus (T's first P
+    /// letters, wrapped): the periodic variant of the tiling.
+    pub torus_ids: &'a [u8],
     /// N×4: the child column IDs of each column ID, left to right.
     pub kids: &'a [u8],
     /// N²×2: the point of each ID pair `row·N + col` in its tile.
@@ -98,6 +101,16 @@ impl<'a> Art<'a> {
         let mut i = 0;
         while i < t.kids.len() {
             if t.kids[i] as usize >= n {
+                return Err(ArtError::BadId);
+            }
+            i += 1;
+        }
+        if t.torus_ids.is_empty() {
+            return Err(ArtError::WrongLength);
+        }
+        i = 0;
+        while i < t.torus_ids.len() {
+            if t.torus_ids[i] as usize >= n {
                 return Err(ArtError::BadId);
             }
             i += 1;
@@ -151,6 +164,25 @@ impl<'a> Art<'a> {
         }
     }
 
+    /// Period of the periodic variant, in tiles (96 for the shipped table).
+    pub const fn period(&self) -> u32 {
+        self.t.torus_ids.len() as u32
+    }
+
+    /// The column ID of `x` in the periodic variant: the tiling of T's first
+    /// [`Art::period`] letters repeated, i.e. the optimisation torus itself.
+    #[inline]
+    pub fn column_id_periodic(&self, x: u32) -> usize {
+        let p = self.t.torus_ids.len().max(1) as u32;
+        self.t.torus_ids.get((x % p) as usize).copied().unwrap_or(0) as usize
+    }
+
+    /// Uniform sampling of the periodic variant: as [`Art::fill_uniform`],
+    /// but the window repeats every [`Art::period`] tiles.
+    pub fn fill_uniform_periodic(&self, w: &ArtWindow, out: &mut [[f32; 2]]) -> usize {
+        self.fill_with(w, out, |a, x| a.column_id_periodic(x))
+    }
+
     /// The ID pair of top-level tile (x, y).
     #[inline]
     pub fn pair(&self, x: u32, y: u32) -> usize {
@@ -191,15 +223,20 @@ impl<'a> Art<'a> {
     /// row, mapped to [0, 1)² (x by the window width, y by its height).
     /// Returns how many were written (stops when `out` is full).
     pub fn fill_uniform(&self, w: &ArtWindow, out: &mut [[f32; 2]]) -> usize {
+        self.fill_with(w, out, |a, x| a.column_id(x))
+    }
+
+    #[inline]
+    fn fill_with(&self, w: &ArtWindow, out: &mut [[f32; 2]], id: impl Fn(&Self, u32) -> usize) -> usize {
         let (sx, sy) = (1.0 / w.size[0] as f64, 1.0 / w.size[1] as f64);
         let mut k = 0;
         for j in 0..w.size[1] {
-            let row = self.column_id(w.origin[1].wrapping_add(j)) * self.n;
+            let row = id(self, w.origin[1].wrapping_add(j)) * self.n;
             for i in 0..w.size[0] {
                 if k >= out.len() {
                     return k;
                 }
-                let pt = self.point(row + self.column_id(w.origin[0].wrapping_add(i)));
+                let pt = self.point(row + id(self, w.origin[0].wrapping_add(i)));
                 out[k] = [unit(i, pt[0], sx), unit(j, pt[1], sy)];
                 k += 1;
             }
@@ -564,7 +601,13 @@ macro_rules! profile {
         #[doc = $doc]
         pub const $name: Art<'static> = {
             use crate::tables::$module as t;
-            let tables = ArtTables { column_ids: &t::COLUMN_IDS, kids: &t::KIDS, points: &t::POINTS, order: &t::ORDER };
+            let tables = ArtTables {
+                column_ids: &t::COLUMN_IDS,
+                torus_ids: &t::TORUS_IDS,
+                kids: &t::KIDS,
+                points: &t::POINTS,
+                order: &t::ORDER,
+            };
             match Art::new(tables) {
                 Ok(a) => a,
                 Err(_) => panic!("build.rs validated this table"),

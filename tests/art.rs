@@ -182,6 +182,7 @@ fn bad_input_is_an_error_not_a_panic() {
     order[5] ^= 0x10;
     let tables = ArtTables {
         column_ids: &bluegrid::tables::art_lloydfpo::COLUMN_IDS,
+        torus_ids: &bluegrid::tables::art_lloydfpo::TORUS_IDS,
         kids: &bluegrid::tables::art_lloydfpo::KIDS,
         points: &bluegrid::tables::art_lloydfpo::POINTS,
         order: &order,
@@ -189,6 +190,26 @@ fn bad_input_is_an_error_not_a_panic() {
     assert_eq!(Art::new(tables).err(), Some(ArtError::NotPermutation));
     let tables = ArtTables { order: &t, kids: &[0; 3], ..tables };
     assert_eq!(Art::new(tables).err(), Some(ArtError::WrongLength));
+}
+
+#[test]
+fn the_periodic_variant_repeats_every_period_and_uses_every_id() {
+    let p = LLOYDFPO.period();
+    assert_eq!(p, 96);
+    let ids: HashSet<usize> = (0..p).map(|x| LLOYDFPO.column_id_periodic(x)).collect();
+    assert_eq!(ids.len(), 64);
+    let w = ArtWindow::new([5, 7], [2 * p, 3]).unwrap();
+    let mut pts = vec![[0.0f32; 2]; (2 * p * 3) as usize];
+    LLOYDFPO.fill_uniform_periodic(&w, &mut pts);
+    for k in 0..pts.len() {
+        let (i, j) = (k as u32 % (2 * p), k as u32 / (2 * p));
+        if i >= p {
+            // Same in-tile offset one period to the right.
+            let a = pts[(j * 2 * p + i - p) as usize];
+            let (ua, ub) = (a[0] * (2 * p) as f32 - (i - p) as f32, pts[k][0] * (2 * p) as f32 - i as f32);
+            assert!((ua - ub).abs() < 1e-3 && (a[1] - pts[k][1]).abs() < 1e-6, "tile {i}, {j}");
+        }
+    }
 }
 
 #[test]

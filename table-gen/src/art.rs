@@ -569,8 +569,10 @@ pub fn encode(
         Param { name: "reference_dmin_e4".into(), value: (reference.dmin * 1e4).round() as i64 },
         Param { name: "reference_nu_eff_e4".into(), value: (reference.nu_eff * 1e4).round() as i64 },
     ];
+    let torus: Vec<u8> = t.env.col.iter().map(|&c| c as u8).collect();
     let arrays = vec![
         Array::from_u8("column_ids", vec![32, 4], &flat_table),
+        Array::from_u8("torus_ids", vec![torus.len() as u32], &torus),
         Array::from_u8("kids", vec![n, SUB as u32], &kids),
         Array::from_u32("points", vec![n * n, 2], &points),
         Array::from_u64("order", vec![n * n], &order),
@@ -589,6 +591,8 @@ pub struct Loaded {
     pub points: Vec<u32>,
     /// N² child orders.
     pub order: Vec<u64>,
+    /// Column IDs of the periodic optimisation torus.
+    pub torus_ids: Vec<u8>,
     /// dmin and ν_eff of the optimised torus.
     pub reference: (f64, f64),
 }
@@ -610,13 +614,20 @@ impl Loaded {
             kids: get("kids").into_iter().map(|v| v as u8).collect(),
             points: get("points").into_iter().map(|v| v as u32).collect(),
             order: get("order"),
+            torus_ids: get("torus_ids").into_iter().map(|v| v as u8).collect(),
             reference: (p("reference_dmin_e4"), p("reference_nu_eff_e4")),
         })
     }
 
     /// The runtime tile set over these arrays.
     pub fn tiles(&self) -> Result<Art<'_>, String> {
-        let t = ArtTables { column_ids: &self.column_ids, kids: &self.kids, points: &self.points, order: &self.order };
+        let t = ArtTables {
+            column_ids: &self.column_ids,
+            torus_ids: &self.torus_ids,
+            kids: &self.kids,
+            points: &self.points,
+            order: &self.order,
+        };
         Art::new(t).map_err(|e| e.to_string())
     }
 }

@@ -136,8 +136,8 @@ pub fn check_aa(table: &Table) -> Result<(), String> {
     Ok(())
 }
 
-/// ART: N ≤ 255 IDs per axis; the 32×4 column-ID table and the N×4 child
-/// IDs name IDs; 2·N² points; and for each of the N² ID pairs a child order
+/// ART: N ≤ 255 IDs per axis; the 32×4 column-ID table, the periodic
+/// torus' column IDs and the N×4 child IDs name IDs; 2·N² points; and for each of the N² ID pairs a child order
 /// (16 nibbles) that is a permutation of 0..16 whose first entry is the
 /// child cell holding the pair's own point (top two bits per axis).
 pub fn check_art(table: &Table) -> Result<(), String> {
@@ -149,6 +149,10 @@ pub fn check_art(table: &Table) -> Result<(), String> {
     let col = values(table, "column_ids", ElemType::U8)?;
     if col.len() != 128 || col.iter().any(|&c| c >= n && c != 255) {
         return Err("`column_ids` must hold 32×4 IDs below `ids` (255 for combinations that never occur)".into());
+    }
+    let torus = values(table, "torus_ids", ElemType::U8)?;
+    if torus.is_empty() || torus.iter().any(|&c| c >= n) {
+        return Err("`torus_ids` must hold at least one column ID below `ids`".into());
     }
     let kids = values(table, "kids", ElemType::U8)?;
     if kids.len() as u64 != 4 * n || kids.iter().any(|&k| k >= n) {
