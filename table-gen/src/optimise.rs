@@ -485,44 +485,27 @@ impl Optimiser {
         self.shift(first as usize, [sx / k, sy / k]);
     }
 
-    /// One serial Lloyd pass: each point (or group) moves to its centroid; a
-    /// group moves by the average of its members' displacements (Alg. 3.2).
+    /// One serial Lloyd pass: each group (a lone point by default) moves by
+    /// the average of its members' displacements to their centroids
+    /// (Alg. 3.2).
     pub fn lloyd_iteration(&mut self) -> usize {
         let before = self.moves;
-        if self.members.iter().all(|m| m.len() == 1) {
-            for i in 0..self.len() {
-                let c = self.lloyd_target(i);
-                self.shift(i, c);
-            }
-        } else {
-            for g in 0..self.members.len() {
-                self.group_step(g, Optimiser::lloyd_target);
-            }
+        for g in 0..self.members.len() {
+            self.group_step(g, Optimiser::lloyd_target);
         }
         self.moves - before
     }
 
-    /// One Lloyd–FPO pass (§5.4.1): each visited point takes an FPO step,
-    /// then a Lloyd step in its new cell. With groups, groups are visited
-    /// instead and each step is the mean over the group's members.
+    /// One Lloyd–FPO pass (§5.4.1): each group (a lone point by default),
+    /// in a seeded random order, takes an FPO step, then a Lloyd step in its
+    /// new cell, each the mean over its members.
     pub fn lloyd_fpo_iteration(&mut self, seed: u64) -> usize {
         let before = self.moves;
-        if self.members.iter().all(|m| m.len() == 1) {
-            let mut order: Vec<usize> = (0..self.len()).collect();
-            order.shuffle(&mut rng(seed));
-            for i in order {
-                let f = self.fpo_target(i);
-                self.shift(i, f);
-                let c = self.lloyd_target(i);
-                self.shift(i, c);
-            }
-        } else {
-            let mut order: Vec<usize> = (0..self.members.len()).collect();
-            order.shuffle(&mut rng(seed));
-            for g in order {
-                self.group_step(g, Optimiser::fpo_target);
-                self.group_step(g, Optimiser::lloyd_target);
-            }
+        let mut order: Vec<usize> = (0..self.members.len()).collect();
+        order.shuffle(&mut rng(seed));
+        for g in order {
+            self.group_step(g, Optimiser::fpo_target);
+            self.group_step(g, Optimiser::lloyd_target);
         }
         self.moves - before
     }
