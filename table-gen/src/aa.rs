@@ -346,34 +346,14 @@ impl Default for Options {
 pub struct Made {
     /// The structural map.
     pub structure: Structure,
-    /// Its threshold values, as stored.
-    pub thresholds: Vec<u64>,
     /// The periodic pattern optimised.
     pub periodic: Periodic,
-    /// Displacements `[row][col][x, y]` in 2⁻¹² grid steps.
-    pub displacements: Vec<i16>,
-    /// Bucket width exponent of the direct ID table.
-    pub bucket_bits: u32,
-    /// Per bucket: ID at its lower edge.
-    pub bucket_base: Vec<u16>,
-    /// Per bucket: its threshold or `u64::MAX`.
-    pub bucket_thr: Vec<u64>,
+    /// The runtime arrays: thresholds, buckets and the displacement map
+    /// `[row][col][x, y]` in 2⁻¹² grid steps.
+    pub arrays: Loaded,
     /// The optimised periodic set, with the quantised displacements, on the
     /// unit torus.
     pub points: Vec<Point>,
-}
-
-impl Made {
-    /// The runtime view of this table.
-    pub fn tables(&self) -> AaTables<'_> {
-        AaTables {
-            thresholds: self.thresholds.as_slice(),
-            bucket_bits: self.bucket_bits,
-            bucket_base: &self.bucket_base,
-            bucket_thr: &self.bucket_thr,
-            displacements: &self.displacements,
-        }
-    }
 }
 
 /// What `progress` hears from [`make`]: the stage and its position.
@@ -498,7 +478,8 @@ pub fn make_with_alpha(a: u64, opts: &Options, progress: &mut dyn FnMut(Progress
         .collect();
     let thresholds = s.values();
     let (bucket_bits, bucket_base, bucket_thr) = crate::checks::aa_buckets(&thresholds, set_range(a))?;
-    Ok(Made { structure: s, thresholds, periodic: per, displacements, bucket_bits, bucket_base, bucket_thr, points })
+    let arrays = Loaded { a, thresholds, bucket_bits, bucket_base, bucket_thr, displacements };
+    Ok(Made { structure: s, periodic: per, arrays, points })
 }
 
 /// dmin (relative to r_max) and ν_eff (units of √n) of a point set.
@@ -563,17 +544,17 @@ pub fn encode(made: &Made, opts: &Options, reference: &Quality) -> Result<Vec<u8
         Param { name: "p".into(), value: made.periodic.p as i64 },
         Param { name: "q".into(), value: made.periodic.q as i64 },
         Param { name: "points".into(), value: made.periodic.grid.len() as i64 },
-        Param { name: "bucket_bits".into(), value: made.bucket_bits as i64 },
+        Param { name: "bucket_bits".into(), value: made.arrays.bucket_bits as i64 },
         Param { name: "seed".into(), value: opts.seed as i64 },
         Param { name: "reference_dmin_e4".into(), value: (reference.dmin * 1e4).round() as i64 },
         Param { name: "reference_nu_eff_e4".into(), value: (reference.nu_eff * 1e4).round() as i64 },
     ];
     let arrays = vec![
         Array::from_u64("alpha_half", vec![1], &[made.structure.a]),
-        Array::from_u64("thresholds", vec![made.thresholds.len() as u32], &made.thresholds),
-        Array::from_u16("bucket_base", vec![made.bucket_base.len() as u32], &made.bucket_base),
-        Array::from_u64("bucket_thr", vec![made.bucket_thr.len() as u32], &made.bucket_thr),
-        Array::from_i16("displacements", vec![n, n, 2], &made.displacements),
+        Array::from_u64("thresholds", vec![made.arrays.thresholds.len() as u32], &made.arrays.thresholds),
+        Array::from_u16("bucket_base", vec![made.arrays.bucket_base.len() as u32], &made.arrays.bucket_base),
+        Array::from_u64("bucket_thr", vec![made.arrays.bucket_thr.len() as u32], &made.arrays.bucket_thr),
+        Array::from_i16("displacements", vec![n, n, 2], &made.arrays.displacements),
     ];
     format::encode(SamplerKind::Aa, &opts.table_name(), params, arrays).map_err(|e| e.to_string())
 }
@@ -612,26 +593,23 @@ impl Loaded {
 
     /// Reads `tables/aa-<profile>.bin` of the workspace.
     pub fn from_profile(profile: &str) -> Result<Loaded, String> {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("..")
-            .join("tables")
-            .join(format!("aa-{profile}.bin"));
-        let bytes = std::fs::read(&path)
-            .map_err(|e| format!("{}: {e} (run `table-gen aa --profile {profile}`)", path.display()))?;
-        let table = format::decode(&bytes).map_err(|e| format!("{}: {e}", path.display()))?;
-        Loaded::from_table(&table)
+        Loaded::from_table(&crate::shipped_table(&format!("aa-{profile}"))?)
     }
 
-    /// The runtime pattern over these arrays.
-    pub fn pattern(&self) -> Result<Aa<'_>, String> {
-        let tables = AaTables {
+    /// The runtime view of these arrays.
+    pub fn tables(&self) -> AaTables<'_> {
+        AaTables {
             thresholds: &self.thresholds,
             bucket_bits: self.bucket_bits,
             bucket_base: &self.bucket_base,
             bucket_thr: &self.bucket_thr,
             displacements: &self.displacements,
-        };
-        Aa::new(self.a, tables).map_err(|e| e.to_string())
+        }
+    }
+
+    /// The runtime pattern over these arrays.
+    pub fn pattern(&self) -> Result<Aa<'_>, String> {
+        Aa::new(self.a, self.tables()).map_err(|e| e.to_string())
     }
 }
 
@@ -660,9 +638,7 @@ pub struct TradeRow {
 pub fn trade_study(profiles: &[&str], origin: [i64; 2]) -> Result<Vec<TradeRow>, String> {
     let mut rows = Vec::new();
     for &profile in profiles {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../tables").join(format!("aa-{profile}.bin"));
-        let table = format::decode(&std::fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?)
-            .map_err(|e| e.to_string())?;
+        let table = crate::shipped_table(&format!("aa-{profile}"))?;
         let l = Loaded::from_table(&table)?;
         let a = l.pattern()?;
         let p = |k: &str| table.param(k).unwrap_or(0);

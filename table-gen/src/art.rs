@@ -600,12 +600,7 @@ pub struct Loaded {
 impl Loaded {
     /// Reads `tables/art-<profile>.bin` of the workspace.
     pub fn from_profile(profile: &str) -> Result<Loaded, String> {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("..")
-            .join("tables")
-            .join(format!("art-{profile}.bin"));
-        let bytes = std::fs::read(&path).map_err(|e| format!("{}: {e} (run `table-gen art`)", path.display()))?;
-        let table = crate::format::decode(&bytes).map_err(|e| format!("{}: {e}", path.display()))?;
+        let table = crate::shipped_table(&format!("art-{profile}"))?;
         crate::checks::check_art(&table)?;
         let get = |name: &str| table.array(name).map(|a| a.values_u64()).unwrap_or_default();
         let p = |k: &str| table.param(k).unwrap_or(0) as f64 / 1e4;

@@ -360,8 +360,7 @@ fn run(cli: Cli) -> Result<(), String> {
                 t.elapsed().as_secs_f64()
             );
             let reference = aa::Quality::of(&made.points, true)?;
-            let tables = made.tables();
-            let runtime = bluegrid::aa::Aa::new(made.structure.a, tables).map_err(|e| e.to_string())?;
+            let runtime = made.arrays.pattern()?;
             let pts = aa::window_points(&runtime, 4096, [1 << 31, -(1 << 33)])?;
             let out = aa::Quality::of(&pts, false)?;
             eprintln!(

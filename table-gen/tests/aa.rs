@@ -80,8 +80,7 @@ fn loaded(profile: &str) -> Loaded {
 }
 
 fn reference(profile: &str) -> (f64, f64) {
-    let path = format!("{}/../tables/aa-{profile}.bin", env!("CARGO_MANIFEST_DIR"));
-    let t = format::decode(&std::fs::read(path).unwrap()).unwrap();
+    let t = table_gen::shipped_table(&format!("aa-{profile}")).unwrap();
     (t.param("reference_dmin_e4").unwrap() as f64 / 1e4, t.param("reference_nu_eff_e4").unwrap() as f64 / 1e4)
 }
 
@@ -165,8 +164,7 @@ fn bad_input_is_an_error() {
     assert!(aa::structure(0, Limit::Ids(10)).is_err());
     assert!(minimise_band(&mut [[0.1, 0.2]], &[0], &Band::default(), |_, _| {}).is_err());
     // A table whose buckets do not match its thresholds fails the build check.
-    let path = format!("{}/../tables/aa-fpo16.bin", env!("CARGO_MANIFEST_DIR"));
-    let t = format::decode(&std::fs::read(path).unwrap()).unwrap();
+    let t = table_gen::shipped_table("aa-fpo16").unwrap();
     assert!(table_gen::checks::check(&t).is_ok());
     let mut arrays = t.arrays.clone();
     let b = arrays.iter_mut().find(|a| a.name == "bucket_base").unwrap();

@@ -169,8 +169,7 @@ fn regenerating_the_table_is_bit_for_bit() {
 #[test]
 fn a_table_whose_child_orders_are_not_permutations_fails_the_check() {
     use table_gen::format;
-    let path = format!("{}/../tables/art-lloydfpo.bin", env!("CARGO_MANIFEST_DIR"));
-    let t = format::decode(&std::fs::read(path).unwrap()).unwrap();
+    let t = table_gen::shipped_table("art-lloydfpo").unwrap();
     assert!(table_gen::checks::check(&t).is_ok());
     let mut arrays = t.arrays.clone();
     let o = arrays.iter_mut().find(|a| a.name == "order").unwrap();

@@ -64,8 +64,7 @@ fn spectrum_follows_the_reference() {
 
 /// A shipped table file, decoded.
 fn shipped(name: &str) -> table_gen::format::Table {
-    let path = format!("{}/../tables/{name}.bin", env!("CARGO_MANIFEST_DIR"));
-    table_gen::format::decode(&std::fs::read(path).unwrap()).unwrap()
+    table_gen::shipped_table(name).unwrap()
 }
 
 #[test]
