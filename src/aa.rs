@@ -573,27 +573,20 @@ impl AaWindow {
     }
 }
 
-/// ⌈√v⌉ for v ≥ 0 without libm: Newton in integers from an f64 guess.
+/// ⌈√v⌉ for v ≥ 1 (1 below), by the integer square root of ⌈v⌉; sides
+/// beyond [`MAX_SIDE`] come back as `MAX_SIDE + 1`, which windows refuse.
 fn ceil_sqrt(v: f64) -> u64 {
     if v.is_nan() || v < 1.0 {
         return 1;
     }
-    let target = if v > (MAX_SIDE as f64) * (MAX_SIDE as f64) { (MAX_SIDE as f64) * (MAX_SIDE as f64) } else { v };
-    let mut s: u64 = 1;
-    // Doubling then bisection: exact and branch-light enough for set-up code.
-    while ((s * 2) as f64) * ((s * 2) as f64) < target {
-        s *= 2;
+    let max = MAX_SIDE as f64;
+    if v > max * max {
+        return MAX_SIDE + 1;
     }
-    let (mut lo, mut hi) = (s, s * 2);
-    while lo < hi {
-        let mid = lo + (hi - lo) / 2;
-        if (mid as f64) * (mid as f64) >= target {
-            hi = mid;
-        } else {
-            lo = mid + 1;
-        }
-    }
-    lo
+    let t = v as u128;
+    let t = if (t as f64) < v { t + 1 } else { t };
+    let s = t.isqrt();
+    (if s * s < t { s + 1 } else { s }) as u64
 }
 
 /// One sample of an AA Pattern.

@@ -354,6 +354,8 @@ fn bad_input_is_an_error_not_a_panic() {
     assert!(AaWindow::new([0, i64::MIN + (1 << 25)], [10, 10]).is_ok());
     assert_eq!(AaWindow::for_count([0, 0], 100, f64::NAN), Err(AaError::BadWindow));
     assert_eq!(AaWindow::for_count([0, 0], 100, 0.0), Err(AaError::BadWindow));
+    assert_eq!(AaWindow::for_count([0, 0], u64::MAX, 1e-9), Err(AaError::BadWindow));
+    assert_eq!(AaWindow::for_count([0, 0], 4096, PUSHPULL.density()).map(|w| w.size()), Ok([202, 202]));
     // Tables that break the invariants.
     let th = bluegrid::tables::aa_pushpull::THRESHOLDS;
     let mut tables = bluegrid::aa::AaTables {

@@ -15,26 +15,10 @@ use crate::spectrum::spectrum;
 use bluegrid::aa::{Aa, AaTables, AaWindow, FRAC_BITS};
 use rand::Rng;
 
-/// Integer square root, ⌊√v⌋.
-pub fn isqrt(v: u128) -> u128 {
-    if v < 2 {
-        return v;
-    }
-    let mut x = (v as f64).sqrt() as u128;
-    // The f64 guess is within a few units; settle it exactly.
-    while x * x > v {
-        x -= 1;
-    }
-    while (x + 1) * (x + 1) <= v {
-        x += 1;
-    }
-    x
-}
-
 /// α/2 for the default α = (5 − √3)/2 of thesis §3.5.1 in 2⁻⁶⁴ units:
 /// ⌊(5 − √3)/4 · 2⁶⁴⌋ = 5·2⁶² − ⌈√3·2⁶²⌉, from an exact integer square root.
 pub fn default_alpha_half() -> u64 {
-    let s = isqrt(3u128 << 124);
+    let s = (3u128 << 124).isqrt();
     ((5u128 << 62) - (s + 1)) as u64
 }
 
