@@ -611,60 +611,62 @@ impl AaPoint {
     }
 }
 
-macro_rules! profile {
-    ($feature:literal, $name:ident, $module:ident, $doc:literal) => {
-        #[cfg(feature = $feature)]
-        #[doc = $doc]
-        pub const $name: Aa<'static> = {
-            use crate::tables::$module as t;
-            let tables = AaTables {
-                thresholds: &t::THRESHOLDS,
-                bucket_bits: t::BUCKET_BITS as u32,
-                bucket_base: &t::BUCKET_BASE,
-                bucket_thr: &t::BUCKET_THR,
-                displacements: &t::DISPLACEMENTS,
-            };
-            match Aa::new(t::ALPHA_HALF[0], tables) {
-                Ok(a) => a,
-                Err(_) => panic!("build.rs validated this table"),
-            }
-        };
+// Unused when no table of this sampler is enabled.
+#[allow(unused_macros)]
+macro_rules! aa_from_tables {
+    ($t:ident) => {
+        Aa::new(
+            $t::ALPHA_HALF[0],
+            AaTables {
+                thresholds: &$t::THRESHOLDS,
+                bucket_bits: $t::BUCKET_BITS as u32,
+                bucket_base: &$t::BUCKET_BASE,
+                bucket_thr: &$t::BUCKET_THR,
+                displacements: &$t::DISPLACEMENTS,
+            },
+        )
     };
 }
 
-profile!(
+table_profile!(
+    aa_from_tables,
     "aa-pushpull",
-    PUSHPULL,
+    PUSHPULL: Aa<'static>,
     aa_pushpull,
     "AA(α), α = (5 − √3)/2, displacements from push-pull (table `tables/aa-pushpull.bin`, feature `aa-pushpull`)."
 );
-profile!(
+table_profile!(
+    aa_from_tables,
     "aa-fpo",
-    FPO,
+    FPO: Aa<'static>,
     aa_fpo,
     "AA(α), α = (5 − √3)/2, displacements from Lloyd + local FPO (table `tables/aa-fpo.bin`, feature `aa-fpo`)."
 );
-profile!(
+table_profile!(
+    aa_from_tables,
     "aa-step",
-    STEP,
+    STEP: Aa<'static>,
     aa_step,
     "AA(α), α = (5 − √3)/2, displacements from a spectral step-profile optimiser (table `tables/aa-step.bin`, feature `aa-step`)."
 );
-profile!(
+table_profile!(
+    aa_from_tables,
     "aa-fpo16",
-    FPO16,
+    FPO16: Aa<'static>,
     aa_fpo16,
     "As [`FPO`] with 17 IDs per axis (≈1.7 KB of tables; table `tables/aa-fpo16.bin`, feature `aa-fpo16`)."
 );
-profile!(
+table_profile!(
+    aa_from_tables,
     "aa-fpo32",
-    FPO32,
+    FPO32: Aa<'static>,
     aa_fpo32,
     "As [`FPO`] with 33 IDs per axis (≈5.4 KB; table `tables/aa-fpo32.bin`, feature `aa-fpo32`)."
 );
-profile!(
+table_profile!(
+    aa_from_tables,
     "aa-fpo128",
-    FPO128,
+    FPO128: Aa<'static>,
     aa_fpo128,
     "As [`FPO`] with 129 IDs per axis (≈74 KB; table `tables/aa-fpo128.bin`, feature `aa-fpo128`)."
 );

@@ -595,30 +595,24 @@ impl Density for ImageDensity<'_> {
     }
 }
 
-macro_rules! profile {
-    ($feature:literal, $name:ident, $module:ident, $doc:literal) => {
-        #[cfg(feature = $feature)]
-        #[doc = $doc]
-        pub const $name: Art<'static> = {
-            use crate::tables::$module as t;
-            let tables = ArtTables {
-                column_ids: &t::COLUMN_IDS,
-                torus_ids: &t::TORUS_IDS,
-                kids: &t::KIDS,
-                points: &t::POINTS,
-                order: &t::ORDER,
-            };
-            match Art::new(tables) {
-                Ok(a) => a,
-                Err(_) => panic!("build.rs validated this table"),
-            }
-        };
+// Unused when no table of this sampler is enabled.
+#[allow(unused_macros)]
+macro_rules! art_from_tables {
+    ($t:ident) => {
+        Art::new(ArtTables {
+            column_ids: &$t::COLUMN_IDS,
+            torus_ids: &$t::TORUS_IDS,
+            kids: &$t::KIDS,
+            points: &$t::POINTS,
+            order: &$t::ORDER,
+        })
     };
 }
 
-profile!(
+table_profile!(
+    art_from_tables,
     "art-lloydfpo",
-    LLOYDFPO,
+    LLOYDFPO: Art<'static>,
     art_lloydfpo,
     "ART with 64×64 ID pairs optimised by Lloyd–FPO with snapping (table `tables/art-lloydfpo.bin`, feature `art-lloydfpo`)."
 );

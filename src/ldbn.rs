@@ -598,30 +598,26 @@ pub const PVDC: Ldbn<'static> = match Ldbn::new(Entries::Nibbles(&[0]), 1, 1) {
     Err(_) => panic!("P_vdC parameters are valid"),
 };
 
-macro_rules! profile {
-    ($feature:literal, $name:ident, $module:ident, $doc:literal) => {
-        #[cfg(feature = $feature)]
-        #[doc = $doc]
-        pub const $name: Ldbn<'static> = {
-            use crate::tables::$module as t;
-            // Shipped tables use m ≤ 16, one byte per stratum (build.rs checks).
-            match Ldbn::new(Entries::Nibbles(&t::ENTRIES), t::T as u32, t::M as u32) {
-                Ok(l) => l,
-                Err(_) => panic!("build.rs validated this table"),
-            }
-        };
+// Unused when no table of this sampler is enabled.
+#[allow(unused_macros)]
+macro_rules! ldbn_from_tables {
+    ($t:ident) => {
+        // Shipped tables use m ≤ 16, one byte per stratum (build.rs checks).
+        Ldbn::new(Entries::Nibbles(&$t::ENTRIES), $t::T as u32, $t::M as u32)
     };
 }
 
-profile!(
+table_profile!(
+    ldbn_from_tables,
     "ldbn-pushpull",
-    PUSHPULL,
+    PUSHPULL: Ldbn<'static>,
     ldbn_pushpull,
     "LDBN matched to a stratified push-pull reference (table `tables/ldbn-pushpull.bin`, feature `ldbn-pushpull`)."
 );
-profile!(
+table_profile!(
+    ldbn_from_tables,
     "ldbn-lloydfpo",
-    LLOYDFPO,
+    LLOYDFPO: Ldbn<'static>,
     ldbn_lloydfpo,
     "LDBN matched to a stratified Lloyd–FPO reference (table `tables/ldbn-lloydfpo.bin`, feature `ldbn-lloydfpo`)."
 );
