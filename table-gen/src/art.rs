@@ -685,15 +685,20 @@ impl DensityKind {
 
     /// ∫ shape over [0, 1)², by a 512² midpoint rule.
     pub fn integral(self) -> f64 {
-        let m = 512;
-        let mut s = 0.0;
-        for j in 0..m {
-            for i in 0..m {
-                s += self.shape([(i as f64 + 0.5) / m as f64, (j as f64 + 0.5) / m as f64]);
-            }
-        }
-        s / (m * m) as f64
+        integral(|p| self.shape(p), [0.0, 0.0], [1.0, 1.0], 512)
     }
+}
+
+/// ∫ f over the rectangle [lo, hi) by the midpoint rule on an m×m grid.
+pub fn integral(f: impl Fn([f64; 2]) -> f64, lo: [f64; 2], hi: [f64; 2], m: usize) -> f64 {
+    let (dx, dy) = ((hi[0] - lo[0]) / m as f64, (hi[1] - lo[1]) / m as f64);
+    let mut s = 0.0;
+    for j in 0..m {
+        for i in 0..m {
+            s += f([lo[0] + (i as f64 + 0.5) * dx, lo[1] + (j as f64 + 0.5) * dy]);
+        }
+    }
+    s * dx * dy
 }
 
 /// Adaptive samples over an 8×8-tile window, density scaled so its
@@ -753,17 +758,8 @@ pub fn study_markdown(seed: u64) -> Result<String, String> {
         let mut worst = 0.0f64;
         for (j, row) in cells.iter().enumerate() {
             for (i, &got) in row.iter().enumerate() {
-                let m = 32;
-                let mut want = 0.0;
-                for b in 0..m {
-                    for c in 0..m {
-                        let p = [
-                            (i as f64 + (c as f64 + 0.5) / m as f64) / 8.0,
-                            (j as f64 + (b as f64 + 0.5) / m as f64) / 8.0,
-                        ];
-                        want += scale * kind.shape(p) / (64.0 * (m * m) as f64);
-                    }
-                }
+                let (x, y) = (i as f64 / 8.0, j as f64 / 8.0);
+                let want = scale * integral(|p| kind.shape(p), [x, y], [x + 0.125, y + 0.125], 32);
                 // Sparse cells (the Gaussian's corners) measure counting
                 // noise, not the dither: judge cells with ≥ 1,000 samples.
                 if want >= 1000.0 {
