@@ -6,12 +6,11 @@
 //! uses (`a / 2⁶⁴`), thresholds are `u64`, and the rational pattern works in
 //! units of 1/(2q). So the IDs table-gen assigns are the runtime's IDs.
 
+use crate::eval::Quality;
 use crate::format::{self, Array, Param, SamplerKind};
 use crate::optimise::{Optimiser, PushPull};
 use crate::peers::rng;
 use crate::pointset::{Domain, Point};
-use crate::spatial::spatial_stats;
-use crate::spectrum::spectrum;
 use bluegrid::aa::{Aa, AaTables, AaWindow, FRAC_BITS};
 use rand::Rng;
 
@@ -464,34 +463,6 @@ pub fn make_with_alpha(a: u64, opts: &Options, progress: &mut dyn FnMut(Progress
     let (bucket_bits, bucket_base, bucket_thr) = crate::checks::aa_buckets(&thresholds, set_range(a))?;
     let arrays = Loaded { a, thresholds, bucket_bits, bucket_base, bucket_thr, displacements };
     Ok(Made { structure: s, periodic: per, arrays, points })
-}
-
-/// dmin (relative to r_max) and ν_eff (units of √n) of a point set.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Quality {
-    /// Points measured.
-    pub n: usize,
-    /// Conflict radius / r_max.
-    pub dmin: f64,
-    /// Effective Nyquist frequency.
-    pub nu_eff: f64,
-    /// Mean anisotropy (dB) over rings 1..=2√n.
-    pub anisotropy: f64,
-}
-
-impl Quality {
-    /// Measures `points` on the torus (`wrap`) or in the plane.
-    pub fn of(points: &[Point], wrap: bool) -> Result<Quality, String> {
-        let domain = Domain { width: 1.0, height: 1.0, wrap };
-        let st = spatial_stats(points, domain).map_err(|e| e.to_string())?;
-        // ν_eff is decided where the disk mean first exceeds ½, near √n:
-        // 2.5·√n covers it at a fraction of the full periodogram's cost.
-        let sp = spectrum(points, ((2.5 * (points.len() as f64).sqrt()).ceil() as usize).max(8));
-        let hi = ((2.0 * (points.len() as f64).sqrt()) as usize).min(sp.fmax);
-        let an: Vec<f64> = sp.anisotropy[1..=hi].iter().copied().filter(|v| v.is_finite()).collect();
-        let anisotropy = an.iter().sum::<f64>() / an.len().max(1) as f64;
-        Ok(Quality { n: points.len(), dmin: st.dmin, nu_eff: sp.effective_nyquist(), anisotropy })
-    }
 }
 
 /// Samples of a square window expected to hold about `n` points, at

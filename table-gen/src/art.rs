@@ -551,7 +551,7 @@ pub fn encode(
     profile: &str,
     iterations: usize,
     seed: u64,
-    reference: &crate::aa::Quality,
+    reference: &crate::eval::Quality,
 ) -> Result<Vec<u8>, String> {
     use crate::format::{self, Array, Param, SamplerKind};
     let n = t.env.per_axis() as u32;
@@ -730,7 +730,7 @@ pub fn study_markdown(seed: u64) -> Result<String, String> {
     );
     let _ = writeln!(s, "| set | points | dmin | ν_eff | anisotropy (dB) |\n|---|---:|---:|---:|---:|");
     let mut row = |name: &str, pts: &[Point]| -> Result<(), String> {
-        let q = crate::aa::Quality::of(pts, false)?;
+        let q = crate::eval::Quality::of(pts, false)?;
         let _ = writeln!(s, "| {name} | {} | {:.3} | {:.3} | {:.2} |", pts.len(), q.dmin, q.nu_eff, q.anisotropy);
         Ok(())
     };

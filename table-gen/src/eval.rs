@@ -135,3 +135,34 @@ impl Evaluation {
         })
     }
 }
+
+/// The quick measures the samplers' tests and trade tables use: dmin
+/// (relative to r_max), ν_eff (units of √n) and mean anisotropy, without
+/// [`evaluate`]'s O(n²) star discrepancy or its 6√n periodogram, so 65,536
+/// points take seconds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Quality {
+    /// Points measured.
+    pub n: usize,
+    /// Conflict radius / r_max.
+    pub dmin: f64,
+    /// Effective Nyquist frequency.
+    pub nu_eff: f64,
+    /// Mean anisotropy (dB) over rings 1..=2√n.
+    pub anisotropy: f64,
+}
+
+impl Quality {
+    /// Measures `points` on the torus (`wrap`) or in the plane.
+    pub fn of(points: &[Point], wrap: bool) -> Result<Quality, String> {
+        let domain = Domain { width: 1.0, height: 1.0, wrap };
+        let st = spatial_stats(points, domain).map_err(|e| e.to_string())?;
+        // ν_eff is decided where the disk mean first exceeds ½, near √n:
+        // 2.5·√n covers it at a fraction of the full periodogram's cost.
+        let sp = spectrum(points, ((2.5 * (points.len() as f64).sqrt()).ceil() as usize).max(8));
+        let hi = ((2.0 * (points.len() as f64).sqrt()) as usize).min(sp.fmax);
+        let an: Vec<f64> = sp.anisotropy[1..=hi].iter().copied().filter(|v| v.is_finite()).collect();
+        let anisotropy = an.iter().sum::<f64>() / an.len().max(1) as f64;
+        Ok(Quality { n: points.len(), dmin: st.dmin, nu_eff: sp.effective_nyquist(), anisotropy })
+    }
+}

@@ -359,10 +359,10 @@ fn run(cli: Cli) -> Result<(), String> {
                 per.grid.len(),
                 t.elapsed().as_secs_f64()
             );
-            let reference = aa::Quality::of(&made.points, true)?;
+            let reference = eval::Quality::of(&made.points, true)?;
             let runtime = made.arrays.pattern()?;
             let pts = aa::window_points(&runtime, 4096, [1 << 31, -(1 << 33)])?;
-            let out = aa::Quality::of(&pts, false)?;
+            let out = eval::Quality::of(&pts, false)?;
             eprintln!(
                 "periodic optimised set: dmin {:.4}, nu_eff {:.4}; runtime window of {} points (plane): dmin {:.4}, nu_eff {:.4}, anisotropy {:.2} dB; table {} bytes",
                 reference.dmin, reference.nu_eff, out.n, out.dmin, out.nu_eff, out.anisotropy, runtime.table_bytes()
@@ -393,7 +393,7 @@ fn run(cli: Cli) -> Result<(), String> {
             let t = std::time::Instant::now();
             let tiles = art::optimise(env, iterations, seed, |i, _| bar.set_position(i as u64))?;
             bar.finish_and_clear();
-            let q = table_gen::aa::Quality::of(&tiles.torus, true)?;
+            let q = eval::Quality::of(&tiles.torus, true)?;
             eprintln!(
                 "{} IDs per axis, {period}×{period} torus: dmin {:.4}, nu_eff {:.4}, anisotropy {:.2} dB ({:.1} s)",
                 tiles.env.per_axis(),

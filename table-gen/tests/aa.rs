@@ -3,7 +3,8 @@
 //! bad input.
 
 use bluegrid::aa::{Aa, AaWindow};
-use table_gen::aa::{self, Limit, Loaded, Options, Profile, Quality};
+use table_gen::aa::{self, Limit, Loaded, Options, Profile};
+use table_gen::eval::Quality;
 use table_gen::format;
 use table_gen::spectral::{band_gradient, band_power, minimise_band, Band};
 

@@ -125,7 +125,7 @@ fn snapped_points_coincide_bit_exactly_with_a_child_and_ranks_start_there() {
 fn lloyd_fpo_with_snapping_gives_blue_noise_on_the_torus() {
     use table_gen::art::{optimise, Environment};
     let t = optimise(Environment::new(21, 96).unwrap(), 20, 1, |_, _| {}).unwrap();
-    let q = table_gen::aa::Quality::of(&t.torus, true).unwrap();
+    let q = table_gen::eval::Quality::of(&t.torus, true).unwrap();
     eprintln!(
         "96×96 torus after 20 iterations: dmin {:.4}, nu_eff {:.4}, anisotropy {:.2} dB",
         q.dmin, q.nu_eff, q.anisotropy
@@ -133,8 +133,8 @@ fn lloyd_fpo_with_snapping_gives_blue_noise_on_the_torus() {
     assert!(q.dmin > 0.55 && q.nu_eff > 0.8, "dmin {} nu_eff {}", q.dmin, q.nu_eff);
 }
 
-fn plane_quality(pts: &[table_gen::pointset::Point]) -> table_gen::aa::Quality {
-    table_gen::aa::Quality::of(pts, false).unwrap()
+fn plane_quality(pts: &[table_gen::pointset::Point]) -> table_gen::eval::Quality {
+    table_gen::eval::Quality::of(pts, false).unwrap()
 }
 
 #[test]
@@ -160,7 +160,7 @@ fn uniform_and_full_octaves_are_blue_noise_between_octaves_degrade() {
 fn regenerating_the_table_is_bit_for_bit() {
     use table_gen::art::{encode, optimise, Environment};
     let t = optimise(Environment::new(21, 96).unwrap(), 20, 1, |_, _| {}).unwrap();
-    let q = table_gen::aa::Quality::of(&t.torus, true).unwrap();
+    let q = table_gen::eval::Quality::of(&t.torus, true).unwrap();
     let bytes = encode(&t, "lloydfpo", 20, 1, &q).unwrap();
     let shipped = std::fs::read(format!("{}/../tables/art-lloydfpo.bin", env!("CARGO_MANIFEST_DIR"))).unwrap();
     assert!(bytes == shipped, "`table-gen art` no longer reproduces tables/art-lloydfpo.bin");
