@@ -264,7 +264,7 @@ impl<'a> Art<'a> {
             i >>= 4;
         }
         let p = self.point(ids[1] * self.n + ids[0]);
-        [pos[0] | shr(p[0], shift), pos[1] | shr(p[1], shift)]
+        [pos[0] | p[0].checked_shr(shift).unwrap_or(0), pos[1] | p[1].checked_shr(shift).unwrap_or(0)]
     }
 
     /// As [`Art::progressive_fixed`], as `f32` in [0, 1).
@@ -310,7 +310,10 @@ impl<'a> Art<'a> {
                 let p = self.point(kid[1] * self.n + kid[0]);
                 let d = 2 * (depth + 1);
                 if let Some(o) = out.get_mut(idx as usize) {
-                    *o = [crate::parts::to_f32(kpos[0] | shr(p[0], d)), crate::parts::to_f32(kpos[1] | shr(p[1], d))];
+                    *o = [
+                        crate::parts::to_f32(kpos[0] | p[0].checked_shr(d).unwrap_or(0)),
+                        crate::parts::to_f32(kpos[1] | p[1].checked_shr(d).unwrap_or(0)),
+                    ];
                 }
             }
             if idx + (step << 4) < n {
@@ -407,14 +410,6 @@ const ONE_BELOW: f64 = 1.0 - f64::EPSILON / 2.0;
 
 fn fx(v: u32) -> f64 {
     v as f64 * (1.0 / 4_294_967_296.0)
-}
-
-fn shr(v: u32, s: u32) -> u32 {
-    if s >= 32 {
-        0
-    } else {
-        v >> s
-    }
 }
 
 fn clean(v: f64) -> f64 {
