@@ -1,21 +1,21 @@
 //! Bakes `tables/*.bin` into `OUT_DIR/tables.rs` as `static` arrays.
 //!
-//! The format and the code generator are the ones table-gen uses (included
-//! below with `#[path]`), so writer and reader share one definition. Only
-//! tables whose Cargo feature (`<sampler>-<profile>`) is enabled are emitted:
-//! a firmware build carries exactly the profiles it names.
+//! The format, the checks and the code generator live in `build/` and ship
+//! with the package; table-gen includes the same files, so writer and reader
+//! share one definition. Only tables whose Cargo feature
+//! (`<sampler>-<profile>`) is enabled are emitted: a firmware build carries
+//! exactly the profiles it names.
 
-#[path = "table-gen/src/format.rs"]
-#[allow(dead_code)]
-mod format;
-
-#[path = "table-gen/src/codegen.rs"]
-#[allow(dead_code)]
-mod codegen;
-
-#[path = "table-gen/src/checks.rs"]
+// table-gen uses all of them; the build script only reads.
+#[path = "build/checks.rs"]
 #[allow(dead_code)]
 mod checks;
+#[path = "build/codegen.rs"]
+#[allow(dead_code)]
+mod codegen;
+#[path = "build/format.rs"]
+#[allow(dead_code)]
+mod format;
 
 use std::path::{Path, PathBuf};
 
@@ -29,9 +29,7 @@ fn main() {
     let root = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR"));
     let dir = root.join("tables");
     println!("cargo:rerun-if-changed=tables");
-    println!("cargo:rerun-if-changed=table-gen/src/format.rs");
-    println!("cargo:rerun-if-changed=table-gen/src/codegen.rs");
-    println!("cargo:rerun-if-changed=table-gen/src/checks.rs");
+    println!("cargo:rerun-if-changed=build");
 
     let mut files: Vec<PathBuf> = match std::fs::read_dir(&dir) {
         Ok(entries) => entries

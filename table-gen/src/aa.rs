@@ -7,10 +7,10 @@
 //! units of 1/(2q). So the IDs table-gen assigns are the runtime's IDs.
 
 use crate::eval::Quality;
-use crate::format::{self, Array, Param, SamplerKind};
 use crate::optimise::{Optimiser, PushPull};
 use crate::peers::rng;
 use crate::pointset::{Domain, Point};
+use crate::table::format::{self, Array, Param, SamplerKind};
 use bluegrid::aa::{Aa, AaTables, AaWindow, FRAC_BITS};
 use rand::Rng;
 
@@ -460,7 +460,7 @@ pub fn make_with_alpha(a: u64, opts: &Options, progress: &mut dyn FnMut(Progress
         })
         .collect();
     let thresholds = s.values();
-    let (bucket_bits, bucket_base, bucket_thr) = crate::checks::aa_buckets(&thresholds, set_range(a))?;
+    let (bucket_bits, bucket_base, bucket_thr) = crate::table::checks::aa_buckets(&thresholds, set_range(a))?;
     let arrays = Loaded { a, thresholds, bucket_bits, bucket_base, bucket_thr, displacements };
     Ok(Made { structure: s, periodic: per, arrays, points })
 }
@@ -534,7 +534,7 @@ pub struct Loaded {
 impl Loaded {
     /// Reads the arrays of a checked table.
     pub fn from_table(table: &format::Table) -> Result<Loaded, String> {
-        crate::checks::check_aa(table)?;
+        crate::table::checks::check_aa(table)?;
         let get = |name: &str| table.array(name).map(|a| a.values_u64()).unwrap_or_default();
         Ok(Loaded {
             a: get("alpha_half")[0],
@@ -548,7 +548,7 @@ impl Loaded {
 
     /// Reads `tables/aa-<profile>.bin` of the workspace.
     pub fn from_profile(profile: &str) -> Result<Loaded, String> {
-        Loaded::from_table(&crate::shipped_table(&format!("aa-{profile}"))?)
+        Loaded::from_table(&crate::table::shipped_table(&format!("aa-{profile}"))?)
     }
 
     /// The runtime view of these arrays.
@@ -593,7 +593,7 @@ pub struct TradeRow {
 pub fn trade_study(profiles: &[&str], origin: [i64; 2]) -> Result<Vec<TradeRow>, String> {
     let mut rows = Vec::new();
     for &profile in profiles {
-        let table = crate::shipped_table(&format!("aa-{profile}"))?;
+        let table = crate::table::shipped_table(&format!("aa-{profile}"))?;
         let l = Loaded::from_table(&table)?;
         let a = l.pattern()?;
         let p = |k: &str| table.param(k).unwrap_or(0);

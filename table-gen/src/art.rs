@@ -553,7 +553,7 @@ pub fn encode(
     seed: u64,
     reference: &crate::eval::Quality,
 ) -> Result<Vec<u8>, String> {
-    use crate::format::{self, Array, Param, SamplerKind};
+    use crate::table::format::{self, Array, Param, SamplerKind};
     let n = t.env.per_axis() as u32;
     let table = column_id_table(&t.env.ids)?;
     let flat_table: Vec<u8> = table.iter().flatten().copied().collect();
@@ -600,8 +600,8 @@ pub struct Loaded {
 impl Loaded {
     /// Reads `tables/art-<profile>.bin` of the workspace.
     pub fn from_profile(profile: &str) -> Result<Loaded, String> {
-        let table = crate::shipped_table(&format!("art-{profile}"))?;
-        crate::checks::check_art(&table)?;
+        let table = crate::table::shipped_table(&format!("art-{profile}"))?;
+        crate::table::checks::check_art(&table)?;
         let get = |name: &str| table.array(name).map(|a| a.values_u64()).unwrap_or_default();
         let p = |k: &str| table.param(k).unwrap_or(0) as f64 / 1e4;
         Ok(Loaded {

@@ -2,9 +2,9 @@
 //! Algorithm 4.2 (rank matching against P_vdC), a swap search over the
 //! permutations, and the table file.
 
-use crate::format::{self, Array, Param, SamplerKind};
 use crate::optimise::{init, Optimiser, PushPull};
 use crate::pointset::{Domain, Point};
+use crate::table::format::{self, Array, Param, SamplerKind};
 use bluegrid::ldbn::{stratum_offsets, Entries, Ldbn, Window};
 
 /// Reference profiles, by name.
@@ -259,7 +259,7 @@ pub fn encode(
     let arrays = vec![Array::from_u8("entries", vec![t as u32, t as u32], &pack(entries))];
     let bytes = format::encode(SamplerKind::Ldbn, profile, params, arrays).map_err(|e| e.to_string())?;
     let table = format::decode(&bytes).map_err(|e| e.to_string())?;
-    crate::checks::check(&table)?;
+    crate::table::checks::check(&table)?;
     Ok(bytes)
 }
 

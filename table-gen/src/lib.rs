@@ -11,11 +11,8 @@
 
 pub mod aa;
 pub mod art;
-pub mod checks;
-pub mod codegen;
 pub mod discrepancy;
 pub mod eval;
-pub mod format;
 pub mod integration;
 pub mod ldbn;
 pub mod mesh;
@@ -29,13 +26,5 @@ pub mod spatial;
 pub mod spectral;
 pub mod spectrum;
 pub mod strat;
+pub mod table;
 pub mod torus;
-
-/// Reads and decodes the workspace's `tables/<id>.bin` (e.g. `aa-fpo16`),
-/// for the tables table-gen reads at run time rather than through bluegrid's
-/// features, so they can be regenerated even when missing.
-pub fn shipped_table(id: &str) -> Result<format::Table, String> {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("tables").join(format!("{id}.bin"));
-    let bytes = std::fs::read(&path).map_err(|e| format!("{}: {e} (regenerate it with table-gen)", path.display()))?;
-    format::decode(&bytes).map_err(|e| format!("{}: {e}", path.display()))
-}

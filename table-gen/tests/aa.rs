@@ -5,8 +5,8 @@
 use bluegrid::aa::{Aa, AaWindow};
 use table_gen::aa::{self, Limit, Loaded, Options, Profile};
 use table_gen::eval::Quality;
-use table_gen::format;
 use table_gen::spectral::{band_gradient, band_power, minimise_band, Band};
+use table_gen::table::format;
 
 fn alpha() -> u64 {
     aa::default_alpha_half()
@@ -81,7 +81,7 @@ fn loaded(profile: &str) -> Loaded {
 }
 
 fn reference(profile: &str) -> (f64, f64) {
-    let t = table_gen::shipped_table(&format!("aa-{profile}")).unwrap();
+    let t = table_gen::table::shipped_table(&format!("aa-{profile}")).unwrap();
     (t.param("reference_dmin_e4").unwrap() as f64 / 1e4, t.param("reference_nu_eff_e4").unwrap() as f64 / 1e4)
 }
 
@@ -165,15 +165,15 @@ fn bad_input_is_an_error() {
     assert!(aa::structure(0, Limit::Ids(10)).is_err());
     assert!(minimise_band(&mut [[0.1, 0.2]], &[0], &Band::default(), |_, _| {}).is_err());
     // A table whose buckets do not match its thresholds fails the build check.
-    let t = table_gen::shipped_table("aa-fpo16").unwrap();
-    assert!(table_gen::checks::check(&t).is_ok());
+    let t = table_gen::table::shipped_table("aa-fpo16").unwrap();
+    assert!(table_gen::table::checks::check(&t).is_ok());
     let mut arrays = t.arrays.clone();
     let b = arrays.iter_mut().find(|a| a.name == "bucket_base").unwrap();
     b.data[2] ^= 1;
     let bad =
         format::decode(&format::encode(t.header.sampler, &t.header.profile, t.header.params.clone(), arrays).unwrap())
             .unwrap();
-    let e = table_gen::checks::check(&bad).unwrap_err();
+    let e = table_gen::table::checks::check(&bad).unwrap_err();
     assert!(e.contains("bucket"), "{e}");
     let mut arrays = t.arrays.clone();
     let th = arrays.iter_mut().find(|a| a.name == "thresholds").unwrap();
@@ -181,5 +181,5 @@ fn bad_input_is_an_error() {
     let bad =
         format::decode(&format::encode(t.header.sampler, &t.header.profile, t.header.params.clone(), arrays).unwrap())
             .unwrap();
-    assert!(table_gen::checks::check(&bad).unwrap_err().contains("thresholds"));
+    assert!(table_gen::table::checks::check(&bad).unwrap_err().contains("thresholds"));
 }

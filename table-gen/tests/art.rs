@@ -168,14 +168,14 @@ fn regenerating_the_table_is_bit_for_bit() {
 
 #[test]
 fn a_table_whose_child_orders_are_not_permutations_fails_the_check() {
-    use table_gen::format;
-    let t = table_gen::shipped_table("art-lloydfpo").unwrap();
-    assert!(table_gen::checks::check(&t).is_ok());
+    use table_gen::table::format;
+    let t = table_gen::table::shipped_table("art-lloydfpo").unwrap();
+    assert!(table_gen::table::checks::check(&t).is_ok());
     let mut arrays = t.arrays.clone();
     let o = arrays.iter_mut().find(|a| a.name == "order").unwrap();
     o.data[8 * 9 + 1] ^= 0x01;
     let bad =
         format::decode(&format::encode(t.header.sampler, &t.header.profile, t.header.params.clone(), arrays).unwrap())
             .unwrap();
-    assert!(table_gen::checks::check(&bad).unwrap_err().contains("permutation"));
+    assert!(table_gen::table::checks::check(&bad).unwrap_err().contains("permutation"));
 }

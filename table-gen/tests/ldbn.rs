@@ -63,8 +63,8 @@ fn spectrum_follows_the_reference() {
 }
 
 /// A shipped table file, decoded.
-fn shipped(name: &str) -> table_gen::format::Table {
-    table_gen::shipped_table(name).unwrap()
+fn shipped(name: &str) -> table_gen::table::format::Table {
+    table_gen::table::shipped_table(name).unwrap()
 }
 
 #[test]

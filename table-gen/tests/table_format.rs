@@ -1,8 +1,10 @@
 //! The table file format and the code generator, on fixtures written by the
 //! real encoder: every way a file can be broken must be refused by name.
 
-use table_gen::codegen::{feature_env, generate, Source};
-use table_gen::format::{decode, encode, fnv1a64, Array, FormatError, Param, SamplerKind, FORMAT_VERSION, MAGIC};
+use table_gen::table::codegen::{feature_env, generate, Source};
+use table_gen::table::format::{
+    decode, encode, fnv1a64, Array, FormatError, Param, SamplerKind, FORMAT_VERSION, MAGIC,
+};
 
 fn fixture() -> Vec<u8> {
     let perm: Vec<u8> = (0..64u8).map(|i| (i * 5) % 16).collect();
@@ -116,7 +118,7 @@ fn generated_code_is_reviewable() {
 }
 
 /// An LDBN table file with the given parameters and nibble entries.
-fn ldbn_file(t: i64, m: i64, entries: &[u8]) -> table_gen::format::Table {
+fn ldbn_file(t: i64, m: i64, entries: &[u8]) -> table_gen::table::format::Table {
     let params = vec![Param { name: "t".into(), value: t }, Param { name: "m".into(), value: m }];
     let bytes =
         encode(SamplerKind::Ldbn, "x", params, vec![Array::from_u8("entries", vec![entries.len() as u32], entries)])
@@ -126,7 +128,7 @@ fn ldbn_file(t: i64, m: i64, entries: &[u8]) -> table_gen::format::Table {
 
 #[test]
 fn ldbn_checks_refuse_what_the_runtime_cannot_use() {
-    use table_gen::checks::check;
+    use table_gen::table::checks::check;
     // A valid 4×4, m = 2 table: L = X mod 2 along rows, Y mod 2 along columns.
     let good: Vec<u8> = (0..16u8).map(|i| (i % 4 % 2) | ((i / 4 % 2) << 4)).collect();
     assert_eq!(check(&ldbn_file(4, 2, &good)), Ok(()));
@@ -140,4 +142,26 @@ fn ldbn_checks_refuse_what_the_runtime_cannot_use() {
     let mut bad = good;
     bad[4] = bad[0]; // column 0: L_Y = 0, 0 in the first chunk
     assert!(check(&ldbn_file(4, 2, &bad)).unwrap_err().contains("column 0"));
+}
+
+/// Every byte of every shipped table is covered: changing any one of them
+/// (the header's parameters included, e.g. byte 19 of `aa-fpo.bin`, its ID
+/// count) is refused by the decoder or by the sampler's checks, so a
+/// tampered file can never bake.
+#[test]
+fn every_byte_of_a_shipped_table_is_covered() {
+    for id in ["aa-fpo16", "ldbn-pushpull", "aa-fpo"] {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../tables").join(format!("{id}.bin"));
+        let bytes = std::fs::read(&path).unwrap();
+        assert!(decode(&bytes).is_ok());
+        for at in 0..bytes.len() {
+            let mut bad = bytes.clone();
+            bad[at] ^= 0x01;
+            let refused = match decode(&bad) {
+                Err(_) => true,
+                Ok(t) => table_gen::table::checks::check(&t).is_err(),
+            };
+            assert!(refused, "{id}: flipping byte {at} still bakes");
+        }
+    }
 }

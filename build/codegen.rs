@@ -1,11 +1,11 @@
 //! Rust source generation from decoded tables.
 //!
-//! Shared with the runtime crate's `build.rs` (included with `#[path]`, next
-//! to `format.rs`), so the generator is unit-tested here on fixtures written
-//! by the real encoder. Output is reviewable: a header naming its source and
+//! A module of the runtime crate's `build.rs`, included by table-gen too, so
+//! the generator is unit-tested there on fixtures written by the real
+//! encoder. Output is reviewable: a header naming its source and
 //! the command that regenerates it, fixed-width hex, 16 values a line.
 
-use crate::format::{ElemType, Table};
+use super::format::{ElemType, Table};
 use std::fmt::Write as _;
 
 /// Values written on one line of a generated array.
@@ -35,7 +35,8 @@ fn hex_width(elem: ElemType) -> usize {
 
 fn write_array(out: &mut String, name: &str, elem: ElemType, dims: &[u32], values: &[u64]) {
     let ty = elem.rust_name();
-    let _ = writeln!(out, "    /// Dimensions {dims:?}, row-major.");
+    // In backticks: rustdoc would read a bare `[96]` as a link.
+    let _ = writeln!(out, "    /// Dimensions `{dims:?}`, row-major.");
     let _ = writeln!(out, "    pub static {}: [{ty}; {}] = [", name.to_uppercase(), values.len());
     for line in values.chunks(PER_LINE) {
         out.push_str("       ");

@@ -1,21 +1,25 @@
 //! The on-disk table format, defined once.
 //!
-//! table-gen writes it; the runtime crate's `build.rs` reads it by including
-//! this very file with `#[path]`, so writer and reader cannot drift apart.
-//! It therefore depends on nothing but `std` and `bincode` 2.
+//! The runtime crate's `build.rs` reads it (this file is its module
+//! `build/format.rs`, shipped in the package) and table-gen writes it by
+//! including the same file, so writer and reader cannot drift apart. It
+//! therefore depends on nothing but `std` and `bincode` 2.
 //!
 //! A file is `MAGIC` (8 raw bytes) followed by a bincode-encoded [`Header`]
 //! and then `payload_len` bytes of payload: a bincode-encoded `Vec<Array>`.
 //! The header carries the format version, the sampler, the profile name, the
-//! sampler's parameters and an FNV-1a 64 checksum of the payload bytes.
+//! sampler's parameters and an FNV-1a 64 checksum that covers every header
+//! field (encoded with the checksum set to 0) followed by the payload bytes,
+//! so no byte of a file can change unnoticed.
 
 use bincode::{Decode, Encode};
 use std::fmt;
 
 /// First eight bytes of every table file.
 pub const MAGIC: [u8; 8] = *b"BLUEGRID";
-/// Bumped whenever the layout of [`Header`] or [`Array`] changes.
-pub const FORMAT_VERSION: u32 = 1;
+/// Bumped whenever the layout of [`Header`] or [`Array`] changes, or what
+/// the checksum covers (version 2: the header too, not only the payload).
+pub const FORMAT_VERSION: u32 = 2;
 /// Upper bound on any decoded allocation, so a corrupt length cannot
 /// make build.rs allocate gigabytes.
 const DECODE_LIMIT: usize = 1 << 30;
@@ -104,7 +108,8 @@ pub struct Header {
     pub params: Vec<Param>,
     /// Exact number of payload bytes after the header.
     pub payload_len: u64,
-    /// FNV-1a 64 of the payload bytes.
+    /// FNV-1a 64 of this header encoded with `checksum = 0`, followed by
+    /// the payload bytes.
     pub checksum: u64,
 }
 
@@ -221,7 +226,8 @@ pub enum FormatError {
         /// Bytes actually present after the header.
         found: u64,
     },
-    /// The payload's FNV-1a 64 does not match the header.
+    /// The FNV-1a 64 of the header and payload does not match the header's
+    /// checksum.
     BadChecksum {
         /// Checksum in the header.
         expected: u64,
@@ -247,7 +253,7 @@ impl fmt::Display for FormatError {
                 "wrong size: header promises {expected} payload bytes, file holds {found} (truncated or padded)"
             ),
             FormatError::BadChecksum { expected, found } => {
-                write!(f, "checksum mismatch: header says {expected:#018x}, payload hashes to {found:#018x} (corrupt)")
+                write!(f, "checksum mismatch: header says {expected:#018x}, header and payload hash to {found:#018x} (corrupt)")
             }
             FormatError::BadPayload(e) => write!(f, "corrupt payload: {e}"),
             FormatError::Invalid(e) => write!(f, "invalid table: {e}"),
@@ -309,6 +315,15 @@ fn validate(header: &Header, arrays: &[Array]) -> Result<(), FormatError> {
     Ok(())
 }
 
+/// The checksum of a header and its payload: FNV-1a 64 over the header
+/// encoded with `checksum = 0`, then the payload.
+fn checksum(header: &Header, payload: &[u8]) -> Result<u64, FormatError> {
+    let zeroed = Header { checksum: 0, ..header.clone() };
+    let mut bytes = bincode::encode_to_vec(&zeroed, config()).map_err(|e| FormatError::BadHeader(e.to_string()))?;
+    bytes.extend_from_slice(payload);
+    Ok(fnv1a64(&bytes))
+}
+
 /// Encodes a table file: magic, header (with length and checksum), payload.
 pub fn encode(
     sampler: SamplerKind,
@@ -317,14 +332,15 @@ pub fn encode(
     arrays: Vec<Array>,
 ) -> Result<Vec<u8>, FormatError> {
     let payload = bincode::encode_to_vec(&arrays, config()).map_err(|e| FormatError::BadPayload(e.to_string()))?;
-    let header = Header {
+    let mut header = Header {
         version: FORMAT_VERSION,
         sampler,
         profile: profile.into(),
         params,
         payload_len: payload.len() as u64,
-        checksum: fnv1a64(&payload),
+        checksum: 0,
     };
+    header.checksum = checksum(&header, &payload)?;
     validate(&header, &arrays)?;
     let mut out = MAGIC.to_vec();
     out.extend(bincode::encode_to_vec(&header, config()).map_err(|e| FormatError::BadHeader(e.to_string()))?);
@@ -344,7 +360,7 @@ pub fn decode(bytes: &[u8]) -> Result<Table, FormatError> {
     if payload.len() as u64 != header.payload_len {
         return Err(FormatError::WrongSize { expected: header.payload_len, found: payload.len() as u64 });
     }
-    let sum = fnv1a64(payload);
+    let sum = checksum(&header, payload)?;
     if sum != header.checksum {
         return Err(FormatError::BadChecksum { expected: header.checksum, found: sum });
     }

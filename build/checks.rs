@@ -1,8 +1,8 @@
-//! Sampler-specific checks of decoded tables, shared with `build.rs` (which
-//! includes this file with `#[path]`) so a bad table fails the build with a
-//! message naming what is wrong.
+//! Sampler-specific checks of decoded tables: a module of the runtime
+//! crate's `build.rs` (and included by table-gen), so a bad table fails the
+//! build with a message naming what is wrong.
 
-use crate::format::{ElemType, SamplerKind, Table};
+use super::format::{ElemType, SamplerKind, Table};
 
 /// Checks what the runtime relies on for each sampler.
 pub fn check(table: &Table) -> Result<(), String> {
