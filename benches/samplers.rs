@@ -102,22 +102,24 @@ fn batched(c: &mut Criterion) {
         })
     });
     let (img, iw, ih) = stipple_image();
-    let mut mip = vec![0.0f32; art::ImageDensity::buffer_len(iw, ih)];
+    let mut mip = vec![0.0f32; art::ImageDensity::buffer_len(iw, ih).unwrap()];
     let mean = img.iter().map(|&v| v as f64).sum::<f64>() / img.len() as f64;
     let density = art::ImageDensity::new(&img, iw, ih, BATCH as f64 / mean, &mut mip).unwrap();
     let sw = ArtWindow::new([3, 5], [8, 8]).unwrap();
     let mut count = 0u64;
-    art::LLOYDFPO.adaptive(&sw, &density, |_| count += 1);
+    art::LLOYDFPO.adaptive(&sw, &density, |_| count += 1).unwrap();
     g.throughput(Throughput::Elements(count));
     g.bench_function(BenchmarkId::new("art_adaptive_stipple", count), |b| {
         b.iter(|| {
             let mut k = 0usize;
-            art::LLOYDFPO.adaptive(black_box(&sw), &density, |p| {
-                if let Some(o) = buf.get_mut(k) {
-                    *o = [p[0] as f32, p[1] as f32];
-                }
-                k += 1;
-            });
+            art::LLOYDFPO
+                .adaptive(black_box(&sw), &density, |p| {
+                    if let Some(o) = buf.get_mut(k) {
+                        *o = [p[0] as f32, p[1] as f32];
+                    }
+                    k += 1;
+                })
+                .unwrap();
             black_box(&buf);
         })
     });

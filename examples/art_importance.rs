@@ -38,7 +38,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         LLOYDFPO.adaptive(&w, &density, |p| {
             sum += h(p);
             count += 1;
-        });
+        })?;
         art_err += (ig / n * sum - exact).powi(2);
         // White noise: rejection sampling against the peak, same expected N.
         let mut sum = 0.0;

@@ -101,13 +101,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     if mean == 0.0 {
         return Err("the image is white everywhere: nothing to stipple".into());
     }
-    let mut mip = vec![0.0f32; ImageDensity::buffer_len(w, h)];
+    let mut mip = vec![0.0f32; ImageDensity::buffer_len(w, h).ok_or("image too large")?];
     let density = ImageDensity::new(&dark, w, h, n / mean, &mut mip)?;
     // 16×16 top-level tiles over the picture, keeping its aspect ratio.
     let (tw, th) = if w >= h { (16, (16 * h / w).max(1) as u32) } else { ((16 * w / h).max(1) as u32, 16) };
     let window = ArtWindow::new([3, 5], [tw, th])?;
     let mut dots = Vec::new();
-    LLOYDFPO.adaptive(&window, &density, |p| dots.push(p));
+    LLOYDFPO.adaptive(&window, &density, |p| dots.push(p))?;
 
     let side = 1024;
     let mut img = common::Panels::new(1, side);

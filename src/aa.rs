@@ -161,9 +161,10 @@ pub const fn check_alpha(a: u64) -> Result<(), AaError> {
         return Err(AaError::AlphaOutOfRange);
     }
     // α = a / 2^63 = [1; a1, a2, ...]; |α − p_k/q_k| < 1/(a_{k+1}·q_k²).
-    let mut den = HALF as u128;
-    let mut r = a as u128 % den;
-    let (mut q_prev, mut q) = (0u128, 1u128);
+    // Everything fits u64: remainders are below 2⁶³, denominators below 2³².
+    let mut den = HALF;
+    let mut r = a % den;
+    let (mut q_prev, mut q) = (0u64, 1u64);
     loop {
         if r == 0 {
             return Err(AaError::NearlyRational { q: q as u32 });
@@ -553,7 +554,19 @@ impl AaWindow {
     }
 
     /// A square window at `origin` expected to hold about `n` samples of a
-    /// pattern with the given density (side ⌈√(n/density)⌉).
+    /// pattern with the given density (side ⌈√(n/density)⌉, at most 2³¹;
+    /// larger requests, and densities outside (0, 1], are
+    /// [`AaError::BadWindow`]).
+    ///
+    /// ```
+    /// # #[cfg(feature = "aa-fpo")] {
+    /// use bluegrid::aa::{AaWindow, FPO};
+    /// let w = AaWindow::for_count([0, 0], 4096, FPO.density()).unwrap();
+    /// let n = FPO.count(&w);
+    /// assert!((3900..4300).contains(&n));
+    /// assert!(AaWindow::for_count([0, 0], u64::MAX, 1e-9).is_err());
+    /// # }
+    /// ```
     pub fn for_count(origin: [i64; 2], n: u64, density: f64) -> Result<AaWindow, AaError> {
         if !(density > 0.0 && density <= 1.0) {
             return Err(AaError::BadWindow);
@@ -573,20 +586,25 @@ impl AaWindow {
     }
 }
 
-/// ⌈√v⌉ for v ≥ 1 (1 below), by the integer square root of ⌈v⌉; sides
-/// beyond [`MAX_SIDE`] come back as `MAX_SIDE + 1`, which windows refuse.
+/// ⌈√v⌉ for v ≥ 1 (1 below), by the integer square root of ⌈v⌉ in u64
+/// (no 128-bit helpers on 32-bit targets); sides beyond 2³¹ come back as
+/// `MAX_SIDE + 1`, which windows refuse.
 fn ceil_sqrt(v: f64) -> u64 {
     if v.is_nan() || v < 1.0 {
         return 1;
     }
-    let max = MAX_SIDE as f64;
-    if v > max * max {
+    if v > (1u64 << 62) as f64 {
         return MAX_SIDE + 1;
     }
-    let t = v as u128;
+    // Exact: below 2⁵³ the cast truncates, above it v is already an integer.
+    let t = v as u64;
     let t = if (t as f64) < v { t + 1 } else { t };
     let s = t.isqrt();
-    (if s * s < t { s + 1 } else { s }) as u64
+    if s * s < t {
+        s + 1
+    } else {
+        s
+    }
 }
 
 /// One sample of an AA Pattern.

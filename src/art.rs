@@ -31,6 +31,11 @@ const SUB: u32 = 4;
 /// Deepest level a `u32` sample index reaches: 16⁸ = 2³².
 const MAX_DEPTH: u32 = 8;
 
+/// Most samples [`Art::adaptive`] places in one top-level tile: 16⁶. A
+/// density whose bound asks for more is refused rather than walked, since
+/// the walk costs about as many steps as the bound allows samples.
+pub const MAX_TILE_SAMPLES: u64 = 1 << 24;
+
 /// Why an [`Art`], an [`ArtWindow`] or a density cannot be made.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ArtError {
@@ -47,6 +52,9 @@ pub enum ArtError {
     BadImage,
     /// A density value that is NaN, negative or infinite.
     BadDensity,
+    /// A density whose bound asks for more than [`MAX_TILE_SAMPLES`] samples
+    /// in one tile.
+    TooDense,
 }
 
 impl core::fmt::Display for ArtError {
@@ -58,6 +66,7 @@ impl core::fmt::Display for ArtError {
             ArtError::EmptyWindow => "a window needs 1 to 2^31 tiles per side",
             ArtError::BadImage => "an image needs a positive size and a mip-map buffer of ImageDensity::buffer_len",
             ArtError::BadDensity => "density values must be finite and non-negative",
+            ArtError::TooDense => "the density's bound asks for more than 2^24 samples in one tile",
         })
     }
 }
@@ -229,15 +238,14 @@ impl<'a> Art<'a> {
     #[inline]
     fn fill_with(&self, w: &ArtWindow, out: &mut [[f32; 2]], id: impl Fn(&Self, u32) -> usize) -> usize {
         let (sx, sy) = (1.0 / w.size[0] as f64, 1.0 / w.size[1] as f64);
+        let mut slots = out.iter_mut();
         let mut k = 0;
         for j in 0..w.size[1] {
             let row = id(self, w.origin[1].wrapping_add(j)) * self.n;
             for i in 0..w.size[0] {
-                if k >= out.len() {
-                    return k;
-                }
+                let Some(slot) = slots.next() else { return k };
                 let pt = self.point(row + id(self, w.origin[0].wrapping_add(i)));
-                out[k] = [unit(i, pt[0], sx), unit(j, pt[1], sy)];
+                *slot = [unit(i, pt[0], sx), unit(j, pt[1], sy)];
                 k += 1;
             }
         }
@@ -283,7 +291,9 @@ impl<'a> Art<'a> {
             return 0;
         }
         let ids = [self.column_id(tile[0]), self.column_id(tile[1])];
-        out[0] = self.point(ids[1] * self.n + ids[0]).map(crate::parts::to_f32);
+        if let Some(first) = out.first_mut() {
+            *first = self.point(ids[1] * self.n + ids[0]).map(crate::parts::to_f32);
+        }
         self.fill_below(ids, [0, 0], 0, 0, out);
         out.len()
     }
@@ -329,17 +339,56 @@ impl<'a> Art<'a> {
     /// progressive index i in its top tile is kept where i + ½ < density ·
     /// (tile area), and a subtree is skipped when the density's bound over
     /// its cell cannot reach its first index. Values that are NaN or
-    /// negative count as 0; a tile stops at 16⁸ samples. Calls `f` with
-    /// positions in [0, 1)².
-    pub fn adaptive(&self, w: &ArtWindow, density: &impl Density, mut f: impl FnMut([f64; 2])) {
+    /// negative count as 0. Calls `f` with positions in [0, 1)² and returns
+    /// how many it emitted.
+    ///
+    /// **Cost** follows the bounds, not the output: the walk visits about as
+    /// many cells as `max_over` allows samples. [`ImageDensity`]'s mip-map
+    /// bounds are tight, so its cost is proportional to the output; an
+    /// [`FnDensity`] with one global bound visits bound × tile area cells
+    /// per tile whatever its function returns (give it
+    /// [`FnDensity::with_bounds`] where you can). A density whose bound over
+    /// the window asks for more than [`MAX_TILE_SAMPLES`] samples in a tile
+    /// is refused with [`ArtError::TooDense`] before any work.
+    ///
+    /// ```
+    /// # #[cfg(feature = "art-lloydfpo")] {
+    /// use bluegrid::art::{ArtError, ArtWindow, FnDensity, LLOYDFPO};
+    /// let w = ArtWindow::new([0, 0], [4, 4]).unwrap();
+    /// // A ramp holding about 2,000 samples over the window.
+    /// let ramp = FnDensity::new(|p: [f64; 2]| 4000.0 * p[0], 4000.0).unwrap();
+    /// let mut n = 0;
+    /// let emitted = LLOYDFPO.adaptive(&w, &ramp, |_| n += 1).unwrap();
+    /// assert_eq!(emitted, n);
+    /// assert!((1900..2100).contains(&n));
+    /// let huge = FnDensity::new(|_| 1.0, 1e12).unwrap();
+    /// assert_eq!(LLOYDFPO.adaptive(&w, &huge, |_| ()), Err(ArtError::TooDense));
+    /// # }
+    /// ```
+    pub fn adaptive(
+        &self,
+        w: &ArtWindow,
+        density: &impl Density,
+        mut f: impl FnMut([f64; 2]),
+    ) -> Result<u64, ArtError> {
         let area = 1.0 / (w.size[0] as f64 * w.size[1] as f64);
+        let peak = clean(density.max_over([0.0, 0.0], [1.0, 1.0])) * area;
+        if !(peak <= MAX_TILE_SAMPLES as f64) {
+            return Err(ArtError::TooDense);
+        }
+        let mut emitted = 0u64;
+        let mut emit = |p| {
+            emitted += 1;
+            f(p)
+        };
         for j in 0..w.size[1] {
             for i in 0..w.size[0] {
                 let ids = [self.column_id(w.origin[0].wrapping_add(i)), self.column_id(w.origin[1].wrapping_add(j))];
                 let cell = Cell { tile: [i, j], pos: [0, 0], depth: 0, base: 0 };
-                self.descend(w, density, area, ids, &cell, true, &mut f);
+                self.descend(w, density, area, ids, &cell, true, &mut emit);
             }
         }
+        Ok(emitted)
     }
 
     /// Visits one tile of the subdivision: emits its point if it is new at
@@ -460,30 +509,67 @@ pub trait Density {
     fn max_over(&self, lo: [f64; 2], hi: [f64; 2]) -> f64;
 }
 
-/// A density given by a function and a global bound.
+/// A density given by a function and a bound: one global bound
+/// ([`FnDensity::new`]) or a function bounding it over rectangles
+/// ([`FnDensity::with_bounds`]), which lets [`Art::adaptive`] skip what
+/// cannot be sampled.
 #[derive(Clone, Copy, Debug)]
-pub struct FnDensity<F> {
+pub struct FnDensity<F, B = GlobalBound> {
     f: F,
-    max: f64,
+    bound: B,
 }
 
-impl<F: Fn([f64; 2]) -> f64> FnDensity<F> {
+/// The single bound of [`FnDensity::new`].
+#[derive(Clone, Copy, Debug)]
+pub struct GlobalBound(f64);
+
+impl<F: Fn([f64; 2]) -> f64> FnDensity<F, GlobalBound> {
     /// `f` with `max` ≥ every value of `f`; a negative or NaN bound is 0,
     /// an infinite one an error.
-    pub fn new(f: F, max: f64) -> Result<FnDensity<F>, ArtError> {
+    ///
+    /// ```
+    /// use bluegrid::art::FnDensity;
+    /// assert!(FnDensity::new(|p: [f64; 2]| 100.0 * p[1], 100.0).is_ok());
+    /// assert!(FnDensity::new(|_| 1.0, f64::INFINITY).is_err());
+    /// ```
+    pub fn new(f: F, max: f64) -> Result<Self, ArtError> {
         if max.is_infinite() {
             return Err(ArtError::BadDensity);
         }
-        Ok(FnDensity { f, max: clean(max) })
+        Ok(FnDensity { f, bound: GlobalBound(clean(max)) })
     }
 }
 
-impl<F: Fn([f64; 2]) -> f64> Density for FnDensity<F> {
+impl<F: Fn([f64; 2]) -> f64, B: Fn([f64; 2], [f64; 2]) -> f64> FnDensity<F, B> {
+    /// `f` with `bound(lo, hi)` ≥ every value of `f` over `[lo, hi)`: the
+    /// tighter the bound, the fewer cells [`Art::adaptive`] visits.
+    ///
+    /// ```
+    /// use bluegrid::art::{Density, FnDensity};
+    /// // A ramp in x: its largest value over a rectangle is at the right edge.
+    /// let d = FnDensity::with_bounds(|p: [f64; 2]| 50.0 * p[0], |_lo: [f64; 2], hi: [f64; 2]| 50.0 * hi[0]);
+    /// assert_eq!(d.max_over([0.0, 0.0], [0.5, 1.0]), 25.0);
+    /// ```
+    pub fn with_bounds(f: F, bound: B) -> Self {
+        FnDensity { f, bound }
+    }
+}
+
+impl<F: Fn([f64; 2]) -> f64> Density for FnDensity<F, GlobalBound> {
     fn at(&self, p: [f64; 2]) -> f64 {
-        clean((self.f)(p)).min(self.max)
+        clean((self.f)(p)).min(self.bound.0)
     }
     fn max_over(&self, _: [f64; 2], _: [f64; 2]) -> f64 {
-        self.max
+        self.bound.0
+    }
+}
+
+impl<F: Fn([f64; 2]) -> f64, B: Fn([f64; 2], [f64; 2]) -> f64> Density for FnDensity<F, B> {
+    fn at(&self, p: [f64; 2]) -> f64 {
+        clean((self.f)(p))
+    }
+    fn max_over(&self, lo: [f64; 2], hi: [f64; 2]) -> f64 {
+        (self.bound)(lo, hi)
     }
 }
 
@@ -503,16 +589,27 @@ pub struct ImageDensity<'a> {
 
 impl<'a> ImageDensity<'a> {
     /// Floats the mip-map of a `w`×`h` image needs (all levels, level 0
-    /// being the image itself).
-    pub const fn buffer_len(w: usize, h: usize) -> usize {
-        let (mut w, mut h, mut n) = (w, h, 0);
+    /// being the image itself); `None` for an empty image or when the count
+    /// overflows `usize`.
+    ///
+    /// ```
+    /// use bluegrid::art::ImageDensity;
+    /// assert_eq!(ImageDensity::buffer_len(4, 4), Some(16 + 4 + 1));
+    /// assert_eq!(ImageDensity::buffer_len(usize::MAX, 2), None);
+    /// ```
+    pub const fn buffer_len(w: usize, h: usize) -> Option<usize> {
+        let (mut w, mut h, mut n) = (w, h, 0usize);
         if w == 0 || h == 0 {
-            return 0;
+            return None;
         }
         loop {
-            n += w * h;
+            let Some(level) = w.checked_mul(h) else { return None };
+            n = match n.checked_add(level) {
+                Some(v) => v,
+                None => return None,
+            };
             if w == 1 && h == 1 {
-                return n;
+                return Some(n);
             }
             w = w.div_ceil(2);
             h = h.div_ceil(2);
@@ -522,14 +619,27 @@ impl<'a> ImageDensity<'a> {
     /// Builds the max mip-map of `pixels` (`w`×`h`, values ≥ 0 and finite)
     /// into `buffer` (at least [`ImageDensity::buffer_len`] floats). A pixel
     /// of value v is v·`scale` samples per unit area.
+    ///
+    /// ```
+    /// use bluegrid::art::{ArtError, Density, ImageDensity};
+    /// let pixels = [0.0, 1.0, 2.0, 3.0];
+    /// let mut buf = [0.0f32; 5];
+    /// let d = ImageDensity::new(&pixels, 2, 2, 10.0, &mut buf).unwrap();
+    /// assert_eq!(d.max_over([0.0, 0.0], [1.0, 1.0]), 30.0);
+    /// assert_eq!(ImageDensity::new(&[], usize::MAX, 2, 1.0, &mut buf).err(), Some(ArtError::BadImage));
+    /// ```
     pub fn new(pixels: &[f32], w: usize, h: usize, scale: f64, buffer: &'a mut [f32]) -> Result<Self, ArtError> {
-        if w == 0 || h == 0 || pixels.len() != w * h || buffer.len() < Self::buffer_len(w, h) {
+        let (Some(len), Some(need)) = (w.checked_mul(h), Self::buffer_len(w, h)) else {
+            return Err(ArtError::BadImage);
+        };
+        if pixels.len() != len || buffer.len() < need {
             return Err(ArtError::BadImage);
         }
         if pixels.iter().any(|v| !v.is_finite() || *v < 0.0) || !scale.is_finite() || scale < 0.0 {
             return Err(ArtError::BadDensity);
         }
-        buffer[..w * h].copy_from_slice(pixels);
+        let Some(base) = buffer.get_mut(..len) else { return Err(ArtError::BadImage) };
+        base.copy_from_slice(pixels);
         let (mut lw, mut lh, mut at, mut count) = (w, h, 0, 1);
         while lw > 1 || lh > 1 {
             let (nw, nh) = (lw.div_ceil(2), lh.div_ceil(2));
@@ -539,9 +649,11 @@ impl<'a> ImageDensity<'a> {
                     let mut m = 0.0f32;
                     for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
                         let (sx, sy) = ((2 * x + dx).min(lw - 1), (2 * y + dy).min(lh - 1));
-                        m = m.max(buffer[at + sy * lw + sx]);
+                        m = m.max(buffer.get(at + sy * lw + sx).copied().unwrap_or(0.0));
                     }
-                    buffer[next + y * nw + x] = m;
+                    if let Some(slot) = buffer.get_mut(next + y * nw + x) {
+                        *slot = m;
+                    }
                 }
             }
             at = next;
@@ -565,25 +677,28 @@ impl Density for ImageDensity<'_> {
     fn at(&self, p: [f64; 2]) -> f64 {
         let x = ((p[0] * self.w as f64) as usize).min(self.w - 1);
         let y = (((1.0 - p[1]) * self.h as f64) as usize).min(self.h - 1);
-        self.levels[y * self.w + x] as f64 * self.scale
+        self.levels.get(y * self.w + x).copied().unwrap_or(0.0) as f64 * self.scale
     }
 
+    /// The largest texel over `[lo, hi)`, whichever way round the corners
+    /// are given.
     fn max_over(&self, lo: [f64; 2], hi: [f64; 2]) -> f64 {
         // Texel range of the rectangle at level 0 (rows flipped).
         let px = |v: f64, n: usize| ((v * n as f64).max(0.0) as usize).min(n - 1);
-        let (x0, x1) = (px(lo[0], self.w), px(hi[0], self.w));
-        let (y0, y1) = (px(1.0 - hi[1], self.h), px(1.0 - lo[1], self.h));
+        let order = |a: usize, b: usize| if a <= b { (a, b) } else { (b, a) };
+        let (x0, x1) = order(px(lo[0], self.w), px(hi[0], self.w));
+        let (y0, y1) = order(px(1.0 - hi[1], self.h), px(1.0 - lo[1], self.h));
         // Climb until the range spans at most 2×2 texels.
         let (mut k, mut r) = (0, [x0, x1, y0, y1]);
         while k + 1 < self.count && (r[1] - r[0] > 1 || r[3] - r[2] > 1) {
             r = r.map(|v| v / 2);
             k += 1;
         }
-        let (at, w) = self.level[k];
+        let (at, w) = self.level.get(k).copied().unwrap_or((0, 0));
         let mut m = 0.0f32;
         for y in r[2]..=r[3] {
             for x in r[0]..=r[1] {
-                m = m.max(self.levels[at + y * w + x]);
+                m = m.max(self.levels.get(at + y * w + x).copied().unwrap_or(0.0));
             }
         }
         m as f64 * self.scale

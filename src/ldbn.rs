@@ -42,8 +42,12 @@ pub enum LdbnError {
     NotPermutation,
     /// A window of zero strata.
     EmptyWindow,
-    /// A rectangle whose width or height is not a positive finite number.
+    /// A rectangle whose origin, width or height is not finite, whose width
+    /// or height is not positive, or whose far edge overflows f32.
     BadRect,
+    /// A rectangle too small for f32 to give every stratum of the window its
+    /// own value (see [`Ldbn::fill_rect`]).
+    RectTooFine,
 }
 
 impl core::fmt::Display for LdbnError {
@@ -54,7 +58,10 @@ impl core::fmt::Display for LdbnError {
             LdbnError::WrongLength => "the table must hold t² entries",
             LdbnError::NotPermutation => "a chunk of the table is not a permutation of 0..m",
             LdbnError::EmptyWindow => "a window needs at least one stratum",
-            LdbnError::BadRect => "a rectangle needs a finite origin and a positive, finite width and height",
+            LdbnError::BadRect => {
+                "a rectangle needs a finite origin, a positive finite width and height, and a far edge below f32::MAX"
+            }
+            LdbnError::RectTooFine => "the rectangle holds fewer f32 steps per axis than the window has strata",
         })
     }
 }
@@ -134,10 +141,19 @@ pub struct Rect {
 }
 
 impl Rect {
-    /// A rectangle with positive, finite width and height.
+    /// A rectangle with a finite origin, positive finite width and height,
+    /// and far edges that f32 can hold.
+    ///
+    /// ```
+    /// use bluegrid::ldbn::{LdbnError, Rect};
+    /// assert!(Rect::new(-1.0, 0.0, 2.0, 0.5).is_ok());
+    /// assert_eq!(Rect::new(f32::MAX, 0.0, f32::MAX, 1.0), Err(LdbnError::BadRect));
+    /// assert_eq!(Rect::new(0.0, 0.0, f32::NAN, 1.0), Err(LdbnError::BadRect));
+    /// ```
     pub fn new(x: f32, y: f32, width: f32, height: f32) -> Result<Rect, LdbnError> {
         let ok = x.is_finite() && y.is_finite() && width.is_finite() && height.is_finite();
-        if ok && width > 0.0 && height > 0.0 {
+        let max = f32::MAX as f64;
+        if ok && width > 0.0 && height > 0.0 && x as f64 + width as f64 <= max && y as f64 + height as f64 <= max {
             Ok(Rect { x, y, width, height })
         } else {
             Err(LdbnError::BadRect)
@@ -175,7 +191,20 @@ impl Window {
     }
 
     /// A random origin rounded down to a multiple of `size` when `size` is a
-    /// power of two, so the window is exactly stratified and Latin.
+    /// power of two. Such a window is stratified, and exactly Latin when
+    /// `size` is also at least the sampler's chunk size m (see
+    /// [`Ldbn::is_latin`]); below m a chunk's permutation is cut, and the
+    /// window is Latin only by chance.
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-pushpull")] {
+    /// use bluegrid::ldbn::{Window, PUSHPULL};
+    /// let w = Window::random_aligned(42, 64).unwrap();
+    /// assert_eq!(w.origin()[0] % 64, 0);
+    /// assert!(PUSHPULL.is_latin(&w));
+    /// assert!(!PUSHPULL.is_latin(&Window::random_aligned(42, 4).unwrap())); // m = 8
+    /// # }
+    /// ```
     pub const fn random_aligned(seed: u64, size: u32) -> Result<Window, LdbnError> {
         let h = splitmix(seed);
         let mut origin = [h as u32, (h >> 32) as u32];
@@ -303,6 +332,30 @@ impl<'a> Ldbn<'a> {
         1 << self.m_log2
     }
 
+    /// Whether `window` is guaranteed to be exactly Latin (one point in each
+    /// of the size² columns and rows of width 1/size²): its size is a power
+    /// of two, at least the chunk size m, its origin a multiple of m on both
+    /// axes, and it has no Cranley–Patterson shift. Then every column's x
+    /// offsets are the bit reversals of size consecutive integers, chunk by
+    /// chunk permuted, hence distinct in their top log₂ size bits (Appendix
+    /// A). Every window is stratified whatever this says.
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-lloydfpo")] {
+    /// use bluegrid::ldbn::{Window, LLOYDFPO};
+    /// assert_eq!(LLOYDFPO.chunk(), 16);
+    /// assert!(LLOYDFPO.is_latin(&Window::new([48, 16], 32).unwrap()));
+    /// assert!(!LLOYDFPO.is_latin(&Window::new([0, 0], 8).unwrap()));
+    /// assert!(!LLOYDFPO.is_latin(&Window::new([3, 0], 32).unwrap()));
+    /// # }
+    /// ```
+    pub const fn is_latin(&self, window: &Window) -> bool {
+        let m_mask = (1u32 << self.m_log2) - 1;
+        let aligned = window.origin[0] & m_mask == 0 && window.origin[1] & m_mask == 0;
+        let unshifted = window.shift[0] == 0 && window.shift[1] == 0;
+        window.size_log2.is_some() && window.size >= self.chunk() && aligned && unshifted
+    }
+
     /// Table bytes.
     pub const fn table_bytes(&self) -> usize {
         match self.entries {
@@ -392,15 +445,12 @@ impl<'a> Ldbn<'a> {
         let t = 1usize << self.t_log2;
         let t_mask = t as u32 - 1;
         let m_mask = (1u32 << self.m_log2) - 1;
-        let size = window.size as usize;
-        let n = out.len().min(window.len().min(usize::MAX as u64) as usize);
         let [sx, sy] = window.shift;
         let [x0, y0] = window.origin;
-        for (j, row_out) in out[..n].chunks_mut(size).enumerate() {
-            let j = j as u32;
+        for_rows(window, out, |j, row_out| {
             let y = y0.wrapping_add(j);
             let start = ((y & t_mask) as usize) << self.t_log2;
-            let Some(row) = e.get(start..start + t) else { return 0 };
+            let Some(row) = e.get(start..start + t) else { return false };
             let ry = (y & !m_mask).reverse_bits();
             // k ≤ 31: a u32 size is at most 2³¹ when a power of two.
             let vj = (((j as u64) << 32) >> k) as u32;
@@ -416,8 +466,12 @@ impl<'a> Ldbn<'a> {
                 let seg = (16 - (x & 15) as usize).min(t - at).min(row_out.len() - i);
                 let rx = (x & !15).reverse_bits();
                 let low = x & 15;
-                let Some(entries) = row.get(at..at + seg) else { return 0 };
-                for (q, (p, &b)) in row_out[i..i + seg].iter_mut().zip(entries).enumerate() {
+                // `get`, not indexing: no panic path even where the
+                // optimiser cannot prove the bounds.
+                let (Some(entries), Some(slots)) = (row.get(at..at + seg), row_out.get_mut(i..i + seg)) else {
+                    return false;
+                };
+                for (q, (p, &b)) in slots.iter_mut().zip(entries).enumerate() {
                     let b = b as u32;
                     let ox = ry | REV[((b >> 4) & 15) as usize];
                     let oy = rx | REV[((((low + q as u32) & hi) | b) & 15) as usize];
@@ -427,17 +481,49 @@ impl<'a> Ldbn<'a> {
                 }
                 i += seg;
             }
-        }
-        n
+            true
+        })
     }
 
-    /// Like [`Ldbn::fill`], scaled into `rect`.
-    pub fn fill_rect(&self, window: &Window, rect: &Rect, out: &mut [[f32; 2]]) -> usize {
-        let n = self.fill(window, out);
-        for p in out[..n].iter_mut() {
-            *p = [rect.x + p[0] * rect.width, rect.y + p[1] * rect.height];
+    /// Like [`Ldbn::fill`], mapped into `rect`: every point lies in
+    /// `[x, x + width) × [y, y + height)`, exactly (it is the exact point
+    /// rounded toward the rectangle's origin, then kept below its far edge).
+    ///
+    /// Fails with [`LdbnError::RectTooFine`] when f32 cannot resolve the
+    /// window in the rectangle: each axis must hold at least `size` f32
+    /// steps, so that every stratum owns a representable value (at
+    /// `x = 2²⁴` f32 steps by 2, so `Rect::new(16777216.0, 0.0, 1.0, 1.0)`
+    /// resolves no window). Rounding toward the origin can still move a
+    /// point into the stratum below where the f32 grid is coarser than the
+    /// point's offset.
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-pushpull")] {
+    /// use bluegrid::ldbn::{LdbnError, Rect, Window, PUSHPULL};
+    /// let w = Window::new([0, 0], 16).unwrap();
+    /// let rect = Rect::new(1000.0, 1000.0, 3.0, 7.0).unwrap();
+    /// let mut pts = [[0.0f32; 2]; 256];
+    /// assert_eq!(PUSHPULL.fill_rect(&w, &rect, &mut pts), Ok(256));
+    /// assert!(pts.iter().all(|p| (1000.0..1003.0).contains(&p[0]) && (1000.0..1007.0).contains(&p[1])));
+    /// let coarse = Rect::new(16_777_216.0, 0.0, 1.0, 1.0).unwrap();
+    /// assert_eq!(PUSHPULL.fill_rect(&w, &coarse, &mut pts), Err(LdbnError::RectTooFine));
+    /// # }
+    /// ```
+    pub fn fill_rect(&self, window: &Window, rect: &Rect, out: &mut [[f32; 2]]) -> Result<usize, LdbnError> {
+        let ax = Axis::new(rect.x, rect.width, window.size)?;
+        let ay = Axis::new(rect.y, rect.height, window.size)?;
+        let n = out.len().min(window.len().min(usize::MAX as u64) as usize);
+        let (mut i, mut j) = (0u32, 0u32);
+        for p in out.iter_mut().take(n) {
+            let f = self.point_fixed(window, i, j);
+            *p = [ax.map(f[0]), ay.map(f[1])];
+            i += 1;
+            if i == window.size {
+                i = 0;
+                j += 1;
+            }
         }
-        n
+        Ok(n)
     }
 
     /// The window's points, row by row, as `f32`.
@@ -488,45 +574,121 @@ const fn point_fixed(window: &Window, i: u32, j: u32, o: [u32; 2]) -> [u32; 2] {
     [window.unit(i, o[0]).wrapping_add(window.shift[0]), window.unit(j, o[1]).wrapping_add(window.shift[1])]
 }
 
+/// Splits the first `min(out.len(), size²)` slots of `out` into the
+/// window's rows and calls `row(j, slots)` for each (the last row may be
+/// short); stops early when `row` returns false. Returns the slots written.
+/// Splitting by `split_at_mut_checked` keeps the fill free of panic paths.
+#[inline(always)]
+fn for_rows(window: &Window, out: &mut [[f32; 2]], mut row: impl FnMut(u32, &mut [[f32; 2]]) -> bool) -> usize {
+    let size = window.size as usize;
+    let n = out.len().min(window.len().min(usize::MAX as u64) as usize);
+    let mut rest = match out.split_at_mut_checked(n) {
+        Some((head, _)) => head,
+        None => return 0,
+    };
+    let mut j = 0u32;
+    while !rest.is_empty() {
+        let take = rest.len().min(size);
+        let Some((slots, tail)) = core::mem::take(&mut rest).split_at_mut_checked(take) else { break };
+        if !row(j, slots) {
+            return n - tail.len() - slots.len();
+        }
+        rest = tail;
+        j = j.wrapping_add(1);
+    }
+    n
+}
+
 /// Row-major fill shared by the table and the table-free samplers. Indices
 /// stay inside the window here, so no modulo is needed, and the power-of-two
 /// mapping (a shift) is chosen once per call.
 #[inline(always)]
 fn fill_with(window: &Window, out: &mut [[f32; 2]], offsets: impl Fn(u32, u32) -> [u32; 2]) -> usize {
-    let size = window.size as usize;
-    let n = out.len().min(window.len().min(usize::MAX as u64) as usize);
     let [sx, sy] = window.shift;
-    let rows = out[..n].chunks_mut(size).enumerate();
     match window.size_log2 {
-        Some(k) => {
-            for (j, row) in rows {
-                let j = j as u32;
-                let y = window.origin[1].wrapping_add(j);
-                // k ≤ 31: a u32 size is at most 2³¹ when a power of two.
-                let vj = ((j as u64) << 32) >> k;
-                for (i, p) in row.iter_mut().enumerate() {
-                    let i = i as u32;
-                    let o = offsets(window.origin[0].wrapping_add(i), y);
-                    let u = ((((i as u64) << 32) >> k) as u32 | (o[0] >> k)).wrapping_add(sx);
-                    let v = (vj as u32 | (o[1] >> k)).wrapping_add(sy);
-                    *p = [to_f32(u), to_f32(v)];
-                }
+        Some(k) => for_rows(window, out, |j, row| {
+            let y = window.origin[1].wrapping_add(j);
+            // k ≤ 31: a u32 size is at most 2³¹ when a power of two.
+            let vj = ((j as u64) << 32) >> k;
+            for (i, p) in row.iter_mut().enumerate() {
+                let i = i as u32;
+                let o = offsets(window.origin[0].wrapping_add(i), y);
+                let u = ((((i as u64) << 32) >> k) as u32 | (o[0] >> k)).wrapping_add(sx);
+                let v = (vj as u32 | (o[1] >> k)).wrapping_add(sy);
+                *p = [to_f32(u), to_f32(v)];
             }
-        }
-        None => {
-            for (j, row) in rows {
-                let j = j as u32;
-                let y = window.origin[1].wrapping_add(j);
-                for (i, p) in row.iter_mut().enumerate() {
-                    let i = i as u32;
-                    let o = offsets(window.origin[0].wrapping_add(i), y);
-                    let f = [window.unit(i, o[0]).wrapping_add(sx), window.unit(j, o[1]).wrapping_add(sy)];
-                    *p = [to_f32(f[0]), to_f32(f[1])];
-                }
+            true
+        }),
+        None => for_rows(window, out, |j, row| {
+            let y = window.origin[1].wrapping_add(j);
+            for (i, p) in row.iter_mut().enumerate() {
+                let i = i as u32;
+                let o = offsets(window.origin[0].wrapping_add(i), y);
+                let f = [window.unit(i, o[0]).wrapping_add(sx), window.unit(j, o[1]).wrapping_add(sy)];
+                *p = [to_f32(f[0]), to_f32(f[1])];
             }
-        }
+            true
+        }),
     }
-    n
+}
+
+/// One axis of a [`Rect`] as [`Ldbn::fill_rect`] maps into it: `[lo, end)`
+/// with `end` exact in f64 and `hi` the largest f32 below it.
+struct Axis {
+    lo: f32,
+    extent: f64,
+    hi: f32,
+}
+
+impl Axis {
+    fn new(lo: f32, extent: f32, strata: u32) -> Result<Axis, LdbnError> {
+        let end = lo as f64 + extent as f64;
+        if end > f32::MAX as f64 {
+            return Err(LdbnError::BadRect);
+        }
+        // f32's step at the far end of the axis (the coarser end).
+        let far = if end.abs() > (lo as f64).abs() { end as f32 } else { lo };
+        if (extent as f64) < strata as f64 * f32_step(far) {
+            return Err(LdbnError::RectTooFine);
+        }
+        let mut hi = end as f32;
+        while hi as f64 >= end {
+            hi = next_down(hi);
+        }
+        Ok(Axis { lo, extent: extent as f64, hi })
+    }
+
+    /// `lo + u·extent` rounded toward `lo`, kept in `[lo, hi]`.
+    #[inline]
+    fn map(&self, u: u32) -> f32 {
+        let v = self.lo as f64 + to_f64(u) * self.extent;
+        let mut f = v as f32;
+        if f as f64 > v {
+            f = next_down(f);
+        }
+        f.clamp(self.lo, self.hi)
+    }
+}
+
+/// The distance from `v` to the next f32 away from zero (its unit in the
+/// last place; `2⁻¹⁴⁹` for subnormals).
+fn f32_step(v: f32) -> f64 {
+    let exp = ((v.to_bits() >> 23) & 0xff) as i32;
+    let e = if exp == 0 { -149 } else { exp - 150 };
+    // 2^e as f64, exactly (e ≥ −149 is a normal f64 exponent).
+    f64::from_bits(((e + 1023) as u64) << 52)
+}
+
+/// The largest f32 below `f` (for finite `f`).
+fn next_down(f: f32) -> f32 {
+    let b = f.to_bits();
+    if f == 0.0 {
+        -f32::from_bits(1)
+    } else if f > 0.0 {
+        f32::from_bits(b - 1)
+    } else {
+        f32::from_bits(b + 1)
+    }
 }
 
 /// The table-free variant of Algorithm 4.1: every chunk of m strata along a

@@ -13,7 +13,10 @@ const M64: i128 = 1 << 64;
 fn exact_indices(a: u64, x: i64, y: i64) -> [u64; 2] {
     let a = a as i128;
     let h = 1i128 << 63;
-    [(a * x as i128 + h * y as i128).rem_euclid(M64) as u64, (a * y as i128 + h * x as i128).rem_euclid(M64) as u64]
+    // Each product is below 2¹²⁷ in magnitude; their sum may not be, so
+    // reduce the terms before adding (a debug build checks for overflow).
+    let term = |c: i128, v: i64| (c * v as i128).rem_euclid(M64);
+    [(term(a, x) + term(h, y)).rem_euclid(M64) as u64, (term(a, y) + term(h, x)).rem_euclid(M64) as u64]
 }
 
 /// The ID of an index by definition: thresholds at or below it, counted.

@@ -2,7 +2,9 @@
 //! adaptive counts against the density's integral, and bad input.
 #![cfg(feature = "art-lloydfpo")]
 
-use bluegrid::art::{Art, ArtError, ArtTables, ArtWindow, Density, FnDensity, ImageDensity, LLOYDFPO};
+use bluegrid::art::{
+    Art, ArtError, ArtTables, ArtWindow, Density, FnDensity, ImageDensity, LLOYDFPO, MAX_TILE_SAMPLES,
+};
 use bluegrid::parts::thue_morse_window;
 use std::collections::{HashMap, HashSet};
 
@@ -91,7 +93,7 @@ fn cells(pts: &[[f64; 2]]) -> [[f64; 8]; 8] {
 
 fn adaptive(d: &impl Density, w: &ArtWindow) -> Vec<[f64; 2]> {
     let mut v = Vec::new();
-    LLOYDFPO.adaptive(w, d, |p| v.push(p));
+    LLOYDFPO.adaptive(w, d, |p| v.push(p)).unwrap();
     v
 }
 
@@ -143,7 +145,7 @@ fn zero_density_gets_no_sample_and_images_work_with_a_caller_buffer() {
     // Left half black (density 0), right half a constant.
     let (iw, ih) = (37, 21);
     let px: Vec<f32> = (0..iw * ih).map(|k| if k % iw < iw / 2 { 0.0 } else { 1.0 }).collect();
-    let mut buf = vec![0.0f32; ImageDensity::buffer_len(iw, ih)];
+    let mut buf = vec![0.0f32; ImageDensity::buffer_len(iw, ih).unwrap()];
     let img = ImageDensity::new(&px, iw, ih, 50_000.0, &mut buf).unwrap();
     let w = ArtWindow::new([7, 7], [8, 8]).unwrap();
     let pts = adaptive(&img, &w);
@@ -153,7 +155,7 @@ fn zero_density_gets_no_sample_and_images_work_with_a_caller_buffer() {
     assert!((pts.len() as f64 / want - 1.0).abs() < 0.03, "{} vs {want:.0}", pts.len());
     // All zero: nothing.
     let zero = vec![0.0f32; 16];
-    let mut buf = vec![0.0f32; ImageDensity::buffer_len(4, 4)];
+    let mut buf = vec![0.0f32; ImageDensity::buffer_len(4, 4).unwrap()];
     let img = ImageDensity::new(&zero, 4, 4, 1e6, &mut buf).unwrap();
     assert!(adaptive(&img, &w).is_empty());
     // NaN or negative values of a function count as 0.
@@ -190,6 +192,62 @@ fn bad_input_is_an_error_not_a_panic() {
     assert_eq!(Art::new(tables).err(), Some(ArtError::NotPermutation));
     let tables = ArtTables { order: &t, kids: &[0; 3], ..tables };
     assert_eq!(Art::new(tables).err(), Some(ArtError::WrongLength));
+}
+
+/// Image sizes whose products overflow, and corners given the wrong way
+/// round: errors or the right answer, never an overflow (these panicked in
+/// debug builds and wrapped in release).
+#[test]
+fn image_density_sizes_and_corners_at_the_limits() {
+    assert_eq!(ImageDensity::buffer_len(usize::MAX, 2), None);
+    assert_eq!(ImageDensity::buffer_len(1 << 40, 1 << 40), None);
+    assert_eq!(ImageDensity::buffer_len(0, 7), None);
+    assert_eq!(ImageDensity::buffer_len(1, 1), Some(1));
+    assert_eq!(ImageDensity::buffer_len(3, 2), Some(6 + 2 + 1));
+    let mut buf = vec![0.0f32; 64];
+    assert_eq!(ImageDensity::new(&[], usize::MAX, 2, 1.0, &mut buf).err(), Some(ArtError::BadImage));
+    assert_eq!(ImageDensity::new(&[], 2, usize::MAX, 1.0, &mut buf).err(), Some(ArtError::BadImage));
+    let px: Vec<f32> = (0..16).map(|v| v as f32).collect();
+    let d = ImageDensity::new(&px, 4, 4, 1.0, &mut buf).unwrap();
+    // Row 0 is the top: texel 15 is the bottom-right corner, texel 3 the top right.
+    for (lo, hi) in [([0.0, 0.0], [1.0, 1.0]), ([0.9, 0.9], [0.1, 0.1]), ([1.0, 0.0], [0.0, 1.0])] {
+        assert_eq!(d.max_over(lo, hi), 15.0, "{lo:?} {hi:?}");
+    }
+    assert_eq!(d.max_over([0.8, 0.8], [0.9, 0.9]), 3.0);
+    assert_eq!(d.max_over([0.9, 0.9], [0.8, 0.8]), 3.0);
+    for p in [[-1e300, 2.0], [f64::NAN, 0.5], [1e300, -1e300]] {
+        assert!(d.at(p).is_finite());
+    }
+}
+
+/// The adaptive walk is bounded: a density whose bound asks for more than
+/// MAX_TILE_SAMPLES per tile is refused before any work, and a bound given
+/// per rectangle makes the work follow the output (one sample from a
+/// density bounded by 10⁹ took 10 s with the global bound alone).
+#[test]
+fn adaptive_work_is_bounded() {
+    let w = ArtWindow::new([0, 0], [1, 1]).unwrap();
+    for max in [1e8, 1e9, 1e300] {
+        let d = FnDensity::new(|_| 1.0, max).unwrap();
+        assert_eq!(LLOYDFPO.adaptive(&w, &d, |_| ()), Err(ArtError::TooDense));
+    }
+    // At the limit the walk is allowed (and cut short by an empty function).
+    let edge =
+        FnDensity::with_bounds(|_| 0.0, |lo: [f64; 2], _| if lo == [0.0, 0.0] { MAX_TILE_SAMPLES as f64 } else { 0.0 });
+    assert_eq!(LLOYDFPO.adaptive(&w, &edge, |_| ()), Ok(0));
+    // Bounds that follow the function: 1 sample, a handful of cells visited.
+    let visits = std::cell::Cell::new(0u64);
+    let d = FnDensity::with_bounds(
+        |_| 1.0,
+        |_, _| {
+            visits.set(visits.get() + 1);
+            1.0
+        },
+    );
+    let mut n = 0;
+    assert_eq!(LLOYDFPO.adaptive(&w, &d, |_| n += 1), Ok(1));
+    assert_eq!(n, 1);
+    assert!(visits.get() <= 2, "{} bound queries for one sample", visits.get());
 }
 
 #[test]

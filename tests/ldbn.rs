@@ -48,22 +48,40 @@ fn shipped_tables_are_valid() {
     }
 }
 
+/// Latin exactly where `is_latin` promises it: power-of-two sizes from m
+/// up, at origins aligned to m (not only to the size), including the last
+/// block before the 2³² wrap and seeded random ones; below m the promise is
+/// withdrawn, and the cut permutations do break it.
 #[test]
-fn aligned_power_of_two_windows_are_stratified_and_latin() {
+fn windows_are_latin_exactly_where_is_latin_says() {
     for l in [PUSHPULL, LLOYDFPO] {
-        for n in [16u32, 32, 64, 128, 256] {
-            if n < l.chunk() {
-                continue;
+        let m = l.chunk();
+        for n in [1u32, 2, 4, 8, 16, 32, 64, 128, 256] {
+            let mut origins = vec![[0, 0], [m, 3 * m], [7 * n, 0], [0u32.wrapping_sub(n), 0u32.wrapping_sub(n)]];
+            for seed in 0..24 {
+                origins.push(Window::random_aligned(seed, n).unwrap().origin());
+                let r = Window::random(seed, n).unwrap().origin();
+                origins.push([r[0] & !(m - 1), r[1] & !(m - 1)]);
             }
-            // Origins: zero, a few multiples of n, and the last aligned block before 2³².
-            let random = Window::random_aligned(n as u64, n).unwrap().origin();
-            for origin in [[0, 0], [n, 3 * n], [7 * n, 0], [0u32.wrapping_sub(n), 0u32.wrapping_sub(n)], random] {
-                let pts = fixed(&l, &Window::new(origin, n).unwrap());
+            let mut latin = 0;
+            for origin in origins {
+                let w = Window::new(origin, n).unwrap();
+                let pts = fixed(&l, &w);
                 assert_stratified(&pts, n);
-                assert_latin(&pts);
+                if l.is_latin(&w) {
+                    assert_latin(&pts);
+                    latin += 1;
+                }
+                assert!(!l.is_latin(&w.with_shift(1)));
             }
+            assert_eq!(latin > 0, n >= m, "n = {n}, m = {m}");
         }
     }
+    // The counterexample that disproved the old, unconditional promise.
+    let w = Window::new([0, 0], 2).unwrap();
+    assert!(!PUSHPULL.is_latin(&w));
+    let x_cells: Vec<u64> = fixed(&PUSHPULL, &w).iter().map(|p| cell(p[0], 4)).collect();
+    assert_eq!(x_cells, [1, 3, 0, 3]);
 }
 
 #[test]
@@ -197,17 +215,49 @@ fn bad_input_is_an_error() {
     assert_eq!(LdbnHashed::new(3, 0), Err(LdbnError::NotPowerOfTwo));
 }
 
+/// Every point of `fill_rect` is inside the half-open rectangle, at most one
+/// f32 step from the exact point and never beyond it, for the rectangles
+/// that broke the old `x + u·w` in f32 (1007.0 in a [1000, 1007) rectangle,
+/// inf, a collapsed axis, subnormal sides).
 #[test]
-fn rect_scales_the_unit_square() {
+fn rect_output_is_always_inside() {
+    let mut b = vec![[0.0f32; 2]; 256 * 256];
+    for (x, y, wd, ht) in [
+        (-2.0f32, 10.0f32, 4.0f32, 0.5f32),
+        (1000.0, 1000.0, 3.0, 7.0),
+        (-1e30, 1e30, 1e30, 2e30),
+        (0.0, 0.0, 1e-30, 1e-30),
+        (-3.0e38, 0.0, 3.2e38, 1.0),
+        (16_777_000.0, -1.0, 512.0, 2.0),
+    ] {
+        let r = Rect::new(x, y, wd, ht).unwrap();
+        for (size, origin) in [(16u32, [0u32, 0u32]), (256, [u32::MAX - 100, 77]), (63, [5, u32::MAX])] {
+            let w = Window::new(origin, size).unwrap();
+            let n = match PUSHPULL.fill_rect(&w, &r, &mut b) {
+                Ok(n) => n,
+                Err(e) => {
+                    assert_eq!(e, LdbnError::RectTooFine, "{r:?}");
+                    continue;
+                }
+            };
+            assert_eq!(n, (size * size) as usize);
+            for (q, p) in b[..n].iter().enumerate() {
+                let f = PUSHPULL.point_f64(&w, q as u32 % size, q as u32 / size);
+                for (axis, (lo, ext)) in [(x, wd), (y, ht)].into_iter().enumerate() {
+                    let exact = lo as f64 + f[axis] * ext as f64;
+                    let v = p[axis] as f64;
+                    assert!(v >= lo as f64 && v < lo as f64 + ext as f64, "{r:?}: {v} outside");
+                    let step = (p[axis].abs() * f32::EPSILON).max(f32::from_bits(1)) as f64;
+                    assert!(v <= exact + 1e-300 && exact - v <= 2.0 * step, "{r:?}: {v} vs exact {exact}");
+                }
+            }
+        }
+    }
+    // Rectangles f32 cannot hold or resolve are refused, never collapsed.
+    assert_eq!(Rect::new(f32::MAX, 0.0, f32::MAX, 1.0), Err(LdbnError::BadRect));
     let w = Window::new([0, 0], 16).unwrap();
-    let r = Rect::new(-2.0, 10.0, 4.0, 0.5).unwrap();
-    let mut a = [[0.0f32; 2]; 256];
-    let mut b = [[0.0f32; 2]; 256];
-    PUSHPULL.fill(&w, &mut a);
-    PUSHPULL.fill_rect(&w, &r, &mut b);
-    for (p, q) in a.iter().zip(&b) {
-        assert_eq!(q[0], -2.0 + p[0] * 4.0);
-        assert_eq!(q[1], 10.0 + p[1] * 0.5);
-        assert!((-2.0..2.0).contains(&q[0]) && (10.0..10.5).contains(&q[1]));
+    for r in [(16_777_216.0f32, 0.0f32, 1.0f32, 1.0f32), (0.0, 0.0, 1e-45, 1e-45), (0.0, 0.0, 1.0, 1e-44)] {
+        let r = Rect::new(r.0, r.1, r.2, r.3).unwrap();
+        assert_eq!(PUSHPULL.fill_rect(&w, &r, &mut b), Err(LdbnError::RectTooFine));
     }
 }

@@ -709,7 +709,7 @@ pub fn adaptive_points(a: &Art<'_>, n: usize, seed: u64, kind: DensityKind) -> R
     // Both shapes peak at 1 on [0, 1)².
     let d = FnDensity::new(move |p| scale * kind.shape(p), scale).map_err(|e| e.to_string())?;
     let mut out = Vec::new();
-    a.adaptive(&w, &d, |p| out.push(p));
+    a.adaptive(&w, &d, |p| out.push(p)).map_err(|e| e.to_string())?;
     Ok(out)
 }
 
