@@ -257,6 +257,15 @@ impl<'a> Aa<'a> {
     }
 
     /// The plain pattern AA(2a/2⁶⁴): set points, undisplaced, all of ID 0.
+    ///
+    /// ```
+    /// use bluegrid::aa::{alpha_fixed, Aa, AaError};
+    /// let p = Aa::vanilla(alpha_fixed(1.8).unwrap()).unwrap_err();
+    /// assert!(matches!(p, AaError::NearlyRational { .. })); // 9/5
+    /// // The thesis' α = (5 − √3)/2: set range t = (α − 1)/2, density t².
+    /// let a = Aa::vanilla(alpha_fixed(1.633_974_596_215_561_4).unwrap()).unwrap();
+    /// assert!((a.density() - 0.317 * 0.317).abs() < 1e-3);
+    /// ```
     pub const fn vanilla(a: u64) -> Result<Aa<'static>, AaError> {
         Aa::new(a, VANILLA)
     }
@@ -343,7 +352,16 @@ impl<'a> Aa<'a> {
         }
     }
 
-    /// The sample of grid point (x, y), if set.
+    /// The sample of grid point (x, y), if set: random access to the
+    /// infinite pattern, exact at any `i64` coordinate.
+    ///
+    /// ```
+    /// # #[cfg(feature = "aa-fpo")] {
+    /// use bluegrid::aa::FPO;
+    /// let set = (0..100).filter_map(|x| FPO.sample(i64::MAX - x, -7)).count();
+    /// assert!(set > 0 && set < 25); // about t² ≈ 0.1 of the grid points
+    /// # }
+    /// ```
     pub fn sample(&self, x: i64, y: i64) -> Option<AaPoint> {
         let id = self.id(x, y)?;
         Some(AaPoint { grid: [x, y], offset: self.displacement(id), id, rel: [0, 0] })
@@ -352,6 +370,19 @@ impl<'a> Aa<'a> {
     /// Calls `f` for every sample whose displaced position lies in the
     /// window, row by row (rows and points in increasing order of the grid
     /// point). `rel` is the position relative to the window origin.
+    ///
+    /// ```
+    /// # #[cfg(feature = "aa-pushpull")] {
+    /// use bluegrid::aa::{AaWindow, FRAC_BITS, PUSHPULL};
+    /// let w = AaWindow::new([1 << 50, -(1 << 50)], [64, 32]).unwrap();
+    /// let mut n = 0;
+    /// PUSHPULL.for_each(&w, |p| {
+    ///     assert!(p.rel[0] >= 0 && p.rel[0] < 64 << FRAC_BITS && p.rel[1] >= 0 && p.rel[1] < 32 << FRAC_BITS);
+    ///     n += 1;
+    /// });
+    /// assert_eq!(n, PUSHPULL.count(&w));
+    /// # }
+    /// ```
     #[inline]
     pub fn for_each(&self, w: &AaWindow, mut f: impl FnMut(AaPoint)) {
         let m = self.margin;
@@ -469,6 +500,16 @@ impl<'a> Aa<'a> {
     }
 
     /// As [`Aa::fill_unit_f32`], in `f64`.
+    ///
+    /// ```
+    /// # #[cfg(feature = "aa-step")] {
+    /// use bluegrid::aa::{AaWindow, STEP};
+    /// let w = AaWindow::new([0, 0], [100, 100]).unwrap();
+    /// let mut pts = vec![[0.0f64; 2]; STEP.count(&w)];
+    /// assert_eq!(STEP.fill_unit_f64(&w, &mut pts), pts.len());
+    /// assert!(pts.iter().all(|p| p[0] < 1.0 && p[1] < 1.0));
+    /// # }
+    /// ```
     pub fn fill_unit_f64(&self, w: &AaWindow, out: &mut [[f64; 2]]) -> usize {
         let s = [1.0 / ((w.size[0] as f64) * ONE), 1.0 / ((w.size[1] as f64) * ONE)];
         let mut i = 0;
@@ -534,6 +575,13 @@ pub struct AaWindow {
 
 impl AaWindow {
     /// Window at `origin` of `size` grid steps.
+    ///
+    /// ```
+    /// use bluegrid::aa::{AaError, AaWindow, HEADROOM};
+    /// assert!(AaWindow::new([i64::MIN + HEADROOM, 0], [1 << 20, 1]).is_ok());
+    /// assert_eq!(AaWindow::new([i64::MAX - 10, 0], [5, 5]), Err(AaError::BadWindow));
+    /// assert_eq!(AaWindow::new([0, 0], [0, 5]), Err(AaError::BadWindow));
+    /// ```
     pub const fn new(origin: [i64; 2], size: [u64; 2]) -> Result<AaWindow, AaError> {
         let mut k = 0;
         while k < 2 {

@@ -188,6 +188,18 @@ impl<'a> Art<'a> {
 
     /// Uniform sampling of the periodic variant: as [`Art::fill_uniform`],
     /// but the window repeats every [`Art::period`] tiles.
+    ///
+    /// ```
+    /// # #[cfg(feature = "art-lloydfpo")] {
+    /// use bluegrid::art::{ArtWindow, LLOYDFPO};
+    /// let p = LLOYDFPO.period();
+    /// let (a, b) = (ArtWindow::new([0, 0], [8, 8]).unwrap(), ArtWindow::new([p, 2 * p], [8, 8]).unwrap());
+    /// let (mut pa, mut pb) = ([[0.0f32; 2]; 64], [[0.0f32; 2]; 64]);
+    /// LLOYDFPO.fill_uniform_periodic(&a, &mut pa);
+    /// LLOYDFPO.fill_uniform_periodic(&b, &mut pb);
+    /// assert_eq!(pa, pb);
+    /// # }
+    /// ```
     pub fn fill_uniform_periodic(&self, w: &ArtWindow, out: &mut [[f32; 2]]) -> usize {
         self.fill_with(w, out, |a, x| a.column_id_periodic(x))
     }
@@ -231,6 +243,16 @@ impl<'a> Art<'a> {
     /// Uniform sampling: the sample of every tile of the window, row by
     /// row, mapped to [0, 1)² (x by the window width, y by its height).
     /// Returns how many were written (stops when `out` is full).
+    ///
+    /// ```
+    /// # #[cfg(feature = "art-lloydfpo")] {
+    /// use bluegrid::art::{ArtWindow, LLOYDFPO};
+    /// let w = ArtWindow::new([u32::MAX - 2, 9], [6, 3]).unwrap(); // wraps at 2³²
+    /// let mut pts = [[0.0f32; 2]; 18];
+    /// assert_eq!(LLOYDFPO.fill_uniform(&w, &mut pts), 18);
+    /// assert!(pts.iter().enumerate().all(|(k, p)| (p[0] * 6.0) as usize == k % 6));
+    /// # }
+    /// ```
     pub fn fill_uniform(&self, w: &ArtWindow, out: &mut [[f32; 2]]) -> usize {
         self.fill_with(w, out, |a, x| a.column_id(x))
     }
@@ -257,6 +279,19 @@ impl<'a> Art<'a> {
     /// significant pick ranked children downwards, and the deepest tile's
     /// point is returned. Samples 0..16ᵏ are exactly the tile's depth-k
     /// octave.
+    ///
+    /// ```
+    /// # #[cfg(feature = "art-lloydfpo")] {
+    /// use bluegrid::art::LLOYDFPO;
+    /// // The first 16 samples of a tile: one in each of its 4×4 children.
+    /// let mut cells: Vec<u32> = (0..16).map(|i| {
+    ///     let [x, y] = LLOYDFPO.progressive_fixed([3, 4], i);
+    ///     (y >> 30) * 4 + (x >> 30)
+    /// }).collect();
+    /// cells.sort();
+    /// assert_eq!(cells, (0..16).collect::<Vec<_>>());
+    /// # }
+    /// ```
     #[inline]
     pub fn progressive_fixed(&self, tile: [u32; 2], i: u32) -> [u32; 2] {
         let mut ids = [self.column_id(tile[0]), self.column_id(tile[1])];
@@ -285,6 +320,15 @@ impl<'a> Art<'a> {
     /// `out[i]`, equal to [`Art::progressive`]); the prefix of length 16ᵏ is
     /// the full octave at depth k. Walks the subdivision depth first, so
     /// each sample costs one child step instead of a walk from the top.
+    ///
+    /// ```
+    /// # #[cfg(feature = "art-lloydfpo")] {
+    /// use bluegrid::art::LLOYDFPO;
+    /// let mut pts = [[0.0f32; 2]; 300];
+    /// assert_eq!(LLOYDFPO.fill_progressive([1, 2], &mut pts), 300);
+    /// assert_eq!(pts[299], LLOYDFPO.progressive([1, 2], 299));
+    /// # }
+    /// ```
     pub fn fill_progressive(&self, tile: [u32; 2], out: &mut [[f32; 2]]) -> usize {
         let n = out.len() as u64;
         if n == 0 {
@@ -485,7 +529,13 @@ pub struct ArtWindow {
 }
 
 impl ArtWindow {
-    /// A window of `size` tiles at `origin`.
+    /// A window of `size` tiles at `origin`; indices wrap modulo 2³².
+    ///
+    /// ```
+    /// use bluegrid::art::{ArtError, ArtWindow};
+    /// assert_eq!(ArtWindow::new([0, 0], [16, 9]).unwrap().tiles(), 144);
+    /// assert_eq!(ArtWindow::new([0, 0], [0, 9]), Err(ArtError::EmptyWindow));
+    /// ```
     pub const fn new(origin: [u32; 2], size: [u32; 2]) -> Result<ArtWindow, ArtError> {
         if size[0] == 0 || size[1] == 0 || size[0] > 1 << 31 || size[1] > 1 << 31 {
             return Err(ArtError::EmptyWindow);

@@ -28,6 +28,7 @@
 //! ```
 
 use crate::parts::{to_f32, to_f64};
+use core::num::NonZeroU32;
 
 /// Why an [`Ldbn`], a [`Window`] or a [`Rect`] cannot be made.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -125,7 +126,9 @@ pub struct Ldbn<'a> {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Window {
     origin: [u32; 2],
-    size: u32,
+    /// Non-zero by construction, and typed so: the modulo and division of
+    /// the per-point paths then have no division-by-zero panic path.
+    size: NonZeroU32,
     /// `Some(k)` when size = 2^k: the fixed-point mapping is a shift.
     size_log2: Option<u32>,
     shift: [u32; 2],
@@ -170,13 +173,20 @@ const fn splitmix(mut z: u64) -> u64 {
 }
 
 impl Window {
-    /// `size`×`size` strata starting at stratum `origin`; indices wrap at 2³².
+    /// `size`×`size` strata starting at stratum `origin`; indices wrap at 2³²,
+    /// so a window may straddle the wrap. A size of 0 is
+    /// [`LdbnError::EmptyWindow`].
+    ///
+    /// ```
+    /// use bluegrid::ldbn::{LdbnError, Window};
+    /// let w = Window::new([u32::MAX - 3, 0], 8).unwrap(); // wraps after 4 columns
+    /// assert_eq!((w.size(), w.len()), (8, 64));
+    /// assert_eq!(Window::new([0, 0], 0), Err(LdbnError::EmptyWindow));
+    /// ```
     pub const fn new(origin: [u32; 2], size: u32) -> Result<Window, LdbnError> {
-        if size == 0 {
-            return Err(LdbnError::EmptyWindow);
-        }
+        let Some(nz) = NonZeroU32::new(size) else { return Err(LdbnError::EmptyWindow) };
         let size_log2 = if size.is_power_of_two() { Some(size.trailing_zeros()) } else { None };
-        Ok(Window { origin, size, size_log2, shift: [0, 0] })
+        Ok(Window { origin, size: nz, size_log2, shift: [0, 0] })
     }
 
     /// A window at a seeded random origin of the infinite set: the preferred
@@ -185,6 +195,16 @@ impl Window {
     /// [`Window::random_aligned`]). Unaligned origins matter: aligned windows
     /// of a size near the table period all see the same table entries, so
     /// realisations barely differ.
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-pushpull")] {
+    /// use bluegrid::ldbn::{Window, PUSHPULL};
+    /// let (a, b) = (Window::random(1, 32).unwrap(), Window::random(2, 32).unwrap());
+    /// assert_ne!(a.origin(), b.origin());
+    /// assert_eq!(a, Window::random(1, 32).unwrap()); // deterministic from the seed
+    /// assert_ne!(PUSHPULL.point_f32(&a, 0, 0), PUSHPULL.point_f32(&b, 0, 0));
+    /// # }
+    /// ```
     pub const fn random(seed: u64, size: u32) -> Result<Window, LdbnError> {
         let h = splitmix(seed);
         Window::new([h as u32, (h >> 32) as u32], size)
@@ -218,6 +238,15 @@ impl Window {
     /// The same window with a seeded Cranley–Patterson shift: the unit square
     /// is shifted toroidally by a random vector (stratification of the
     /// shifted set is only toroidal).
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-pushpull")] {
+    /// use bluegrid::ldbn::{Window, PUSHPULL};
+    /// let w = Window::new([0, 0], 16).unwrap();
+    /// let p = PUSHPULL.point_f64(&w.with_shift(9), 3, 4);
+    /// assert!(p[0] < 1.0 && p[1] < 1.0 && p != PUSHPULL.point_f64(&w, 3, 4));
+    /// # }
+    /// ```
     pub const fn with_shift(self, seed: u64) -> Window {
         let h = splitmix(seed ^ 0x5bd1_e995_5bd1_e995);
         Window { shift: [h as u32, (h >> 32) as u32], ..self }
@@ -225,7 +254,7 @@ impl Window {
 
     /// Strata per side.
     pub const fn size(&self) -> u32 {
-        self.size
+        self.size.get()
     }
 
     /// First stratum.
@@ -235,12 +264,21 @@ impl Window {
 
     /// Number of points, size².
     pub const fn len(&self) -> u64 {
-        self.size as u64 * self.size as u64
+        self.size.get() as u64 * self.size.get() as u64
     }
 
     /// Never true: a window holds at least one stratum.
     pub const fn is_empty(&self) -> bool {
         false
+    }
+
+    /// Column and row indices taken modulo the window, so that position and
+    /// stratum agree for any index. Indices are nearly always inside the
+    /// window: the division is skipped then.
+    #[inline(always)]
+    const fn wrap(&self, i: u32, j: u32) -> [u32; 2] {
+        let n = self.size.get();
+        [if i < n { i } else { i % n }, if j < n { j } else { j % n }]
     }
 
     /// Unit-square fixed-point coordinate of offset `o` in window column `d`:
@@ -254,7 +292,7 @@ impl Window {
         match self.size_log2 {
             Some(k) => (v >> k) as u32,
             None => {
-                let n = self.size as u64;
+                let n = self.size.get() as u64;
                 let u = v / n;
                 (if u * n < (d as u64) << 32 { u + 1 } else { u }) as u32
             }
@@ -267,6 +305,16 @@ impl<'a> Ldbn<'a> {
     /// (powers of two, m ≤ t, m ≤ 16 for nibbles and ≤ 256 for bytes).
     /// The permutation property is checked by [`Ldbn::validate`] (and for
     /// baked tables by `build.rs`).
+    ///
+    /// ```
+    /// use bluegrid::ldbn::{Entries, Ldbn, LdbnError};
+    /// // A 2×2 table with m = 2: each row's L_X and each column's L_Y is a
+    /// // permutation of {0, 1} (L_X in the low nibble, L_Y in the high one).
+    /// let table = [0x00, 0x11, 0x11, 0x00];
+    /// let l = Ldbn::new(Entries::Nibbles(&table), 2, 2).unwrap();
+    /// assert_eq!(l.validate(), Ok(()));
+    /// assert_eq!(Ldbn::new(Entries::Nibbles(&table), 3, 2).err(), Some(LdbnError::NotPowerOfTwo));
+    /// ```
     pub const fn new(entries: Entries<'a>, t: u32, m: u32) -> Result<Ldbn<'a>, LdbnError> {
         if !t.is_power_of_two() || !m.is_power_of_two() {
             return Err(LdbnError::NotPowerOfTwo);
@@ -353,7 +401,7 @@ impl<'a> Ldbn<'a> {
         let m_mask = (1u32 << self.m_log2) - 1;
         let aligned = window.origin[0] & m_mask == 0 && window.origin[1] & m_mask == 0;
         let unshifted = window.shift[0] == 0 && window.shift[1] == 0;
-        window.size_log2.is_some() && window.size >= self.chunk() && aligned && unshifted
+        window.size_log2.is_some() && window.size.get() >= self.chunk() && aligned && unshifted
     }
 
     /// Table bytes.
@@ -377,10 +425,21 @@ impl<'a> Ldbn<'a> {
     }
 
     /// Point `(i, j)` of `window` (column i, row j, taken modulo the window)
-    /// in unit-square fixed point.
+    /// in unit-square fixed point (value / 2³²).
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-pushpull")] {
+    /// use bluegrid::ldbn::{Window, PUSHPULL};
+    /// let w = Window::new([5, 7], 64).unwrap();
+    /// let [x, y] = PUSHPULL.point_fixed(&w, 10, 20);
+    /// assert_eq!((x >> 26, y >> 26), (10, 20)); // inside stratum (10, 20)
+    /// assert_eq!(PUSHPULL.point_fixed(&w, 10 + 64, 20), [x, y]); // indices wrap
+    /// # }
+    /// ```
     #[inline(always)]
     #[must_use]
     pub const fn point_fixed(&self, window: &Window, i: u32, j: u32) -> [u32; 2] {
+        let [i, j] = window.wrap(i, j);
         point_fixed(window, i, j, self.offsets(window.origin[0].wrapping_add(i), window.origin[1].wrapping_add(j)))
     }
 
@@ -390,6 +449,16 @@ impl<'a> Ldbn<'a> {
     /// stratum; for other sizes stratum boundaries are not representable in
     /// f32 and a point can land one f32 step below its stratum (use
     /// [`Ldbn::point_f64`] or [`Ldbn::point_fixed`] where that matters).
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-lloydfpo")] {
+    /// use bluegrid::ldbn::{Window, LLOYDFPO};
+    /// // Random access anywhere in a 65,536² window: one lookup per point.
+    /// let w = Window::new([0, 0], 1 << 16).unwrap();
+    /// let p = LLOYDFPO.point_f32(&w, 40_000, 123);
+    /// assert_eq!(((p[0] * 65536.0) as u32, (p[1] * 65536.0) as u32), (40_000, 123));
+    /// # }
+    /// ```
     #[inline]
     #[must_use]
     pub const fn point_f32(&self, window: &Window, i: u32, j: u32) -> [f32; 2] {
@@ -398,6 +467,15 @@ impl<'a> Ldbn<'a> {
     }
 
     /// Point `(i, j)` of `window` in `[0,1)²` as `f64` (exact).
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-pushpull")] {
+    /// use bluegrid::ldbn::{Window, PUSHPULL};
+    /// let w = Window::new([0, 0], 63).unwrap(); // any size
+    /// let p = PUSHPULL.point_f64(&w, 62, 0);
+    /// assert!(p[0] >= 62.0 / 63.0 && p[0] < 1.0 && p[1] < 1.0 / 63.0);
+    /// # }
+    /// ```
     #[inline]
     #[must_use]
     pub const fn point_f64(&self, window: &Window, i: u32, j: u32) -> [f64; 2] {
@@ -406,7 +484,17 @@ impl<'a> Ldbn<'a> {
     }
 
     /// Writes the window's points, row by row, into `out`; returns how many
-    /// were written (`min(out.len(), size²)`).
+    /// were written (`min(out.len(), size²)`); nothing past that is touched.
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-pushpull")] {
+    /// use bluegrid::ldbn::{Window, PUSHPULL};
+    /// let w = Window::new([0, 0], 8).unwrap();
+    /// let mut short = [[9.0f32; 2]; 10];
+    /// assert_eq!(PUSHPULL.fill(&w, &mut short), 10); // the first 10 of 64
+    /// assert_eq!(short[9], PUSHPULL.point_f32(&w, 1, 1));
+    /// # }
+    /// ```
     pub fn fill(&self, window: &Window, out: &mut [[f32; 2]]) -> usize {
         let t_mask = (1u32 << self.t_log2) - 1;
         let m_mask = (1u32 << self.m_log2) - 1;
@@ -510,15 +598,15 @@ impl<'a> Ldbn<'a> {
     /// # }
     /// ```
     pub fn fill_rect(&self, window: &Window, rect: &Rect, out: &mut [[f32; 2]]) -> Result<usize, LdbnError> {
-        let ax = Axis::new(rect.x, rect.width, window.size)?;
-        let ay = Axis::new(rect.y, rect.height, window.size)?;
+        let ax = Axis::new(rect.x, rect.width, window.size())?;
+        let ay = Axis::new(rect.y, rect.height, window.size())?;
         let n = out.len().min(window.len().min(usize::MAX as u64) as usize);
         let (mut i, mut j) = (0u32, 0u32);
         for p in out.iter_mut().take(n) {
             let f = self.point_fixed(window, i, j);
             *p = [ax.map(f[0]), ay.map(f[1])];
             i += 1;
-            if i == window.size {
+            if i == window.size() {
                 i = 0;
                 j += 1;
             }
@@ -527,6 +615,15 @@ impl<'a> Ldbn<'a> {
     }
 
     /// The window's points, row by row, as `f32`.
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-pushpull")] {
+    /// use bluegrid::ldbn::{Window, PUSHPULL};
+    /// let w = Window::new([0, 0], 4).unwrap();
+    /// let left = PUSHPULL.points(&w).filter(|p| p[0] < 0.5).count();
+    /// assert_eq!(left, 8); // stratified: half the strata lie left of 0.5
+    /// # }
+    /// ```
     pub fn points(&self, window: &Window) -> Points<'a> {
         Points { sampler: *self, window: *window, i: 0, j: 0, left: window.len() }
     }
@@ -552,7 +649,7 @@ impl Iterator for Points<'_> {
         let p = self.sampler.point_f32(&self.window, self.i, self.j);
         self.left -= 1;
         self.i += 1;
-        if self.i == self.window.size {
+        if self.i == self.window.size() {
             self.i = 0;
             self.j += 1;
         }
@@ -566,11 +663,10 @@ impl Iterator for Points<'_> {
 
 impl ExactSizeIterator for Points<'_> {}
 
+/// The unit-square fixed point of window column i, row j (both inside the
+/// window) whose stratum has offsets `o`.
 #[inline(always)]
 const fn point_fixed(window: &Window, i: u32, j: u32, o: [u32; 2]) -> [u32; 2] {
-    // Indices are nearly always inside the window: skip the division then.
-    let i = if i < window.size { i } else { i % window.size };
-    let j = if j < window.size { j } else { j % window.size };
     [window.unit(i, o[0]).wrapping_add(window.shift[0]), window.unit(j, o[1]).wrapping_add(window.shift[1])]
 }
 
@@ -580,7 +676,7 @@ const fn point_fixed(window: &Window, i: u32, j: u32, o: [u32; 2]) -> [u32; 2] {
 /// Splitting by `split_at_mut_checked` keeps the fill free of panic paths.
 #[inline(always)]
 fn for_rows(window: &Window, out: &mut [[f32; 2]], mut row: impl FnMut(u32, &mut [[f32; 2]]) -> bool) -> usize {
-    let size = window.size as usize;
+    let size = window.size.get() as usize;
     let n = out.len().min(window.len().min(usize::MAX as u64) as usize);
     let mut rest = match out.split_at_mut_checked(n) {
         Some((head, _)) => head,
@@ -666,7 +762,14 @@ impl Axis {
         if f as f64 > v {
             f = next_down(f);
         }
-        f.clamp(self.lo, self.hi)
+        // Not `clamp`: it has an assertion (a panic path) for lo > hi.
+        if f < self.lo {
+            self.lo
+        } else if f > self.hi {
+            self.hi
+        } else {
+            f
+        }
     }
 }
 
@@ -721,6 +824,15 @@ const fn permute(i: u32, h: u32, mask: u32) -> u32 {
 
 impl LdbnHashed {
     /// Chunk size `m` (a power of two up to 2³¹) and a seed.
+    ///
+    /// ```
+    /// use bluegrid::ldbn::{LdbnHashed, Window};
+    /// let h = LdbnHashed::new(16, 7).unwrap();
+    /// let w = Window::new([0, 0], 32).unwrap();
+    /// let mut pts = [[0.0f32; 2]; 32 * 32];
+    /// assert_eq!(h.fill(&w, &mut pts), 1024);
+    /// assert_eq!(pts[33], h.point_f32(&w, 1, 1));
+    /// ```
     pub const fn new(m: u32, seed: u32) -> Result<LdbnHashed, LdbnError> {
         if !m.is_power_of_two() {
             return Err(LdbnError::NotPowerOfTwo);
@@ -743,6 +855,7 @@ impl LdbnHashed {
     #[inline]
     #[must_use]
     pub const fn point_f32(&self, window: &Window, i: u32, j: u32) -> [f32; 2] {
+        let [i, j] = window.wrap(i, j);
         let o = self.offsets(window.origin[0].wrapping_add(i), window.origin[1].wrapping_add(j));
         let p = point_fixed(window, i, j, o);
         [to_f32(p[0]), to_f32(p[1])]

@@ -1,23 +1,89 @@
 //! # bluegrid
 //!
-//! Grid-based lookup samplers from *Ahmed, "Grid-based point sampling"*
-//! (the thesis in the project's `shared/seed`): a regular grid morphed by
-//! displacements that were optimised offline, so that the run-time cost of
-//! a sample is a few bit operations and one table lookup.
+//! Real-time point samplers from *A. G. M. Ahmed, "Grid-based point
+//! sampling"* (PhD thesis, chapters 3–6): a regular grid morphed by
+//! displacements optimised offline, so a sample costs a few bit operations
+//! and one table lookup. `#![no_std]`, no allocation, no dependencies, no
+//! panic path on any sampling function: for firmware, shaders written in
+//! Rust, games, and raw-throughput benchmarks.
 //!
-//! The crate is `#![no_std]`, allocates nothing and has no dependencies.
-//! Tables are produced offline by the `table-gen` crate, committed under
-//! `tables/`, and baked into `static` arrays by `build.rs`; the runtime never
-//! parses anything. Cargo features named `<sampler>-<profile>` choose which
-//! tables are compiled in, so a firmware build pays only for what it uses.
+//! ## Which sampler for which job
+//!
+//! | job | sampler | why |
+//! |---|---|---|
+//! | Monte Carlo integration, pixel sampling | [`ldbn`] | stratified, Latin and low discrepancy (D* within 1.3× of Owen-scrambled Sobol) with a blue-noise spectrum; any stratum in O(1) |
+//! | scattering objects over an unbounded world (trees, rocks, stars) | [`aa`] | non-periodic blue noise at any `i64` coordinate, exact; adjacent windows tile without seams |
+//! | stippling, importance sampling, progressive refinement | [`art`] | one sample per tile at any depth, ordered for progressive use; adaptive to a density |
+//! | no table at all | [`ldbn::LdbnHashed`], [`ldbn::PVDC`] | low discrepancy from a hash or the plain van der Corput template |
+//!
+//! The README beside this crate's manifest measures every sampler's speed
+//! and quality side by side (sections *Speed*, *The speed/accuracy trade*
+//! and the per-sampler trade tables), with pictures of each.
+//!
+//! ## Quick start
+//!
+//! LDBN: a 64×64 window of strata at a seeded random origin.
+//!
+//! ```
+//! # #[cfg(feature = "ldbn-pushpull")] {
+//! use bluegrid::ldbn::{Window, PUSHPULL};
+//! let window = Window::random(7, 64).unwrap();
+//! let mut points = [[0.0f32; 2]; 64 * 64];
+//! PUSHPULL.fill(&window, &mut points);
+//! # }
+//! ```
+//!
+//! AA Patterns: the objects of a 200×200 patch of the grid, far from the origin.
+//!
+//! ```
+//! # #[cfg(feature = "aa-fpo")] {
+//! use bluegrid::aa::{AaWindow, FPO};
+//! let patch = AaWindow::new([1 << 40, -(1 << 33)], [200, 200]).unwrap();
+//! let mut points = vec![[0.0f32; 2]; FPO.count(&patch)];
+//! FPO.fill_unit_f32(&patch, &mut points);
+//! # }
+//! ```
+//!
+//! ART: 4×4 tiles, uniform; or the first 1,000 progressive samples of a tile.
+//!
+//! ```
+//! # #[cfg(feature = "art-lloydfpo")] {
+//! use bluegrid::art::{ArtWindow, LLOYDFPO};
+//! let tiles = ArtWindow::new([0, 0], [4, 4]).unwrap();
+//! let mut points = [[0.0f32; 2]; 16];
+//! LLOYDFPO.fill_uniform(&tiles, &mut points);
+//! let mut refined = [[0.0f32; 2]; 1000];
+//! LLOYDFPO.fill_progressive([0, 0], &mut refined);
+//! # }
+//! ```
+//!
+//! Table-free LDBN (Algorithm 4.1): chunk size 16, seed 3.
+//!
+//! ```
+//! use bluegrid::ldbn::{LdbnHashed, Window};
+//! let sampler = LdbnHashed::new(16, 3).unwrap();
+//! let mut points = [[0.0f32; 2]; 32 * 32];
+//! sampler.fill(&Window::new([0, 0], 32).unwrap(), &mut points);
+//! ```
+//!
+//! ## Features: build only what a scene needs
+//!
+//! Each baked table is a Cargo feature named `<sampler>-<profile>`
+//! (`ldbn-pushpull`, `ldbn-lloydfpo`, `aa-pushpull`, `aa-fpo`, `aa-step`,
+//! `art-lloydfpo` by default; `aa-fpo16`, `aa-fpo32`, `aa-fpo128` on
+//! request). With `default-features = false` and one feature, a build
+//! carries exactly that table; [`tables::COMPILED_TABLES`] lists them.
 //!
 //! ## Conventions
 //!
 //! * **Integer core, float edge.** Coordinates are computed as 32-bit fixed
 //!   point (`u32`, value / 2³²) and converted last with [`parts::to_f32`] or
 //!   [`parts::to_f64`]. Both are exact truncations and never return `1.0`.
-//! * **No panics on hot paths.** Indices wrap; nothing is indexed out of
-//!   bounds by construction.
+//! * **Errors, not panics.** Constructors return a `Result`; sampling
+//!   functions wrap indices and write at most the caller's buffer. An LTO
+//!   build of every sampling path links no panic machinery (checked in CI).
+//! * **Deterministic.** Integer arithmetic throughout the core: the same
+//!   inputs give the same bits on every platform.
 //!
 //! ```
 //! use bluegrid::parts;

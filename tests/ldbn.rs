@@ -261,3 +261,24 @@ fn rect_output_is_always_inside() {
         assert_eq!(PUSHPULL.fill_rect(&w, &r, &mut b), Err(LdbnError::RectTooFine));
     }
 }
+
+/// "Taken modulo the window" holds for position and stratum alike: an index
+/// past the window gives exactly the point of its residue (it used to take
+/// the stratum's offsets from outside the window).
+#[test]
+fn indices_beyond_the_window_are_their_residues() {
+    let h = LdbnHashed::new(16, 3).unwrap();
+    for (origin, n) in [([5u32, 7u32], 64u32), ([u32::MAX - 2, 1], 37), ([0, u32::MAX], 1)] {
+        let w = Window::new(origin, n).unwrap();
+        for (i, j) in [(0u32, 0u32), (n - 1, n / 2), (n / 3, n - 1)] {
+            for k in [1u32, 2, 1000] {
+                let (bi, bj) = (i.wrapping_add(k.wrapping_mul(n)), j.wrapping_add(n));
+                if bi % n != i {
+                    continue; // the u32 index itself wrapped
+                }
+                assert_eq!(PUSHPULL.point_fixed(&w, bi, bj), PUSHPULL.point_fixed(&w, i, j));
+                assert_eq!(h.point_f32(&w, bi, bj), h.point_f32(&w, i, j));
+            }
+        }
+    }
+}

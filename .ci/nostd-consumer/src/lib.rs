@@ -1,25 +1,34 @@
 //! A firmware-style consumer of bluegrid: no std, no alloc, abort on panic,
-//! and only the two table profiles it names.
+//! and only the table profiles its features name. Every exported function
+//! calls one sampling path with arguments the optimiser cannot see, so the
+//! cdylib holds exactly the code those paths need, and a panic symbol in it
+//! is a panic path in bluegrid.
 #![no_std]
-
-use bluegrid::aa::{AaWindow, FPO16};
-use bluegrid::ldbn::{Window, PUSHPULL};
-
-// Only `ldbn-pushpull` and `aa-fpo16` were requested: nothing else may be
-// compiled in.
-const _: () = assert!(bluegrid::tables::COMPILED_TABLES.len() == 2);
 
 #[panic_handler]
 fn panic(_: &core::panic::PanicInfo) -> ! {
     loop {}
 }
 
-/// One LDBN point of a 64×64 window, as firmware would call it.
-#[no_mangle]
-pub extern "C" fn bluegrid_ldbn(i: u32, j: u32, out: &mut [f32; 2]) {
-    if let Ok(w) = Window::new([0, 0], 64) {
-        *out = PUSHPULL.point_f32(&w, i, j);
+// Only the requested tables may be compiled in.
+const _: () = assert!(
+    bluegrid::tables::COMPILED_TABLES.len()
+        == cfg!(feature = "ldbn") as usize
+            + cfg!(feature = "ldbn-lloydfpo") as usize
+            + cfg!(feature = "aa") as usize
+            + cfg!(feature = "aa-fpo") as usize
+            + cfg!(feature = "art") as usize
+);
+
+/// A caller's buffer, as C passes it; empty for a null pointer.
+#[allow(dead_code)]
+fn buffer<'a, T>(out: *mut T, len: usize) -> &'a mut [T] {
+    if out.is_null() {
+        return &mut [];
     }
+    // SAFETY: the C caller promises `len` writable, aligned elements. This
+    // shim is the only unsafe code, and bluegrid itself forbids it.
+    unsafe { core::slice::from_raw_parts_mut(out, len) }
 }
 
 /// One coordinate of the base-2 radical inverse.
@@ -28,12 +37,178 @@ pub extern "C" fn bluegrid_radical_inverse(i: u32) -> f32 {
     bluegrid::parts::to_f32(bluegrid::parts::van_der_corput(i))
 }
 
-/// Scatters objects over a 64×64 patch of an unbounded world at grid
-/// origin (x, y) with the smallest AA table (1.7 KB); returns the count.
-#[no_mangle]
-pub extern "C" fn bluegrid_aa_patch(x: i64, y: i64, out: &mut [[f32; 2]; 512]) -> usize {
-    match AaWindow::new([x, y], [64, 64]) {
-        Ok(w) => FPO16.fill_unit_f32(&w, out),
-        Err(_) => 0,
+#[cfg(any(feature = "ldbn", feature = "ldbn-lloydfpo"))]
+mod ldbn {
+    use super::buffer;
+    use bluegrid::ldbn::{Ldbn, LdbnHashed, Rect, Window};
+
+    #[cfg(feature = "ldbn")]
+    const L: Ldbn<'static> = bluegrid::ldbn::PUSHPULL;
+    #[cfg(all(not(feature = "ldbn"), feature = "ldbn-lloydfpo"))]
+    const L: Ldbn<'static> = bluegrid::ldbn::LLOYDFPO;
+
+    fn window(x: u32, y: u32, size: u32, shift: u64) -> Option<Window> {
+        let w = Window::new([x, y], size).ok()?;
+        Some(if shift != 0 { w.with_shift(shift) } else { w })
+    }
+
+    /// One point of any window, as firmware would call it per sample.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_ldbn_point(x: u32, y: u32, size: u32, i: u32, j: u32, out: &mut [f32; 2]) -> bool {
+        let Some(w) = window(x, y, size, 0) else { return false };
+        *out = L.point_f32(&w, i, j);
+        true
+    }
+
+    /// The same in f64 and in fixed point.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_ldbn_point_exact(x: u32, y: u32, size: u32, i: u32, j: u32, out: &mut [f64; 2]) -> u64 {
+        let Some(w) = window(x, y, size, 0) else { return 0 };
+        *out = L.point_f64(&w, i, j);
+        let f = L.point_fixed(&w, i, j);
+        ((f[1] as u64) << 32) | f[0] as u64
+    }
+
+    /// The batched fill into a caller's buffer of any length.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_ldbn_fill(x: u32, y: u32, size: u32, shift: u64, out: *mut [f32; 2], len: usize) -> usize {
+        let Some(w) = window(x, y, size, shift) else { return 0 };
+        L.fill(&w, buffer(out, len))
+    }
+
+    /// The fill mapped into a rectangle.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_ldbn_fill_rect(size: u32, r: &[f32; 4], out: *mut [f32; 2], len: usize) -> usize {
+        let (Some(w), Ok(r)) = (window(0, 0, size, 0), Rect::new(r[0], r[1], r[2], r[3])) else { return 0 };
+        L.fill_rect(&w, &r, buffer(out, len)).unwrap_or(0)
+    }
+
+    /// The iterator.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_ldbn_sum(size: u32) -> f32 {
+        let Some(w) = window(0, 0, size, 0) else { return 0.0 };
+        L.points(&w).map(|p| p[0] + p[1]).sum()
+    }
+
+    /// The table-free variant, per point and batched.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_ldbn_hashed(m: u32, seed: u32, size: u32, out: *mut [f32; 2], len: usize) -> usize {
+        let (Ok(h), Some(w)) = (LdbnHashed::new(m, seed), window(0, 0, size, 0)) else { return 0 };
+        let buf = buffer(out, len);
+        if let Some(first) = buf.first_mut() {
+            *first = h.point_f32(&w, m, seed);
+        }
+        h.fill(&w, buf)
+    }
+}
+
+#[cfg(any(feature = "aa", feature = "aa-fpo"))]
+mod aa {
+    use super::buffer;
+    use bluegrid::aa::{Aa, AaWindow};
+
+    #[cfg(feature = "aa")]
+    const A: Aa<'static> = bluegrid::aa::FPO16;
+    #[cfg(all(not(feature = "aa"), feature = "aa-fpo"))]
+    const A: Aa<'static> = bluegrid::aa::FPO;
+
+    /// Scatters a patch of an unbounded world at grid origin (x, y).
+    #[no_mangle]
+    pub extern "C" fn bluegrid_aa_fill(x: i64, y: i64, w: u64, h: u64, out: *mut [f32; 2], len: usize) -> usize {
+        match AaWindow::new([x, y], [w, h]) {
+            Ok(win) => A.fill_unit_f32(&win, buffer(out, len)),
+            Err(_) => 0,
+        }
+    }
+
+    /// The same in f64, and the count.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_aa_fill_f64(x: i64, y: i64, w: u64, h: u64, out: *mut [f64; 2], len: usize) -> usize {
+        match AaWindow::new([x, y], [w, h]) {
+            Ok(win) => A.fill_unit_f64(&win, buffer(out, len)) + A.count(&win),
+            Err(_) => 0,
+        }
+    }
+
+    /// Per grid point: ID and displaced position; a window sized by count.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_aa_sample(x: i64, y: i64, n: u64, out: &mut [f64; 2]) -> i32 {
+        if let Some(p) = A.sample(x, y) {
+            *out = p.position();
+        }
+        match AaWindow::for_count([x, y], n, A.density()) {
+            Ok(w) => w.size()[0] as i32,
+            Err(_) => -1,
+        }
+    }
+
+    /// The plain pattern for any α: the constructor's checks at run time.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_aa_vanilla(a: u64, x: i64, y: i64) -> i32 {
+        match Aa::vanilla(a) {
+            Ok(p) => p.is_set(x, y) as i32,
+            Err(_) => -1,
+        }
+    }
+}
+
+#[cfg(feature = "art")]
+mod art {
+    use super::buffer;
+    use bluegrid::art::{ArtWindow, FnDensity, ImageDensity, LLOYDFPO};
+
+    /// Uniform sampling, aperiodic and periodic.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_art_uniform(x: u32, y: u32, w: u32, h: u32, periodic: bool, out: *mut [f32; 2], len: usize) -> usize {
+        let Ok(win) = ArtWindow::new([x, y], [w, h]) else { return 0 };
+        if periodic {
+            LLOYDFPO.fill_uniform_periodic(&win, buffer(out, len))
+        } else {
+            LLOYDFPO.fill_uniform(&win, buffer(out, len))
+        }
+    }
+
+    /// Progressive sampling: random access and the batched walk.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_art_progressive(x: u32, y: u32, i: u32, out: *mut [f32; 2], len: usize) -> usize {
+        let buf = buffer(out, len);
+        let p = LLOYDFPO.progressive([x, y], i);
+        let n = LLOYDFPO.fill_progressive([x, y], buf);
+        if let Some(last) = buf.last_mut() {
+            *last = p;
+        }
+        n
+    }
+
+    /// Adaptive sampling from a function and from an image.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_art_adaptive(
+        scale: f64,
+        pixels: *mut f32,
+        w: usize,
+        h: usize,
+        mip: *mut f32,
+        mip_len: usize,
+        out: *mut [f32; 2],
+        len: usize,
+    ) -> u64 {
+        let Ok(win) = ArtWindow::new([0, 0], [2, 2]) else { return 0 };
+        let buf = buffer(out, len);
+        let mut k = 0;
+        let mut put = |p: [f64; 2]| {
+            if let Some(o) = buf.get_mut(k) {
+                *o = [p[0] as f32, p[1] as f32];
+            }
+            k += 1;
+        };
+        let mut n = 0;
+        if let Ok(d) = FnDensity::new(|p: [f64; 2]| scale * p[0], scale) {
+            n += LLOYDFPO.adaptive(&win, &d, &mut put).unwrap_or(0);
+        }
+        let px = buffer(pixels, w.saturating_mul(h));
+        if let Ok(d) = ImageDensity::new(px, w, h, scale, buffer(mip, mip_len)) {
+            n += LLOYDFPO.adaptive(&win, &d, &mut put).unwrap_or(0);
+        }
+        n
     }
 }
