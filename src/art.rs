@@ -417,7 +417,8 @@ impl<'a> Art<'a> {
     ) -> Result<u64, ArtError> {
         let area = 1.0 / (w.size[0] as f64 * w.size[1] as f64);
         let peak = clean(density.max_over([0.0, 0.0], [1.0, 1.0])) * area;
-        if !(peak <= MAX_TILE_SAMPLES as f64) {
+        // `clean` has removed NaN; an infinite bound is refused here too.
+        if peak > MAX_TILE_SAMPLES as f64 {
             return Err(ArtError::TooDense);
         }
         let mut emitted = 0u64;
