@@ -131,6 +131,9 @@ pub struct Window {
     size: NonZeroU32,
     /// `Some(k)` when size = 2^k: the fixed-point mapping is a shift.
     size_log2: Option<u32>,
+    /// ⌊(2⁶⁴ − 1) / size⌋: the reciprocal that maps a non-power-of-two
+    /// window by multiplies instead of a per-point 64-bit division.
+    recip: u64,
     shift: [u32; 2],
 }
 
@@ -186,7 +189,8 @@ impl Window {
     pub const fn new(origin: [u32; 2], size: u32) -> Result<Window, LdbnError> {
         let Some(nz) = NonZeroU32::new(size) else { return Err(LdbnError::EmptyWindow) };
         let size_log2 = if size.is_power_of_two() { Some(size.trailing_zeros()) } else { None };
-        Ok(Window { origin, size: nz, size_log2, shift: [0, 0] })
+        let recip = u64::MAX / size as u64;
+        Ok(Window { origin, size: nz, size_log2, recip, shift: [0, 0] })
     }
 
     /// A window at a seeded random origin of the infinite set: the preferred
@@ -293,7 +297,11 @@ impl Window {
             Some(k) => (v >> k) as u32,
             None => {
                 let n = self.size.get() as u64;
-                let u = v / n;
+                // v < n·2³²: the reciprocal's estimate is ⌊v/n⌋ or one less.
+                let mut u = mul_high(v, self.recip);
+                if (u + 1) * n <= v {
+                    u += 1;
+                }
                 (if u * n < (d as u64) << 32 { u + 1 } else { u }) as u32
             }
         }
@@ -662,6 +670,18 @@ impl Iterator for Points<'_> {
 }
 
 impl ExactSizeIterator for Points<'_> {}
+
+/// ⌊a·b / 2⁶⁴⌋ from four 32×32→64 multiplies: one `umull` each on 32-bit
+/// targets, where a 128-bit product would call a helper. Exact.
+#[inline(always)]
+const fn mul_high(a: u64, b: u64) -> u64 {
+    let (ah, al, bh, bl) = (a >> 32, a & 0xffff_ffff, b >> 32, b & 0xffff_ffff);
+    let low = al * bl;
+    let mid1 = ah * bl;
+    let mid2 = al * bh;
+    let carry = ((low >> 32) + (mid1 & 0xffff_ffff) + (mid2 & 0xffff_ffff)) >> 32;
+    ah * bh + (mid1 >> 32) + (mid2 >> 32) + carry
+}
 
 /// The unit-square fixed point of window column i, row j (both inside the
 /// window) whose stratum has offsets `o`.

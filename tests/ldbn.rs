@@ -282,3 +282,31 @@ fn indices_beyond_the_window_are_their_residues() {
         }
     }
 }
+
+/// The reciprocal mapping of non-power-of-two windows equals the exact
+/// division ⌊(d·2³² + o)/n⌋ (stepped into the stratum), for sizes up to
+/// 2³² − 1 and offsets at both ends.
+#[test]
+fn non_power_of_two_mapping_is_the_exact_division() {
+    let exact = |d: u32, o: u32, n: u32| {
+        let v = ((d as u64) << 32) | o as u64;
+        let u = v / n as u64;
+        (if u * (n as u64) < (d as u64) << 32 { u + 1 } else { u }) as u32
+    };
+    for n in [3u32, 5, 63, 100, 1000, 65_535, 1 << 20 | 1, u32::MAX / 3, u32::MAX - 1, u32::MAX] {
+        let w = Window::new([0, 0], n).unwrap();
+        for d in [0, 1, n / 2, n - 2, n - 1] {
+            let o = PVDC.offsets(d, 0);
+            assert_eq!(PVDC.point_fixed(&w, d, 0)[0], exact(d, o[0], n), "n = {n}, d = {d}");
+        }
+    }
+    let mut rng = 0x9e37_79b9_7f4a_7c15u64;
+    for _ in 0..200_000 {
+        rng = rng.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        let n = ((rng >> 32) as u32).max(3) | 1;
+        let d = (rng as u32) % n;
+        let w = Window::new([0, 0], n).unwrap();
+        let o = PVDC.offsets(d, 0);
+        assert_eq!(PVDC.point_fixed(&w, d, 0)[0], exact(d, o[0], n), "n = {n}, d = {d}");
+    }
+}
