@@ -1,7 +1,10 @@
 //! # table-gen
 //!
-//! The offline half of bluegrid: optimisers that make the tables, the table
-//! file format, and a point-set analysis toolkit (star discrepancy, spatial
+//! The offline half of bluegrid: optimisers that make the tables
+//! ([`optimise`]), the offline half of each sampler ([`samplers`]), the table
+//! file format shared with the runtime's build script ([`table`]), the
+//! command line and the report ([`cli`]), and a point-set analysis toolkit
+//! ([`analysis`]: (star discrepancy, spatial
 //! statistics on a torus or in the plane, exact periodogram with the
 //! measures of Heck et al. 2013, integration error studies, PNG plots).
 //!
@@ -9,22 +12,10 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
-pub mod aa;
-pub mod art;
-pub mod discrepancy;
-pub mod eval;
-pub mod integration;
-pub mod ldbn;
-pub mod mesh;
+// Dependencies point one way: cli → samplers → optimise → analysis, and
+// samplers → table (ARCHITECTURE.md at the workspace root).
+pub mod analysis;
+pub mod cli;
 pub mod optimise;
-pub mod peers;
-pub mod plot;
-pub mod pointset;
-pub mod report;
 pub mod samplers;
-pub mod spatial;
-pub mod spectral;
-pub mod spectrum;
-pub mod strat;
 pub mod table;
-pub mod torus;

@@ -3,9 +3,9 @@
 //! bad input.
 
 use bluegrid::aa::{Aa, AaWindow};
-use table_gen::aa::{self, Limit, Loaded, Options, Profile};
-use table_gen::eval::Quality;
-use table_gen::spectral::{band_gradient, band_power, minimise_band, Band};
+use table_gen::analysis::eval::Quality;
+use table_gen::optimise::spectral::{band_gradient, band_power, minimise_band, Band};
+use table_gen::samplers::aa::{self, Limit, Loaded, Options, Profile};
 use table_gen::table::format;
 
 fn alpha() -> u64 {
@@ -124,7 +124,7 @@ fn same_seed_same_table_bit_for_bit() {
 
 #[test]
 fn spectral_gradient_matches_finite_differences_and_descends() {
-    let pts0 = table_gen::peers::white(200, 3);
+    let pts0 = table_gen::analysis::peers::white(200, 3);
     let (e, g) = band_gradient(&pts0, 0.7);
     let h = 1e-6;
     for i in [0, 17, 199] {
@@ -147,7 +147,7 @@ fn spectral_gradient_matches_finite_differences_and_descends() {
     let pairs: Vec<u32> = (0..200).map(|i| i / 2).collect();
     minimise_band(&mut pts, &pairs, &Band { iters: 10, ..band }, |_, _| {}).unwrap();
     for k in (0..200).step_by(2) {
-        let d = |i: usize| table_gen::pointset::Domain::UNIT_TORUS.delta(pts0[i], pts[i]);
+        let d = |i: usize| table_gen::analysis::pointset::Domain::UNIT_TORUS.delta(pts0[i], pts[i]);
         let (a, b) = (d(k), d(k + 1));
         assert!((a[0] - b[0]).abs() < 1e-12 && (a[1] - b[1]).abs() < 1e-12);
     }

@@ -1,7 +1,7 @@
 //! ART string-based identification (thesis §5.3): Table 5.1 exactly, the
 //! 64 IDs of n = 21, and the 96-letter optimisation torus of §5.8.1.
 
-use table_gen::art::{string_ids, StringIds};
+use table_gen::samplers::art::{string_ids, StringIds};
 
 const NAMES: &str = "ABCDEFGHIJKL";
 
@@ -73,7 +73,7 @@ fn bad_lengths_are_errors() {
 
 #[test]
 fn o1_column_ids_equal_the_definition() {
-    use table_gen::art::{column_id_fast, column_id_table, periodic_column_ids};
+    use table_gen::samplers::art::{column_id_fast, column_id_table, periodic_column_ids};
     for n in [5, 21] {
         let ids = string_ids(n).unwrap();
         let table = column_id_table(&ids).unwrap();
@@ -99,7 +99,7 @@ fn o1_column_ids_equal_the_definition() {
 
 #[test]
 fn snapped_points_coincide_bit_exactly_with_a_child_and_ranks_start_there() {
-    use table_gen::art::{optimise, Environment, SUB};
+    use table_gen::samplers::art::{optimise, Environment, SUB};
     let env = Environment::new(21, 96).unwrap();
     assert_eq!((env.per_axis(), env.col.len()), (64, 96));
     let a = optimise(env.clone(), 4, 7, |_, _| {}).unwrap();
@@ -123,9 +123,9 @@ fn snapped_points_coincide_bit_exactly_with_a_child_and_ranks_start_there() {
 
 #[test]
 fn lloyd_fpo_with_snapping_gives_blue_noise_on_the_torus() {
-    use table_gen::art::{optimise, Environment};
+    use table_gen::samplers::art::{optimise, Environment};
     let t = optimise(Environment::new(21, 96).unwrap(), 20, 1, |_, _| {}).unwrap();
-    let q = table_gen::eval::Quality::of(&t.torus, true).unwrap();
+    let q = table_gen::analysis::eval::Quality::of(&t.torus, true).unwrap();
     eprintln!(
         "96×96 torus after 20 iterations: dmin {:.4}, nu_eff {:.4}, anisotropy {:.2} dB",
         q.dmin, q.nu_eff, q.anisotropy
@@ -133,24 +133,24 @@ fn lloyd_fpo_with_snapping_gives_blue_noise_on_the_torus() {
     assert!(q.dmin > 0.55 && q.nu_eff > 0.8, "dmin {} nu_eff {}", q.dmin, q.nu_eff);
 }
 
-fn plane_quality(pts: &[table_gen::pointset::Point]) -> table_gen::eval::Quality {
-    table_gen::eval::Quality::of(pts, false).unwrap()
+fn plane_quality(pts: &[table_gen::analysis::pointset::Point]) -> table_gen::analysis::eval::Quality {
+    table_gen::analysis::eval::Quality::of(pts, false).unwrap()
 }
 
 #[test]
 fn uniform_and_full_octaves_are_blue_noise_between_octaves_degrade() {
     // Thesis Fig. 5.17: 4,096 uniform points (a 64×64 window), in the plane.
-    let l = table_gen::art::Loaded::from_profile("lloydfpo").unwrap();
+    let l = table_gen::samplers::art::Loaded::from_profile("lloydfpo").unwrap();
     let a = l.tiles().unwrap();
-    let u = plane_quality(&table_gen::art::uniform_points(&a, 4096, 3).unwrap());
+    let u = plane_quality(&table_gen::samplers::art::uniform_points(&a, 4096, 3).unwrap());
     eprintln!("uniform 64×64: dmin {:.4}, nu_eff {:.4} (torus reference {:?})", u.dmin, u.nu_eff, l.reference);
     assert!(u.dmin >= 0.70 && u.nu_eff >= 0.85, "dmin {} nu_eff {}", u.dmin, u.nu_eff);
     // A full octave (16³ samples of one tile) is as good: self-similarity.
-    let o = plane_quality(&table_gen::art::progressive_points(&a, 4096, 3));
+    let o = plane_quality(&table_gen::samplers::art::progressive_points(&a, 4096, 3));
     assert!(o.dmin >= 0.70 && o.nu_eff >= 0.85, "octave: dmin {} nu_eff {}", o.dmin, o.nu_eff);
     // Between octaves (§5.6.2) quality drops; points still keep apart.
     for n in [1000, 2000, 10000] {
-        let q = plane_quality(&table_gen::art::progressive_points(&a, n, 3));
+        let q = plane_quality(&table_gen::samplers::art::progressive_points(&a, n, 3));
         eprintln!("progressive {n}: dmin {:.4}, nu_eff {:.4}", q.dmin, q.nu_eff);
         assert!(q.dmin >= 0.35, "progressive {n}: dmin {}", q.dmin);
     }
@@ -158,9 +158,9 @@ fn uniform_and_full_octaves_are_blue_noise_between_octaves_degrade() {
 
 #[test]
 fn regenerating_the_table_is_bit_for_bit() {
-    use table_gen::art::{encode, optimise, Environment};
+    use table_gen::samplers::art::{encode, optimise, Environment};
     let t = optimise(Environment::new(21, 96).unwrap(), 20, 1, |_, _| {}).unwrap();
-    let q = table_gen::eval::Quality::of(&t.torus, true).unwrap();
+    let q = table_gen::analysis::eval::Quality::of(&t.torus, true).unwrap();
     let bytes = encode(&t, "lloydfpo", 20, 1, &q).unwrap();
     let shipped = std::fs::read(format!("{}/../tables/art-lloydfpo.bin", env!("CARGO_MANIFEST_DIR"))).unwrap();
     assert!(bytes == shipped, "`table-gen art` no longer reproduces tables/art-lloydfpo.bin");

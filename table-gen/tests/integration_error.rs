@@ -1,7 +1,7 @@
 //! Error-vs-N slopes the thesis and the literature predict for the disk.
 
-use table_gen::integration::{error_study, Integrand};
-use table_gen::peers;
+use table_gen::analysis::integration::{error_study, Integrand};
+use table_gen::analysis::peers;
 
 #[test]
 fn white_noise_variance_decays_as_one_over_n() {

@@ -3,11 +3,11 @@
 //! against the reference, and integration error.
 
 use bluegrid::ldbn::{Window, PUSHPULL, PVDC};
-use table_gen::discrepancy::star_discrepancy;
-use table_gen::integration::{error_study, log_log_slope, Integrand};
-use table_gen::ldbn;
-use table_gen::pointset::{Domain, Point};
-use table_gen::spectrum::{radial_distance, spectrum};
+use table_gen::analysis::discrepancy::star_discrepancy;
+use table_gen::analysis::integration::{error_study, log_log_slope, Integrand};
+use table_gen::analysis::pointset::{Domain, Point};
+use table_gen::analysis::spectrum::{radial_distance, spectrum};
+use table_gen::samplers::ldbn;
 
 fn window(l: &bluegrid::ldbn::Ldbn<'_>, w: &Window) -> Vec<Point> {
     let k = w.size();
@@ -20,7 +20,7 @@ fn m_1_reproduces_p_vdc() {
     let d = star_discrepancy(&window(&PVDC, &Window::new([0, 0], 32).unwrap()));
     assert!((d - 0.004665374756).abs() < 5e-13, "{d}");
     // Algorithm 4.2 with m = 1 leaves the template untouched.
-    let r = table_gen::peers::jitter(32 * 32, 1).unwrap();
+    let r = table_gen::analysis::peers::jitter(32 * 32, 1).unwrap();
     let e = ldbn::match_reference(&r, 32, 1);
     assert!(e.iter().all(|v| v == &[0, 0]));
 }
@@ -38,7 +38,7 @@ fn star_discrepancy_decays_as_one_over_n() {
 
 #[test]
 fn star_discrepancy_within_1_3_of_owen_sobol_at_4096() {
-    let sobol: f64 = (0..8).map(|s| star_discrepancy(&table_gen::peers::sobol(4096, s))).sum::<f64>() / 8.0;
+    let sobol: f64 = (0..8).map(|s| star_discrepancy(&table_gen::analysis::peers::sobol(4096, s))).sum::<f64>() / 8.0;
     let d = star_discrepancy(&window(&PUSHPULL, &Window::new([0, 0], 64).unwrap()));
     assert!(d <= 1.3 * sobol, "LDBN {d} vs Sobol {sobol}: ratio {}", d / sobol);
 }
@@ -58,7 +58,7 @@ fn spectrum_follows_the_reference() {
     assert!(dist < 0.5, "radial power distance {dist}");
     // And it is blue noise: a clear low-frequency hole.
     assert!(sl.mean_power(0.05, 0.5) < 0.1, "{}", sl.mean_power(0.05, 0.5));
-    let s = table_gen::spatial::spatial_stats(&l, Domain::UNIT_TORUS).unwrap();
+    let s = table_gen::analysis::spatial::spatial_stats(&l, Domain::UNIT_TORUS).unwrap();
     assert!(s.dmin > 0.5, "dmin {}", s.dmin);
 }
 

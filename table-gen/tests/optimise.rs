@@ -1,10 +1,10 @@
 //! Push-pull and the optimisation toolbox against thesis ch. 6 and §4.4.2,
 //! §5.4: Table 6.1 targets, monotone Lloyd, confinement, groups, determinism.
 
-use table_gen::eval::evaluate;
+use table_gen::analysis::eval::evaluate;
+use table_gen::analysis::pointset::{Domain, Point};
+use table_gen::analysis::strat::{is_latin, is_stratified};
 use table_gen::optimise::{init, OptimiseError, Optimiser, PushPull};
-use table_gen::pointset::{Domain, Point};
-use table_gen::strat::{is_latin, is_stratified};
 
 const TOL: f64 = 1e-6;
 

@@ -14,7 +14,7 @@
 //! spade's bulk loading silently merges coincident points, so duplicates are
 //! rejected first and the vertex count is checked.
 
-use crate::pointset::{Domain, Point};
+use crate::analysis::pointset::{Domain, Point};
 use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation};
 use std::fmt;
 
@@ -104,7 +104,7 @@ impl Mesh {
         if points.len() < 3 {
             return Err(MeshError::TooFew(points.len()));
         }
-        if let Some(&(a, b)) = crate::pointset::duplicates(points).first() {
+        if let Some(&(a, b)) = crate::analysis::pointset::duplicates(points).first() {
             return Err(MeshError::Duplicate(a, b));
         }
         if let Some(i) = points.iter().position(|p| !p[0].is_finite() || !p[1].is_finite()) {
@@ -169,7 +169,7 @@ fn triangulate(sites: Vec<Site>, points: &[Point]) -> Result<DelaunayTriangulati
     if dt.num_vertices() != count {
         // Only possible if two sites coincide; duplicates were rejected, so
         // report the first pair spade would have merged.
-        let d = crate::pointset::duplicates(points);
+        let d = crate::analysis::pointset::duplicates(points);
         let (a, b) = d.first().copied().unwrap_or((0, 0));
         return Err(MeshError::Duplicate(a, b));
     }
@@ -318,7 +318,7 @@ mod tests {
 
     #[test]
     fn torus_invariants_on_jittered_set() {
-        let pts = crate::peers::jitter(24 * 24, 11).unwrap();
+        let pts = crate::analysis::peers::jitter(24 * 24, 11).unwrap();
         let m = Mesh::build(&pts, Domain::UNIT_TORUS).unwrap();
         assert_torus_invariants(&pts, &m);
     }

@@ -1,7 +1,7 @@
 //! Integration error: two test integrands with exact references, and the
 //! error-vs-N study over randomised realisations with a fitted log-log slope.
 
-use crate::pointset::Point;
+use crate::analysis::pointset::Point;
 use rayon::prelude::*;
 
 /// A test integrand over `[0,1)²` with its exact integral.

@@ -2,8 +2,8 @@
 //! Algorithm 4.2 (rank matching against P_vdC), a swap search over the
 //! permutations, and the table file.
 
+use crate::analysis::pointset::{Domain, Point};
 use crate::optimise::{init, Optimiser, PushPull};
-use crate::pointset::{Domain, Point};
 use crate::table::format::{self, Array, Param, SamplerKind};
 use bluegrid::ldbn::{stratum_offsets, Entries, Ldbn, Window};
 
@@ -226,8 +226,8 @@ pub struct ReferenceMeasures {
 impl ReferenceMeasures {
     /// Measures a reference set (periodogram up to 2t).
     pub fn of(reference: &[Point], t: usize) -> ReferenceMeasures {
-        let s = crate::spectrum::spectrum(reference, 2 * t);
-        let dmin = crate::spatial::spatial_stats(reference, Domain::UNIT_TORUS).map_or(f64::NAN, |s| s.dmin);
+        let s = crate::analysis::spectrum::spectrum(reference, 2 * t);
+        let dmin = crate::analysis::spatial::spatial_stats(reference, Domain::UNIT_TORUS).map_or(f64::NAN, |s| s.dmin);
         ReferenceMeasures { nu_eff: s.effective_nyquist(), dmin }
     }
 
@@ -274,7 +274,7 @@ pub fn cached_reference(
     let file = cache.map(|d| d.join(format!("ldbn-reference-{profile}-t{t}-seed{seed}.txt")));
     if let Some(f) = &file {
         if let Ok(text) = std::fs::read_to_string(f) {
-            if let Ok((pts, _)) = crate::pointset::parse_points(&text, t * t) {
+            if let Ok((pts, _)) = crate::analysis::pointset::parse_points(&text, t * t) {
                 if pts.len() == t * t {
                     return Ok(pts);
                 }
@@ -286,7 +286,7 @@ pub fn cached_reference(
         if let Some(dir) = f.parent() {
             let _ = std::fs::create_dir_all(dir);
         }
-        let _ = std::fs::write(f, crate::pointset::format_points(&pts));
+        let _ = std::fs::write(f, crate::analysis::pointset::format_points(&pts));
     }
     Ok(pts)
 }
@@ -355,12 +355,12 @@ pub fn trade_study(
                 (0..k * k).map(|q| l.point_f64(&w, q % k, q / k)).collect::<Vec<Point>>()
             };
             let (w64, w128) = (win(64), win(128));
-            let e128 = crate::eval::evaluate(&w128, Domain::UNIT_PLANE, 256);
+            let e128 = crate::analysis::eval::evaluate(&w128, Domain::UNIT_PLANE, 256);
             rows.push(TradeRow {
                 t,
                 m,
                 bytes: l.table_bytes(),
-                star_4096: crate::discrepancy::star_discrepancy(&w64),
+                star_4096: crate::analysis::discrepancy::star_discrepancy(&w64),
                 star_16384: e128.star,
                 nu_eff: e128.nu_eff,
                 dmin: e128.spatial.map_or(f64::NAN, |s| s.dmin),
@@ -408,9 +408,10 @@ mod tests {
         let (t, m) = (32, 8);
         let r = reference("lloydfpo", t, 1, |_, _| {}).unwrap();
         let mut e = match_reference(&r, t, m);
-        let before = crate::spatial::spatial_stats(&period_points(&e, t, m), Domain::UNIT_TORUS).unwrap().dmin;
+        let before =
+            crate::analysis::spatial::spatial_stats(&period_points(&e, t, m), Domain::UNIT_TORUS).unwrap().dmin;
         let kept = optimise_swaps(&mut e, t, m, 3);
-        let after = crate::spatial::spatial_stats(&period_points(&e, t, m), Domain::UNIT_TORUS).unwrap().dmin;
+        let after = crate::analysis::spatial::spatial_stats(&period_points(&e, t, m), Domain::UNIT_TORUS).unwrap().dmin;
         assert!(kept > 0 && after >= before, "{kept} swaps, dmin {before} -> {after}");
         let r = ReferenceMeasures { nu_eff: 0.5, dmin: 0.5 };
         assert!(encode("x", t, m, 1, &e, r).is_ok(), "still per-chunk permutations");

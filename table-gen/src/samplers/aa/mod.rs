@@ -6,10 +6,10 @@
 //! uses (`a / 2⁶⁴`), thresholds are `u64`, and the rational pattern works in
 //! units of 1/(2q). So the IDs table-gen assigns are the runtime's IDs.
 
-use crate::eval::Quality;
+use crate::analysis::eval::Quality;
+use crate::analysis::peers::rng;
+use crate::analysis::pointset::{Domain, Point};
 use crate::optimise::{Optimiser, PushPull};
-use crate::peers::rng;
-use crate::pointset::{Domain, Point};
 use crate::table::format::{self, Array, Param, SamplerKind};
 use bluegrid::aa::{Aa, AaTables, AaWindow, FRAC_BITS};
 use rand::Rng;
@@ -385,7 +385,9 @@ pub fn make_with_alpha(a: u64, opts: &Options, progress: &mut dyn FnMut(Progress
     let start: Vec<Point> = home
         .iter()
         .zip(&group)
-        .map(|(h, &g)| crate::torus::wrap_point([h[0] + jitter[g as usize][0] / m, h[1] + jitter[g as usize][1] / m]))
+        .map(|(h, &g)| {
+            crate::optimise::torus::wrap_point([h[0] + jitter[g as usize][0] / m, h[1] + jitter[g as usize][1] / m])
+        })
         .collect();
     let seed = opts.seed;
     let positions: Vec<Point> = match opts.profile {
@@ -415,8 +417,8 @@ pub fn make_with_alpha(a: u64, opts: &Options, progress: &mut dyn FnMut(Progress
         }
         Profile::Step => {
             let mut pts = start.clone();
-            let band = crate::spectral::Band::default();
-            crate::spectral::minimise_band(&mut pts, &group, &band, |it, v| {
+            let band = crate::optimise::spectral::Band::default();
+            crate::optimise::spectral::minimise_band(&mut pts, &group, &band, |it, v| {
                 progress(Progress { iteration: it, of: band.iters, value: v })
             })?;
             pts
@@ -456,7 +458,7 @@ pub fn make_with_alpha(a: u64, opts: &Options, progress: &mut dyn FnMut(Progress
         .zip(&group)
         .map(|(gp, &g)| {
             let d = [displacements[2 * g as usize] as f64 / one, displacements[2 * g as usize + 1] as f64 / one];
-            crate::torus::wrap_point([(gp[0] as f64 + d[0]) / m, (gp[1] as f64 + d[1]) / m])
+            crate::optimise::torus::wrap_point([(gp[0] as f64 + d[0]) / m, (gp[1] as f64 + d[1]) / m])
         })
         .collect();
     let thresholds = s.values();

@@ -280,9 +280,9 @@ pub struct TileSet {
     pub torus: Vec<Point>,
 }
 
+use crate::analysis::peers::rng;
+use crate::analysis::pointset::{Domain, Point};
 use crate::optimise::{Bounds, Optimiser};
-use crate::peers::rng;
-use crate::pointset::{Domain, Point};
 use rand::Rng;
 
 /// The nominated child cell of an in-tile position u ∈ [0, 1).
@@ -551,7 +551,7 @@ pub fn encode(
     profile: &str,
     iterations: usize,
     seed: u64,
-    reference: &crate::eval::Quality,
+    reference: &crate::analysis::eval::Quality,
 ) -> Result<Vec<u8>, String> {
     use crate::table::format::{self, Array, Param, SamplerKind};
     let n = t.env.per_axis() as u32;
@@ -730,7 +730,7 @@ pub fn study_markdown(seed: u64) -> Result<String, String> {
     );
     let _ = writeln!(s, "| set | points | dmin | ν_eff | anisotropy (dB) |\n|---|---:|---:|---:|---:|");
     let mut row = |name: &str, pts: &[Point]| -> Result<(), String> {
-        let q = crate::eval::Quality::of(pts, false)?;
+        let q = crate::analysis::eval::Quality::of(pts, false)?;
         let _ = writeln!(s, "| {name} | {} | {:.3} | {:.3} | {:.2} |", pts.len(), q.dmin, q.nu_eff, q.anisotropy);
         Ok(())
     };

@@ -3,8 +3,8 @@
 //! Labels live in the report text beside the images; the pictures carry
 //! only reference lines (P = 1, ν = 1, 0 dB) so they stay dependency-light.
 
-use crate::pointset::Point;
-use crate::spectrum::Spectrum;
+use crate::analysis::pointset::Point;
+use crate::analysis::spectrum::Spectrum;
 use std::path::Path;
 
 /// An RGB raster.

@@ -7,7 +7,7 @@
 //! memory, in parallel over slabs of x; [`star_discrepancy_brute`] is the
 //! O(n³) definition it is tested against.
 
-use crate::pointset::Point;
+use crate::analysis::pointset::Point;
 use rayon::prelude::*;
 
 /// Orders of the points: `by_x` lists indices in x order; `y_rank[i]` is the

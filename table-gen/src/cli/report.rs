@@ -1,11 +1,11 @@
 //! The main job: measure every sampler side by side and write
 //! `out/report.md` with one summary PNG per sampler.
 
-use crate::eval::evaluate;
-use crate::integration::{error_study, Integrand};
-use crate::pointset::Domain;
+use crate::analysis::eval::evaluate;
+use crate::analysis::integration::{error_study, Integrand};
+use crate::analysis::pointset::Domain;
+use crate::analysis::spectrum::default_fmax;
 use crate::samplers;
-use crate::spectrum::default_fmax;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -84,7 +84,7 @@ pub fn measure(name: &str, opts: &ReportOptions) -> Result<Row, String> {
     let domain = if samplers::is_toroidal(name) { Domain::UNIT_TORUS } else { Domain::UNIT_PLANE };
     let e = evaluate(&pts, domain, default_fmax(opts.n));
     let png = opts.out.join(format!("{name}.png"));
-    crate::plot::summary(&pts, [1.0, 1.0], &e.spectrum)
+    crate::analysis::plot::summary(&pts, [1.0, 1.0], &e.spectrum)
         .save(&png)
         .map_err(|err| format!("{}: {err}", png.display()))?;
     let ns = [64, 256, 1024, 4096];
@@ -251,7 +251,7 @@ pub fn pushpull_markdown(rows: &[PushPullRow], scaling: &[(usize, usize, f64)], 
         let _ = writeln!(
             s,
             "\nFitted scaling exponent (log time against log n): {:.2} (the thesis claims O(n) per iteration).",
-            crate::integration::log_log_slope(&xy)
+            crate::analysis::integration::log_log_slope(&xy)
         );
     }
     s
@@ -278,17 +278,23 @@ pub fn run(opts: &ReportOptions, show_progress: bool) -> Result<PathBuf, String>
     bar.set_message("push-pull: convergence scaling");
     let scaling = pushpull_scaling(&[1024, 4096, 16384, 65536], opts.seed);
     // t = 256 adds minutes (a 65,536-point reference); `table-gen ldbn-trade` has it.
-    let trade =
-        crate::ldbn::trade_study(&[32, 64, 128], &[1, 2, 4, 8, 16, 32], 1, Some(&opts.out.join("cache")), |m| {
-            bar.set_message(format!("LDBN trade study: {m}"))
-        })?;
+    let trade = crate::samplers::ldbn::trade_study(
+        &[32, 64, 128],
+        &[1, 2, 4, 8, 16, 32],
+        1,
+        Some(&opts.out.join("cache")),
+        |m| bar.set_message(format!("LDBN trade study: {m}")),
+    )?;
     bar.set_message("ART: uniform, progressive, adaptive");
     let art = format!(
         "\n## ART: uniform, progressive and adaptive (compare thesis Fig. 5.10, 5.17)\n\n{}",
-        crate::art::study_markdown(opts.seed.max(3))?
+        crate::samplers::art::study_markdown(opts.seed.max(3))?
     );
     bar.set_message("AA Patterns: table sizes and profiles");
-    let aa = crate::aa::trade_study(&["fpo16", "fpo32", "fpo", "fpo128", "pushpull", "step"], [1 << 31, -(1 << 33)])?;
+    let aa = crate::samplers::aa::trade_study(
+        &["fpo16", "fpo32", "fpo", "fpo128", "pushpull", "step"],
+        [1 << 31, -(1 << 33)],
+    )?;
     bar.finish_and_clear();
     let path = opts.out.join("report.md");
     let ldbn = format!(
@@ -297,7 +303,7 @@ pub fn run(opts: &ReportOptions, show_progress: bool) -> Result<PathBuf, String>
          ν_eff and dmin of the 128×128 window in the plane. m = 1 is P_vdC. \
          `table-gen ldbn-trade` adds t = 256.\n\n{}",
         opts.out.join("cache").display(),
-        crate::ldbn::trade_markdown(&trade)
+        crate::samplers::ldbn::trade_markdown(&trade)
     );
     let aa = format!(
         "\n## AA Patterns: table size against quality (compare thesis Fig. 3.15–3.16)\n\n\
@@ -305,7 +311,7 @@ pub fn run(opts: &ReportOptions, show_progress: bool) -> Result<PathBuf, String>
          torus, the runtime columns are windows of the non-periodic AA(α) at grid origin (2³¹, −2³³), measured in \
          the plane. Anisotropy is the mean over rings 1…2√n. Points/s is a quick timing of `fill_unit_f32` over a \
          ≈1M-point window; `cargo bench` has the criterion figures.\n\n{}",
-        crate::aa::trade_markdown(&aa)
+        crate::samplers::aa::trade_markdown(&aa)
     );
     write(&path, &(markdown(&rows, opts) + &pushpull_markdown(&table, &scaling, opts.n) + &ldbn + &aa + &art))?;
     Ok(path)

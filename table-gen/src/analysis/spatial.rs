@@ -7,8 +7,8 @@
 //! the whole pattern too), and for BOO and capacity only points whose whole
 //! star is such triangles.
 
-use crate::mesh::{Mesh, MeshError, Star};
-use crate::pointset::{Domain, Point};
+use crate::analysis::mesh::{Mesh, MeshError, Star};
+use crate::analysis::pointset::{Domain, Point};
 
 /// Spatial measures of a point set.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -10,7 +10,7 @@
 //! Frequencies are reported in units of √n (PSA's convention): a k×k grid
 //! has its first peak at ν = 1.
 
-use crate::pointset::Point;
+use crate::analysis::pointset::Point;
 use rayon::prelude::*;
 use std::f64::consts::TAU;
 

@@ -11,10 +11,13 @@
 //! All distances are relative to r_max = sqrt(2/(√3 n)) and capacities to the
 //! mean cell area 1/n, as in §6.5.1.
 
-use crate::mesh::Star;
-use crate::peers::rng;
-use crate::pointset::{Domain, Point};
-use crate::torus::{TorusDelaunay, TorusError};
+pub mod spectral;
+pub mod torus;
+
+use crate::analysis::mesh::Star;
+use crate::analysis::peers::rng;
+use crate::analysis::pointset::{Domain, Point};
+use crate::optimise::torus::{TorusDelaunay, TorusError};
 use rand::seq::SliceRandom;
 use std::fmt;
 
@@ -589,15 +592,15 @@ pub mod init {
 
     /// Uniform random points.
     pub fn random(n: usize, seed: u64) -> Vec<Point> {
-        crate::peers::white(n, seed)
+        crate::analysis::peers::white(n, seed)
     }
 
     /// A jittered grid when n is a square, else random points in a
     /// ⌈√n⌉-wide grid of cells taken row by row.
     pub fn jitter(n: usize, seed: u64) -> Vec<Point> {
-        crate::peers::jitter(n, seed).unwrap_or_else(|_| {
+        crate::analysis::peers::jitter(n, seed).unwrap_or_else(|_| {
             let k = (n as f64).sqrt().ceil() as usize;
-            let mut all = crate::peers::jitter(k * k, seed).unwrap_or_default();
+            let mut all = crate::analysis::peers::jitter(k * k, seed).unwrap_or_default();
             all.truncate(n);
             all
         })

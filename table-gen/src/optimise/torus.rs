@@ -11,8 +11,8 @@
 //! after optimisation. spade removes by swapping the last vertex into the
 //! hole, so the vertex-to-copy bookkeeping is updated after every removal.
 
-use crate::mesh::{Site, Star};
-use crate::pointset::{duplicates, Domain, Point};
+use crate::analysis::mesh::{Site, Star};
+use crate::analysis::pointset::{duplicates, Domain, Point};
 use spade::handles::FixedVertexHandle;
 use spade::{DelaunayTriangulation, HierarchyHintGenerator, Point2, Triangulation};
 use std::fmt;
@@ -180,7 +180,7 @@ impl TorusDelaunay {
     /// The star of point `i`: neighbours ccw with wrapped offsets, and the
     /// circumcentres and radii of the triangles between them.
     pub fn star(&self, i: usize) -> Star {
-        crate::mesh::star_of(self.dt.vertex(FixedVertexHandle::from_index(self.copies[i][0] as usize)))
+        crate::analysis::mesh::star_of(self.dt.vertex(FixedVertexHandle::from_index(self.copies[i][0] as usize)))
     }
 
     /// Neighbour indices of point `i`.
@@ -300,7 +300,7 @@ mod tests {
     #[test]
     fn moves_keep_a_valid_torus_triangulation() {
         let n = 400;
-        let pts = crate::peers::jitter(n, 3).unwrap();
+        let pts = crate::analysis::peers::jitter(n, 3).unwrap();
         let mut t = TorusDelaunay::new(&pts).unwrap();
         t.check().unwrap();
         let mut r = rand_pcg::Pcg64Mcg::seed_from_u64(9);
@@ -316,7 +316,7 @@ mod tests {
         }
         t.check().unwrap();
         // The stars agree with a fresh static triangulation of the same points.
-        let fresh = crate::mesh::Mesh::build(t.positions(), Domain::UNIT_TORUS).unwrap();
+        let fresh = crate::analysis::mesh::Mesh::build(t.positions(), Domain::UNIT_TORUS).unwrap();
         for i in 0..n {
             let mut a: Vec<u32> = t.star(i).neighbours;
             let mut b = fresh.stars[i].neighbours.clone();
@@ -339,7 +339,7 @@ mod tests {
 
     #[test]
     fn moving_onto_another_point_does_not_merge() {
-        let pts = crate::peers::jitter(64, 1).unwrap();
+        let pts = crate::analysis::peers::jitter(64, 1).unwrap();
         let mut t = TorusDelaunay::new(&pts).unwrap();
         t.move_point(5, pts[6]);
         assert_ne!(t.position(5), t.position(6));
@@ -349,7 +349,7 @@ mod tests {
     #[test]
     fn cell_of_a_grid_point() {
         let k = 8;
-        let pts = crate::peers::grid(k * k).unwrap();
+        let pts = crate::analysis::peers::grid(k * k).unwrap();
         let t = TorusDelaunay::new(&pts).unwrap();
         let c = t.star(10).cell();
         let h = 1.0 / k as f64;

@@ -1,11 +1,11 @@
 //! One call that measures everything the thesis reports about a point set.
 
-use crate::discrepancy::{l2_star_discrepancy, star_discrepancy};
-use crate::integration::Integrand;
-use crate::pointset::{duplicates, Domain, Point};
-use crate::spatial::{spatial_stats, SpatialStats};
-use crate::spectrum::{spectrum, Spectrum};
-use crate::strat::{is_latin, is_stratified};
+use crate::analysis::discrepancy::{l2_star_discrepancy, star_discrepancy};
+use crate::analysis::integration::Integrand;
+use crate::analysis::pointset::{duplicates, Domain, Point};
+use crate::analysis::spatial::{spatial_stats, SpatialStats};
+use crate::analysis::spectrum::{spectrum, Spectrum};
+use crate::analysis::strat::{is_latin, is_stratified};
 
 /// All measures of one point set.
 #[derive(Clone, Debug)]
@@ -68,7 +68,7 @@ pub fn evaluate(points: &[Point], domain: Domain, fmax: usize) -> Evaluation {
         stratified: (k * k == points.len() as u64).then(|| is_stratified(points, k)),
         latin: is_latin(points),
         integration: [Integrand::Disk, Integrand::Gaussian]
-            .map(|f| (f, (crate::integration::estimate(points, f) - f.reference()).abs())),
+            .map(|f| (f, (crate::analysis::integration::estimate(points, f) - f.reference()).abs())),
     }
 }
 

@@ -4,7 +4,7 @@
 //! (mantissa × 2^exponent) times the number of cells, so a point on a cell
 //! boundary is never misplaced by floating-point rounding.
 
-use crate::pointset::Point;
+use crate::analysis::pointset::Point;
 
 /// floor(x · cells), exactly, for x in [0, 1) and cells < 2^40.
 pub fn cell_index(x: f64, cells: u64) -> u64 {

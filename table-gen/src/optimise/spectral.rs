@@ -9,9 +9,9 @@
 //! (Algorithm 3.2). Every sum runs in a fixed order, so results are bit
 //! for bit reproducible whatever the thread count.
 
-use crate::pointset::{Domain, Point};
-use crate::spectrum::phases;
-use crate::torus::wrap_point;
+use crate::analysis::pointset::{Domain, Point};
+use crate::analysis::spectrum::phases;
+use crate::optimise::torus::wrap_point;
 use rayon::prelude::*;
 use std::f64::consts::PI;
 

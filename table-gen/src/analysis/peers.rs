@@ -1,6 +1,6 @@
 //! Peer samplers to compare bluegrid against, each deterministic from a seed.
 
-use crate::pointset::{Domain, Point};
+use crate::analysis::pointset::{Domain, Point};
 use rand::{Rng, SeedableRng};
 
 /// The seeded generator used throughout table-gen: PCG 64 (MCG variant),
@@ -189,7 +189,7 @@ mod tests {
     #[test]
     fn poisson_respects_its_radius() {
         let p = poisson(1024, 5);
-        let s = crate::spatial::spatial_stats(&p, Domain::UNIT_TORUS).unwrap();
+        let s = crate::analysis::spatial::spatial_stats(&p, Domain::UNIT_TORUS).unwrap();
         assert!(s.dmin > 0.6, "dart throwing keeps a conflict radius: {}", s.dmin);
     }
 

@@ -1,9 +1,14 @@
-//! Every sampler table-gen can produce points from, by command-line name:
-//! the peers now, bluegrid's samplers as they land.
+//! The offline half of each bluegrid sampler ([`ldbn`], [`aa`], [`art`]:
+//! references, table builders, trade studies), and the registry of every
+//! sampler table-gen can produce points from, by command-line name.
 
+pub mod aa;
+pub mod art;
+pub mod ldbn;
+
+use crate::analysis::peers;
+use crate::analysis::pointset::Point;
 use crate::optimise::{init, Optimiser, PushPull};
-use crate::peers;
-use crate::pointset::Point;
 use bluegrid::ldbn::{LdbnHashed, Window, LLOYDFPO, PUSHPULL};
 
 /// Names accepted by `table-gen points` and listed in the report.
@@ -17,12 +22,12 @@ pub fn names() -> Vec<&'static str> {
 
 /// ART samples: uniform, progressive, or adaptive to `density`.
 fn art_points(name: &str, n: usize, seed: u64, density: &str) -> Result<Vec<Point>, String> {
-    let l = crate::art::Loaded::from_profile("lloydfpo")?;
+    let l = crate::samplers::art::Loaded::from_profile("lloydfpo")?;
     let a = l.tiles()?;
     match name {
-        "art" => crate::art::uniform_points(&a, n, seed),
-        "art-progressive" => Ok(crate::art::progressive_points(&a, n, seed)),
-        _ => crate::art::adaptive_points(&a, n, seed, crate::art::DensityKind::parse(density)?),
+        "art" => crate::samplers::art::uniform_points(&a, n, seed),
+        "art-progressive" => Ok(crate::samplers::art::progressive_points(&a, n, seed)),
+        _ => crate::samplers::art::adaptive_points(&a, n, seed, crate::samplers::art::DensityKind::parse(density)?),
     }
 }
 
@@ -50,12 +55,13 @@ fn aa_points(name: &str, n: usize, seed: u64) -> Result<Vec<Point>, String> {
     let origin = aa_origin(seed);
     match name.strip_prefix("aa-") {
         Some(profile) => {
-            let l = crate::aa::Loaded::from_profile(profile)?;
-            crate::aa::window_points(&l.pattern()?, n, origin)
+            let l = crate::samplers::aa::Loaded::from_profile(profile)?;
+            crate::samplers::aa::window_points(&l.pattern()?, n, origin)
         }
         None => {
-            let plain = bluegrid::aa::Aa::vanilla(crate::aa::default_alpha_half()).map_err(|e| e.to_string())?;
-            crate::aa::window_points(&plain, n, origin)
+            let plain =
+                bluegrid::aa::Aa::vanilla(crate::samplers::aa::default_alpha_half()).map_err(|e| e.to_string())?;
+            crate::samplers::aa::window_points(&plain, n, origin)
         }
     }
 }

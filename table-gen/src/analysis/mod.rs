@@ -1,0 +1,16 @@
+//! Measures of point sets, the peers they are compared with, and pictures:
+//! star and L2-star discrepancy, spatial statistics on a torus or in the
+//! plane (Delaunay), the exact periodogram with Heck et al.'s measures,
+//! stratification, integration error, and PNG plots. Depends on nothing
+//! else in table-gen.
+
+pub mod discrepancy;
+pub mod eval;
+pub mod integration;
+pub mod mesh;
+pub mod peers;
+pub mod plot;
+pub mod pointset;
+pub mod spatial;
+pub mod spectrum;
+pub mod strat;
