@@ -85,13 +85,16 @@ impl Evaluation {
         let _ = writeln!(s, "star discrepancy {:.12}", self.star);
         let _ = writeln!(s, "L2-star          {:.12}", self.l2_star);
         if let Some(sp) = &self.spatial {
-            let _ = writeln!(s, "dmin (rf)        {:.4}", sp.dmin);
-            let _ = writeln!(s, "davg             {:.4}", sp.davg);
-            let _ = writeln!(s, "rc               {:.4}", sp.rc);
-            let _ = writeln!(s, "beta = rc/dmin   {:.4}", sp.beta);
-            let _ = writeln!(s, "BOO              {:.4}", sp.boo);
-            let _ = writeln!(s, "capacity std     {:.4}", sp.capacity_std);
-            let _ = writeln!(s, "capacity max dev {:.4}", sp.capacity_max_dev);
+            // A crop too small for any interior star has no BOO or
+            // capacity: say so rather than print NaN.
+            let v = |x: f64| if x.is_finite() { format!("{x:.4}") } else { "n/a (no interior point)".into() };
+            let _ = writeln!(s, "dmin (rf)        {}", v(sp.dmin));
+            let _ = writeln!(s, "davg             {}", v(sp.davg));
+            let _ = writeln!(s, "rc               {}", v(sp.rc));
+            let _ = writeln!(s, "beta = rc/dmin   {}", v(sp.beta));
+            let _ = writeln!(s, "BOO              {}", v(sp.boo));
+            let _ = writeln!(s, "capacity std     {}", v(sp.capacity_std));
+            let _ = writeln!(s, "capacity max dev {}", v(sp.capacity_max_dev));
             if !self.torus {
                 let _ = writeln!(s, "interior points  {}", sp.interior);
             }

@@ -143,7 +143,19 @@ impl Mesh {
 }
 
 fn site(p: Point, id: usize) -> Site {
-    Site { pos: Point2::new(p[0], p[1]), id: id as u32 }
+    Site { pos: Point2::new(snap(p[0]), snap(p[1])), id: id as u32 }
+}
+
+/// A coordinate as spade can hold it: it refuses magnitudes below
+/// `MIN_ALLOWED_VALUE` (≈ 1.8·10⁻⁴³) other than 0, which made whole point
+/// sets lose their spatial measures. Snapping them to 0 moves a point by
+/// less than that, far below any measure's precision.
+pub fn snap(v: f64) -> f64 {
+    if v.abs() < spade::MIN_ALLOWED_VALUE {
+        0.0
+    } else {
+        v
+    }
 }
 
 fn periodic_sites(points: &[Point], d: &Domain, margin: f64) -> Vec<Site> {
@@ -152,7 +164,7 @@ fn periodic_sites(points: &[Point], d: &Domain, margin: f64) -> Vec<Site> {
     for (i, &p) in points.iter().enumerate() {
         for dy in [-1.0, 0.0, 1.0] {
             for dx in [-1.0, 0.0, 1.0] {
-                let q = [p[0] + dx * d.width, p[1] + dy * d.height];
+                let q = [snap(p[0]) + dx * d.width, snap(p[1]) + dy * d.height];
                 let inside = q[0] >= -mx && q[0] < d.width + mx && q[1] >= -my && q[1] < d.height + my;
                 if inside {
                     sites.push(site(q, i));

@@ -20,16 +20,13 @@ pub const PEERS: &[&str] = &["white", "jitter", "grid", "hammersley", "halton", 
 
 /// k if n = k², else an error naming the nearest squares.
 pub fn exact_sqrt(n: usize, what: &str) -> Result<usize, PeerError> {
-    let k = (n as f64).sqrt().round() as usize;
+    let k = n.isqrt();
     if k * k == n && n > 0 {
         Ok(k)
     } else {
-        let lo = (n as f64).sqrt().floor() as usize;
-        Err(format!(
-            "{what} needs a perfect square number of points; {n} is not (try {} or {})",
-            lo * lo,
-            (lo + 1) * (lo + 1)
-        ))
+        // k² ≤ n < (k + 1)², and the larger square may not fit a usize.
+        let above = (k + 1).checked_mul(k + 1).map_or_else(|| "none above it fits".into(), |v| v.to_string());
+        Err(format!("{what} needs a perfect square number of points; {n} is not (try {} or {above})", k * k))
     }
 }
 

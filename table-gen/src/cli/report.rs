@@ -320,3 +320,34 @@ pub fn run(opts: &ReportOptions, show_progress: bool) -> Result<PathBuf, String>
 fn write(path: &Path, text: &str) -> Result<(), String> {
     std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
 }
+
+/// Arguments of `table-gen report` (also what `table-gen` alone runs).
+#[derive(clap::Args)]
+pub struct ReportArgs {
+    /// Points per sampler (a perfect square, 16..=65,536).
+    #[arg(long, default_value_t = 4096)]
+    n: usize,
+    /// Output folder.
+    #[arg(long, default_value = "out")]
+    out: PathBuf,
+    /// Seed.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+}
+
+impl Default for ReportArgs {
+    fn default() -> Self {
+        let d = ReportOptions::default();
+        ReportArgs { n: d.n, out: d.out, seed: d.seed }
+    }
+}
+
+/// Runs the report with progress bars and says where it wrote.
+pub fn run_cli(a: ReportArgs) -> Result<(), String> {
+    let n = super::in_range("n", a.n, 16, 1 << 16)?;
+    crate::analysis::peers::exact_sqrt(n, "the report")?;
+    let opts = ReportOptions { n, out: a.out, seed: a.seed, ..Default::default() };
+    let path = run(&opts, true)?;
+    println!("wrote {} (and one PNG per sampler beside it)", path.display());
+    Ok(())
+}

@@ -11,7 +11,7 @@
 //! after optimisation. spade removes by swapping the last vertex into the
 //! hole, so the vertex-to-copy bookkeeping is updated after every removal.
 
-use crate::analysis::mesh::{Site, Star};
+use crate::analysis::mesh::{snap, Site, Star};
 use crate::analysis::pointset::{duplicates, Domain, Point};
 use spade::handles::FixedVertexHandle;
 use spade::{DelaunayTriangulation, HierarchyHintGenerator, Point2, Triangulation};
@@ -133,7 +133,7 @@ impl TorusDelaunay {
         let mut sites = Vec::new();
         for (i, &p) in points.iter().enumerate() {
             for q in copies_of(p, margin) {
-                sites.push(Site { pos: Point2::new(q[0], q[1]), id: i as u32 });
+                sites.push(Site { pos: Point2::new(snap(q[0]), snap(q[1])), id: i as u32 });
             }
         }
         let count = sites.len();
@@ -212,7 +212,7 @@ impl TorusDelaunay {
         }
         self.pos[i] = to;
         for q in copies_of(to, self.margin) {
-            let site = Site { pos: Point2::new(q[0], q[1]), id: i as u32 };
+            let site = Site { pos: Point2::new(snap(q[0]), snap(q[1])), id: i as u32 };
             // Positions are distinct from every other point's copies (checked
             // above for the original; copies are translates by whole periods).
             if let Ok(h) = self.dt.insert(site) {

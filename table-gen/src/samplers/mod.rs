@@ -114,6 +114,18 @@ pub fn is_deterministic(name: &str) -> bool {
     matches!(name, "grid" | "hammersley" | "halton")
 }
 
+/// Most points [`generate`] makes of a sampler, so that a request is
+/// bounded in memory and time: 2²⁴ (16,777,216) for the lookup samplers and
+/// peers, 2¹⁸ for dart throwing (about 20 s), 2¹⁷ for push-pull from
+/// scratch (about a minute).
+pub fn max_points(name: &str) -> usize {
+    match name {
+        "pushpull" => 1 << 17,
+        "poisson" => 1 << 18,
+        _ => 1 << 24,
+    }
+}
+
 /// `n` points of sampler `name` from `seed`.
 pub fn generate(name: &str, n: usize, seed: u64) -> Result<Vec<Point>, String> {
     generate_with(name, n, seed, "ramp")
@@ -121,11 +133,12 @@ pub fn generate(name: &str, n: usize, seed: u64) -> Result<Vec<Point>, String> {
 
 /// As [`generate`]; `density` (`ramp` or `gauss`) shapes `art-adaptive`.
 pub fn generate_with(name: &str, n: usize, seed: u64, density: &str) -> Result<Vec<Point>, String> {
-    if n == 0 {
-        return Err("--n must be at least 1".into());
-    }
     if !names().contains(&name) {
         return Err(format!("unknown sampler {name:?}; available: {}", names().join(", ")));
+    }
+    let max = max_points(name);
+    if n == 0 || n > max {
+        return Err(format!("--n must be in 1..={max} for {name}, got {n}"));
     }
     match name {
         "pushpull" => pushpull(n, seed),

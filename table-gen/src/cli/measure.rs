@@ -1,0 +1,80 @@
+//! `table-gen eval FILE`: every measure of a point file.
+
+use super::in_range;
+use crate::analysis::{eval, plot, pointset, spectrum};
+use std::path::PathBuf;
+
+/// Most points `eval` reads: the exact star discrepancy is O(n²) (65,536
+/// points take about 9 s here, 2¹⁸ about 2 min).
+pub const MAX_POINTS: usize = 1 << 18;
+/// Largest periodogram frequency: the spectrum costs n·(2f + 1)² terms.
+pub const MAX_FREQ: usize = 2048;
+
+/// Arguments of `table-gen eval`.
+#[derive(clap::Args)]
+pub struct EvalArgs {
+    /// The point file; `-` reads standard input.
+    file: PathBuf,
+    /// Write a four-panel summary image.
+    #[arg(long)]
+    png: Option<PathBuf>,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    json: bool,
+    /// Measure in the plane (a crop of an unbounded pattern) instead of
+    /// on the torus.
+    #[arg(long)]
+    plane: bool,
+    /// Largest frequency of the periodogram (default 6·√n, at most 2048).
+    #[arg(long)]
+    max_freq: Option<usize>,
+    /// Measure despite coincident points (dmin is then 0).
+    #[arg(long)]
+    allow_duplicates: bool,
+}
+
+/// Reads, checks and measures the file.
+pub fn run(a: EvalArgs) -> Result<(), String> {
+    let file = &a.file;
+    let text = if file.as_os_str() == "-" {
+        std::io::read_to_string(std::io::stdin()).map_err(|e| format!("standard input: {e}"))?
+    } else {
+        std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?
+    };
+    let (pts, lines) = pointset::parse_points(&text, 3).map_err(|e| format!("{}: {e}", file.display()))?;
+    if pts.len() > MAX_POINTS {
+        return Err(format!("{}: {} points; eval measures at most {MAX_POINTS}", file.display(), pts.len()));
+    }
+    let dups = pointset::duplicates(&pts);
+    if let Some(&(first, again)) = dups.first() {
+        let msg = format!(
+            "{}: line {} repeats the point of line {} ({} {}); {} duplicate(s) in all, so dmin = 0",
+            file.display(),
+            lines[again],
+            lines[first],
+            pts[first][0],
+            pts[first][1],
+            dups.len()
+        );
+        if !a.allow_duplicates {
+            return Err(msg + " (pass --allow-duplicates to measure anyway)");
+        }
+        eprintln!("warning: {msg}");
+    }
+    let domain = if a.plane { pointset::Domain::UNIT_PLANE } else { pointset::Domain::UNIT_TORUS };
+    let fmax = match a.max_freq {
+        Some(f) => in_range("max-freq", f, 1, MAX_FREQ)?,
+        None => spectrum::default_fmax(pts.len()).clamp(1, MAX_FREQ),
+    };
+    let e = eval::evaluate(&pts, domain, fmax);
+    if a.json {
+        println!("{}", e.json());
+    } else {
+        print!("{}", e.text());
+    }
+    if let Some(path) = a.png {
+        plot::summary(&pts, [1.0, 1.0], &e.spectrum).save(&path).map_err(|err| format!("{}: {err}", path.display()))?;
+        eprintln!("wrote {}", path.display());
+    }
+    Ok(())
+}

@@ -1,0 +1,252 @@
+//! The table builders: `table-gen ldbn`, `aa`, `art`, and the LDBN trade
+//! study. Each writes `tables/<sampler>-<profile>.bin` (or the folder given),
+//! deterministically from its seed.
+
+use super::{bar, in_range, write_file};
+use crate::analysis::{eval, plot, pointset, spectrum};
+use std::path::PathBuf;
+
+/// Largest LDBN table side: the reference has t² points (512² = 262,144).
+pub const MAX_LDBN_T: usize = 512;
+/// Fewest AA IDs per axis: with fewer, the periodic set's groups hold
+/// hundreds of points each, and a grouped move costs as many
+/// re-triangulations, so the optimisation practically never ends.
+pub const MIN_AA_IDS: usize = 8;
+/// Most AA IDs per axis (the build check's bound).
+pub const MAX_AA_IDS: usize = 4096;
+
+/// Arguments of `table-gen ldbn`.
+#[derive(clap::Args)]
+pub struct LdbnArgs {
+    /// Reference profile: pushpull or lloydfpo.
+    #[arg(long, default_value = "pushpull")]
+    profile: String,
+    /// Table size t (a power of two, at most 512).
+    #[arg(long, default_value_t = 128)]
+    t: usize,
+    /// Chunk size m (a power of two, at most 16 and at most t).
+    #[arg(long, default_value_t = 16)]
+    m: usize,
+    /// Seed of the reference optimisation.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Passes of the permutation swap search (0 = plain Algorithm 4.2; at most 64).
+    #[arg(long, default_value_t = 4)]
+    swap_passes: usize,
+    /// Output folder.
+    #[arg(long, default_value = "tables")]
+    out_dir: PathBuf,
+}
+
+/// Arguments of `table-gen aa`.
+#[derive(clap::Args)]
+pub struct AaArgs {
+    /// Noise profile: pushpull, fpo or step.
+    #[arg(long, default_value = "pushpull")]
+    profile: String,
+    /// IDs per axis (8..=4096; Algorithm 3.1 stops at this or one more);
+    /// other than 63 it suffixes the table name, e.g. `aa-fpo16`.
+    #[arg(long, default_value_t = 63)]
+    ids: usize,
+    /// Instead of --ids: the ID window width W (offsets ±W/2), as
+    /// Algorithm 3.1 allows; names the table `<profile>w<W>`.
+    #[arg(long, conflicts_with = "ids")]
+    window: Option<u32>,
+    /// Context steps the periodic pattern must share beyond the ID window (at most 64).
+    #[arg(long, default_value_t = 4)]
+    context: u32,
+    /// Smallest periodic optimisation set (at most 2²⁰).
+    #[arg(long, default_value_t = 4096)]
+    min_points: usize,
+    /// Seed.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Output folder.
+    #[arg(long, default_value = "tables")]
+    out_dir: PathBuf,
+    /// Also write a summary image of the runtime output (≈4096 points).
+    #[arg(long)]
+    png: Option<PathBuf>,
+}
+
+/// Arguments of `table-gen art`.
+#[derive(clap::Args)]
+pub struct ArtArgs {
+    /// Length of the ID strings (21 gives 64 IDs per axis; 3..=32).
+    #[arg(long, default_value_t = 21)]
+    ids_bits: u32,
+    /// Torus period in tiles (a prefix of T that holds every factor of
+    /// length n + 2r; 96 for n = 21, r = 6; at most 256).
+    #[arg(long, default_value_t = 96)]
+    period: u32,
+    /// Lloyd–FPO iterations, each followed by snapping (at most 1000).
+    #[arg(long, default_value_t = 20)]
+    iterations: usize,
+    /// Seed.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Output folder.
+    #[arg(long, default_value = "tables")]
+    out_dir: PathBuf,
+}
+
+/// Arguments of `table-gen ldbn-trade`.
+#[derive(clap::Args)]
+pub struct TradeArgs {
+    /// Largest table size (32..=512).
+    #[arg(long, default_value_t = 256)]
+    t_max: usize,
+    /// Output file.
+    #[arg(long, default_value = "out/ldbn-trade.md")]
+    out: PathBuf,
+}
+
+/// `table-gen ldbn`: reference, Algorithm 4.2, swap search, table file.
+pub fn ldbn(a: LdbnArgs) -> Result<(), String> {
+    use crate::samplers::ldbn;
+    let LdbnArgs { profile, t, m, seed, swap_passes, out_dir } = a;
+    in_range("t", t, 2, MAX_LDBN_T)?;
+    in_range("swap-passes", swap_passes, 0, 64)?;
+    let pow2 = |v: usize| v > 0 && v.is_power_of_two();
+    if !pow2(t) || !pow2(m) || m > t || m > 16 {
+        return Err(format!("t and m must be powers of two with m <= t and m <= 16 (got t = {t}, m = {m})"));
+    }
+    let bar = bar(1, "{bar:30} {msg} [{elapsed}]");
+    bar.set_message(format!("optimising the {t}x{t} {profile} reference"));
+    let reference = ldbn::reference(&profile, t, seed, |i, k| {
+        bar.set_length(k as u64);
+        bar.set_position(i as u64);
+    })?;
+    bar.set_message("Algorithm 4.2 and swap search");
+    let mut entries = ldbn::match_reference(&reference, t, m);
+    let measure = |p: &[pointset::Point]| {
+        crate::analysis::spatial::spatial_stats(p, pointset::Domain::UNIT_TORUS).map_err(|e| e.to_string())
+    };
+    let r = measure(&reference)?;
+    let before = measure(&ldbn::period_points(&entries, t, m))?;
+    let kept = ldbn::optimise_swaps(&mut entries, t, m, swap_passes);
+    let after = measure(&ldbn::period_points(&entries, t, m))?;
+    bar.finish_and_clear();
+    eprintln!("reference ({}): dmin {:.4}, rc {:.4}", ldbn::describe(&profile), r.dmin, r.rc);
+    eprintln!("Algorithm 4.2 (m = {m}): dmin {:.4}, rc {:.4}", before.dmin, before.rc);
+    eprintln!("after {kept} swaps: dmin {:.4}, rc {:.4}", after.dmin, after.rc);
+    let fmax = (2.0 * t as f64).ceil() as usize;
+    let (sr, sl) =
+        (spectrum::spectrum(&reference, fmax), spectrum::spectrum(&ldbn::period_points(&entries, t, m), fmax));
+    eprintln!(
+        "spectrum: nu_eff reference {:.4}, table {:.4}; radial power distance (RMS) {:.4}",
+        sr.effective_nyquist(),
+        sl.effective_nyquist(),
+        spectrum::radial_distance(&sr, &sl)
+    );
+    let bytes = ldbn::encode(&profile, t, m, seed, &entries, ldbn::ReferenceMeasures::of(&reference, t))?;
+    let path = out_dir.join(format!("ldbn-{profile}.bin"));
+    write_file(&path, bytes)?;
+    println!("wrote {}", path.display());
+    Ok(())
+}
+
+/// `table-gen aa`: Algorithm 3.1, the periodic AA(p/q), Algorithm 3.2.
+pub fn aa(a: AaArgs) -> Result<(), String> {
+    use crate::samplers::aa;
+    let AaArgs { profile, ids, window, context, min_points, seed, out_dir, png } = a;
+    in_range("ids", ids, MIN_AA_IDS, MAX_AA_IDS)?;
+    in_range("context", context, 0, 64)?;
+    in_range("min-points", min_points, 1, 1 << 20)?;
+    let limit = match window {
+        Some(w) => aa::Limit::HalfWidth(in_range("window", w, 2 * MIN_AA_IDS as u32, 2 * MAX_AA_IDS as u32)? / 2),
+        None => aa::Limit::Ids(ids),
+    };
+    let opts = aa::Options { profile: aa::Profile::parse(&profile)?, ids, limit, context, min_points, seed };
+    let bar = bar(1, "{bar:30} {pos}/{len} {msg} [{elapsed}]");
+    bar.set_message(format!("Algorithm 3.2, {}", opts.profile.describe()));
+    let t = std::time::Instant::now();
+    let made = aa::make(&opts, |p| {
+        bar.set_length(p.of as u64);
+        bar.set_position(p.iteration as u64);
+    })?;
+    bar.finish_and_clear();
+    let per = &made.periodic;
+    eprintln!(
+        "{} IDs per axis (window ±{}), {} with several {context}-step contexts; AA({}/{}): {} points; {:.1} s",
+        made.structure.ids(),
+        made.structure.half_width,
+        made.structure.multi_context_ids(context),
+        per.p,
+        per.q,
+        per.grid.len(),
+        t.elapsed().as_secs_f64()
+    );
+    let reference = eval::Quality::of(&made.points, true)?;
+    let runtime = made.arrays.pattern()?;
+    let pts = aa::window_points(&runtime, 4096, [1 << 31, -(1 << 33)])?;
+    let out = eval::Quality::of(&pts, false)?;
+    eprintln!(
+        "periodic optimised set: dmin {:.4}, nu_eff {:.4}; runtime window of {} points (plane): dmin {:.4}, nu_eff {:.4}, anisotropy {:.2} dB; table {} bytes",
+        reference.dmin, reference.nu_eff, out.n, out.dmin, out.nu_eff, out.anisotropy, runtime.table_bytes()
+    );
+    let bytes = aa::encode(&made, &opts, &reference)?;
+    let path = out_dir.join(format!("aa-{}.bin", opts.table_name()));
+    write_file(&path, bytes)?;
+    if let Some(img) = png {
+        let s = spectrum::spectrum(&pts, spectrum::default_fmax(pts.len()));
+        plot::summary(&pts, [1.0, 1.0], &s).save(&img).map_err(|e| format!("{}: {e}", img.display()))?;
+        eprintln!("wrote {}", img.display());
+    }
+    println!("wrote {}", path.display());
+    Ok(())
+}
+
+/// `table-gen art`: the optimisation torus, Algorithm 5.1, ranking.
+pub fn art(a: ArtArgs) -> Result<(), String> {
+    use crate::samplers::art;
+    let ArtArgs { ids_bits, period, iterations, seed, out_dir } = a;
+    in_range("ids-bits", ids_bits, 3, 32)?;
+    in_range("period", period, 1, 256)?;
+    in_range("iterations", iterations, 0, 1000)?;
+    let env = art::Environment::new(ids_bits, period)?;
+    if !art::StringIds::prefix_holds_all_factors(period, ids_bits + 2) {
+        return Err(format!("a {period}-letter torus misses some pairs of neighbouring {ids_bits}-letter IDs"));
+    }
+    let bar = bar(iterations as u64, "{bar:30} {pos}/{len} Lloyd–FPO + snapping [{elapsed}]");
+    let t = std::time::Instant::now();
+    let tiles = art::optimise(env, iterations, seed, |i, _| bar.set_position(i as u64))?;
+    bar.finish_and_clear();
+    let q = eval::Quality::of(&tiles.torus, true)?;
+    eprintln!(
+        "{} IDs per axis, {period}×{period} torus: dmin {:.4}, nu_eff {:.4}, anisotropy {:.2} dB ({:.1} s)",
+        tiles.env.per_axis(),
+        q.dmin,
+        q.nu_eff,
+        q.anisotropy,
+        t.elapsed().as_secs_f64()
+    );
+    let profile = "lloydfpo";
+    let bytes = art::encode(&tiles, profile, iterations, seed, &q)?;
+    let path = out_dir.join(format!("art-{profile}.bin"));
+    write_file(&path, bytes)?;
+    println!("wrote {}", path.display());
+    Ok(())
+}
+
+/// `table-gen ldbn-trade`: the t × m trade table.
+pub fn ldbn_trade(a: TradeArgs) -> Result<(), String> {
+    let TradeArgs { t_max, out } = a;
+    in_range("t-max", t_max, 32, MAX_LDBN_T)?;
+    let ts: Vec<usize> = [32, 64, 128, 256, 512].into_iter().filter(|&t| t <= t_max).collect();
+    if ts.is_empty() {
+        return Err(format!("--t-max must be at least 32, got {t_max}"));
+    }
+    let cache = out.parent().map(|d| d.join("cache"));
+    let bar = indicatif::ProgressBar::new_spinner();
+    let rows = crate::samplers::ldbn::trade_study(&ts, &[1, 2, 4, 8, 16, 32], 1, cache.as_deref(), |m| {
+        bar.set_message(m.to_string());
+        bar.tick();
+    })?;
+    bar.finish_and_clear();
+    let text = crate::samplers::ldbn::trade_markdown(&rows);
+    write_file(&out, &text)?;
+    print!("{text}");
+    eprintln!("wrote {}", out.display());
+    Ok(())
+}

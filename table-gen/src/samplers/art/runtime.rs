@@ -1,0 +1,148 @@
+//! Points from the runtime tile set for `table-gen points` and the report:
+//! uniform, progressive and adaptive samples, the test densities, and the
+//! ART study.
+
+use super::*;
+
+/// The window origin of a seed: the origin for seed 0, else a tile drawn
+/// from the seed.
+pub fn origin(seed: u64) -> [u32; 2] {
+    if seed == 0 {
+        return [0, 0];
+    }
+    let z = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    [(z >> 32) as u32, z as u32]
+}
+
+/// `n` uniform samples: the first n tiles, row by row, of a window ⌈√n⌉
+/// tiles wide and just tall enough (exactly square when n is).
+pub fn uniform_points(a: &Art<'_>, n: usize, seed: u64) -> Result<Vec<Point>, String> {
+    let k = ((n as f64).sqrt().ceil() as u32).max(1);
+    let rows = (n.div_ceil(k as usize) as u32).max(1);
+    let w = ArtWindow::new(origin(seed), [k, rows]).map_err(|e| e.to_string())?;
+    let mut out = vec![[0.0f32; 2]; n];
+    a.fill_uniform(&w, &mut out);
+    Ok(out.iter().map(|p| [p[0] as f64, p[1] as f64]).collect())
+}
+
+/// The first `n` progressive samples of the top tile the seed picks.
+pub fn progressive_points(a: &Art<'_>, n: usize, seed: u64) -> Vec<Point> {
+    let t = origin(seed);
+    (0..n as u32).map(|i| a.progressive(t, i)).map(|p| [p[0] as f64, p[1] as f64]).collect()
+}
+
+/// Densities of `table-gen points art-adaptive`, scaled to integrate to n.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DensityKind {
+    /// ρ ∝ x.
+    Ramp,
+    /// A Gaussian blob, σ = 0.15, at the centre.
+    Gauss,
+}
+
+impl DensityKind {
+    /// Parses `ramp` or `gauss`.
+    pub fn parse(s: &str) -> Result<DensityKind, String> {
+        match s {
+            "ramp" => Ok(DensityKind::Ramp),
+            "gauss" => Ok(DensityKind::Gauss),
+            _ => Err(format!("unknown density {s:?}; expected ramp or gauss")),
+        }
+    }
+
+    /// The unscaled shape.
+    pub fn shape(self, p: [f64; 2]) -> f64 {
+        match self {
+            DensityKind::Ramp => p[0],
+            DensityKind::Gauss => (-((p[0] - 0.5).powi(2) + (p[1] - 0.5).powi(2)) / (2.0 * 0.15 * 0.15)).exp(),
+        }
+    }
+
+    /// ∫ shape over [0, 1)², by a 512² midpoint rule.
+    pub fn integral(self) -> f64 {
+        integral(|p| self.shape(p), [0.0, 0.0], [1.0, 1.0], 512)
+    }
+}
+
+/// ∫ f over the rectangle [lo, hi) by the midpoint rule on an m×m grid.
+pub fn integral(f: impl Fn([f64; 2]) -> f64, lo: [f64; 2], hi: [f64; 2], m: usize) -> f64 {
+    let (dx, dy) = ((hi[0] - lo[0]) / m as f64, (hi[1] - lo[1]) / m as f64);
+    let mut s = 0.0;
+    for j in 0..m {
+        for i in 0..m {
+            s += f([lo[0] + (i as f64 + 0.5) * dx, lo[1] + (j as f64 + 0.5) * dy]);
+        }
+    }
+    s * dx * dy
+}
+
+/// Adaptive samples over an 8×8-tile window, density scaled so its
+/// integral is `n` (the count is then n on average).
+pub fn adaptive_points(a: &Art<'_>, n: usize, seed: u64, kind: DensityKind) -> Result<Vec<Point>, String> {
+    let w = ArtWindow::new(origin(seed), [8, 8]).map_err(|e| e.to_string())?;
+    let scale = n as f64 / kind.integral();
+    // Both shapes peak at 1 on [0, 1)².
+    let d = FnDensity::new(move |p| scale * kind.shape(p), scale).map_err(|e| e.to_string())?;
+    let mut out = Vec::new();
+    a.adaptive(&w, &d, |p| out.push(p)).map_err(|e| e.to_string())?;
+    Ok(out)
+}
+
+/// The ART section of the report: uniform and progressive quality in the
+/// plane, and how adaptive counts follow the density's integral.
+pub fn study_markdown(seed: u64) -> Result<String, String> {
+    use std::fmt::Write as _;
+    let l = Loaded::from_profile("lloydfpo")?;
+    let a = l.tiles()?;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "Table `art-lloydfpo` ({} bytes): the optimised 96×96 torus has dmin {:.3}, ν_eff {:.3}. \
+         Windows in the plane, seed {seed}.\n",
+        a.table_bytes(),
+        l.reference.0,
+        l.reference.1
+    );
+    let _ = writeln!(s, "| set | points | dmin | ν_eff | anisotropy (dB) |\n|---|---:|---:|---:|---:|");
+    let mut row = |name: &str, pts: &[Point]| -> Result<(), String> {
+        let q = crate::analysis::eval::Quality::of(pts, false)?;
+        let _ = writeln!(s, "| {name} | {} | {:.3} | {:.3} | {:.2} |", pts.len(), q.dmin, q.nu_eff, q.anisotropy);
+        Ok(())
+    };
+    row("uniform, 64×64 tiles", &uniform_points(&a, 4096, seed)?)?;
+    for n in [256, 1000, 2000, 4096, 10000, 65536] {
+        let label = if (n as f64).log(16.0).fract() == 0.0 {
+            "progressive, full octave"
+        } else {
+            "progressive, between octaves"
+        };
+        row(label, &progressive_points(&a, n, seed))?;
+    }
+    let _ = writeln!(
+        s,
+        "\n| density | expected | drawn | worst 8×8 cell vs its integral (cells ≥ 1,000 expected) |\n|---|---:|---:|---:|"
+    );
+    for kind in [DensityKind::Ramp, DensityKind::Gauss] {
+        let n = 200_000;
+        let pts = adaptive_points(&a, n, seed, kind)?;
+        let mut cells = [[0.0f64; 8]; 8];
+        for p in &pts {
+            cells[((p[1] * 8.0) as usize).min(7)][((p[0] * 8.0) as usize).min(7)] += 1.0;
+        }
+        let scale = n as f64 / kind.integral();
+        let mut worst = 0.0f64;
+        for (j, row) in cells.iter().enumerate() {
+            for (i, &got) in row.iter().enumerate() {
+                let (x, y) = (i as f64 / 8.0, j as f64 / 8.0);
+                let want = scale * integral(|p| kind.shape(p), [x, y], [x + 0.125, y + 0.125], 32);
+                // Sparse cells (the Gaussian's corners) measure counting
+                // noise, not the dither: judge cells with ≥ 1,000 samples.
+                if want >= 1000.0 {
+                    worst = worst.max((got / want - 1.0).abs());
+                }
+            }
+        }
+        let _ = writeln!(s, "| {kind:?} | {n} | {} | {:.2}% |", pts.len(), 100.0 * worst);
+    }
+    Ok(s)
+}

@@ -1,0 +1,129 @@
+//! The LDBN speed/accuracy trade (compare thesis Fig. 4.5): cached push-pull
+//! references per table size, and the t × m table of discrepancy, spectrum,
+//! dmin and fill speed.
+
+use super::*;
+
+/// A reference set, read from `cache` when present, else optimised and
+/// written there (the optimisation is deterministic from profile, t, seed).
+pub fn cached_reference(
+    profile: &str,
+    t: usize,
+    seed: u64,
+    cache: Option<&std::path::Path>,
+) -> Result<Vec<Point>, String> {
+    let file = cache.map(|d| d.join(format!("ldbn-reference-{profile}-t{t}-seed{seed}.txt")));
+    if let Some(f) = &file {
+        if let Ok(text) = std::fs::read_to_string(f) {
+            if let Ok((pts, _)) = crate::analysis::pointset::parse_points(&text, t * t) {
+                if pts.len() == t * t {
+                    return Ok(pts);
+                }
+            }
+        }
+    }
+    let pts = reference(profile, t, seed, |_, _| {})?;
+    if let Some(f) = &file {
+        if let Some(dir) = f.parent() {
+            let _ = std::fs::create_dir_all(dir);
+        }
+        let _ = std::fs::write(f, crate::analysis::pointset::format_points(&pts));
+    }
+    Ok(pts)
+}
+
+/// One row of the speed/accuracy trade (compare thesis Fig. 4.5).
+#[derive(Clone, Debug)]
+pub struct TradeRow {
+    /// Table size t.
+    pub t: usize,
+    /// Chunk size m.
+    pub m: usize,
+    /// Table bytes: t² (m ≤ 16, nibbles) or 2t² (m > 16).
+    pub bytes: usize,
+    /// D* of the 64×64 window at the origin.
+    pub star_4096: f64,
+    /// D* of the 128×128 window at the origin.
+    pub star_16384: f64,
+    /// ν_eff of the 128×128 window.
+    pub nu_eff: f64,
+    /// dmin of the 128×128 window, in the plane.
+    pub dmin: f64,
+    /// Points per second of `Ldbn::fill` on a 64×64 window (in-process
+    /// timing; the criterion bench is authoritative).
+    pub points_per_second: f64,
+}
+
+fn fill_rate(l: &Ldbn<'_>) -> f64 {
+    let w = Window::new([0, 0], 64).expect("non-empty");
+    let mut buf = vec![[0.0f32; 2]; 4096];
+    let mut best = f64::INFINITY;
+    let start = std::time::Instant::now();
+    while start.elapsed().as_secs_f64() < 0.05 {
+        let t = std::time::Instant::now();
+        for _ in 0..16 {
+            l.fill(std::hint::black_box(&w), &mut buf);
+            std::hint::black_box(&buf);
+        }
+        best = best.min(t.elapsed().as_secs_f64() / 16.0);
+    }
+    4096.0 / best
+}
+
+/// The trade study: for every t in `ts` and m in `ms` (m ≤ t), Algorithm 4.2
+/// with the swap search on the push-pull reference, then table bytes, D* at
+/// 4,096 and 16,384 points, ν_eff, dmin and fill speed.
+pub fn trade_study(
+    ts: &[usize],
+    ms: &[usize],
+    seed: u64,
+    cache: Option<&std::path::Path>,
+    mut progress: impl FnMut(&str),
+) -> Result<Vec<TradeRow>, String> {
+    let mut rows = Vec::new();
+    for &t in ts {
+        progress(&format!("reference t = {t}"));
+        let r = cached_reference("pushpull", t, seed, cache)?;
+        for &m in ms.iter().filter(|&&m| m <= t) {
+            progress(&format!("t = {t}, m = {m}"));
+            let mut e = match_reference(&r, t, m);
+            optimise_swaps(&mut e, t, m, 4);
+            let (nib, wide) = (pack(&e), pack_wide(&e));
+            let entries = if m <= 16 { Entries::Nibbles(&nib) } else { Entries::Bytes(&wide) };
+            let l = Ldbn::new(entries, t as u32, m as u32).map_err(|e| e.to_string())?;
+            let win = |k: u32| {
+                let w = Window::new([0, 0], k).expect("non-empty");
+                (0..k * k).map(|q| l.point_f64(&w, q % k, q / k)).collect::<Vec<Point>>()
+            };
+            let (w64, w128) = (win(64), win(128));
+            let e128 = crate::analysis::eval::evaluate(&w128, Domain::UNIT_PLANE, 256);
+            rows.push(TradeRow {
+                t,
+                m,
+                bytes: l.table_bytes(),
+                star_4096: crate::analysis::discrepancy::star_discrepancy(&w64),
+                star_16384: e128.star,
+                nu_eff: e128.nu_eff,
+                dmin: e128.spatial.map_or(f64::NAN, |s| s.dmin),
+                points_per_second: fill_rate(&l),
+            });
+        }
+    }
+    Ok(rows)
+}
+
+/// Markdown for the trade study.
+pub fn trade_markdown(rows: &[TradeRow]) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::new();
+    let _ = writeln!(s, "| t | m | table bytes | D* (4,096) | D* (16,384) | ν_eff | dmin | fill points/s |");
+    let _ = writeln!(s, "|---:|---:|---:|---:|---:|---:|---:|---:|");
+    for r in rows {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {:.6} | {:.6} | {:.3} | {:.3} | {:.3e} |",
+            r.t, r.m, r.bytes, r.star_4096, r.star_16384, r.nu_eff, r.dmin, r.points_per_second
+        );
+    }
+    s
+}

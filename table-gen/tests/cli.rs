@@ -1,0 +1,183 @@
+//! Every subcommand with absurd numbers (0, negative, 10¹², u64::MAX, NaN,
+//! inf, out-of-range), bad names and bad files: a one-line error on stderr,
+//! exit code 2, no panic or backtrace, within seconds. Nothing is written.
+
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+const BIN: &str = env!("CARGO_BIN_EXE_table-gen");
+
+struct Run {
+    code: Option<i32>,
+    stdout: String,
+    stderr: String,
+}
+
+/// Runs table-gen with `args`, killing it after `limit`.
+fn run(args: &[&str], limit: Duration) -> Run {
+    let mut child = Command::new(BIN)
+        .args(args)
+        .env("RUST_BACKTRACE", "1")
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    loop {
+        if child.try_wait().unwrap().is_some() {
+            break;
+        }
+        if start.elapsed() > limit {
+            child.kill().unwrap();
+            panic!("table-gen {args:?} still running after {limit:?}");
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let out = child.wait_with_output().unwrap();
+    Run {
+        code: out.status.code(),
+        stdout: String::from_utf8_lossy(&out.stdout).into(),
+        stderr: String::from_utf8_lossy(&out.stderr).into(),
+    }
+}
+
+fn scratch(name: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("bluegrid-cli-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.to_string_lossy().into()
+}
+
+fn refused(args: &[&str]) {
+    let r = run(args, Duration::from_secs(10));
+    assert_eq!(r.code, Some(2), "table-gen {args:?}: exit {:?}, stderr {:?}", r.code, r.stderr);
+    let lines: Vec<&str> = r.stderr.lines().collect();
+    assert_eq!(lines.len(), 1, "table-gen {args:?}: want one line, got {:?}", r.stderr);
+    assert!(lines[0].starts_with("error: "), "table-gen {args:?}: {:?}", lines[0]);
+    for bad in ["panicked", "backtrace", "RUST_BACKTRACE"] {
+        assert!(!r.stderr.contains(bad), "table-gen {args:?}: {:?}", r.stderr);
+    }
+    assert!(r.stdout.is_empty(), "table-gen {args:?} printed {:?}", r.stdout);
+}
+
+const ABSURD: [&str; 8] = ["0", "-1", "1e12", "1000000000000", "18446744073709551615", "NaN", "inf", "-inf"];
+
+#[test]
+fn points_refuses_absurd_counts_for_every_sampler() {
+    let list = run(&["points", "--list"], Duration::from_secs(10));
+    let names: Vec<String> = list.stdout.lines().map(String::from).collect();
+    assert!(names.len() > 10 && names.iter().any(|n| n == "ldbn"));
+    for name in &names {
+        for n in ["0", "1000000000000", "18446744073709551615"] {
+            refused(&["points", name, "--n", n]);
+        }
+    }
+    for n in ABSURD {
+        refused(&["points", "white", "--n", n]);
+    }
+    refused(&["points", "no-such-sampler"]);
+    refused(&["points"]);
+    refused(&["points", "art-adaptive", "--density", "bogus"]);
+    // The nearest squares are named, and never overflow.
+    let r = run(&["points", "grid", "--n", "1000"], Duration::from_secs(10));
+    assert!(r.stderr.contains("961") && r.stderr.contains("1024"), "{}", r.stderr);
+}
+
+#[test]
+fn pushpull_refuses_absurd_parameters() {
+    let out = format!("{}/p.txt", scratch("pushpull"));
+    let base = ["pushpull", "--out", out.as_str()];
+    let with = |opt: &str, v: &str| {
+        let mut a = base.to_vec();
+        a.extend([opt, v]);
+        refused(&a);
+    };
+    for v in ABSURD {
+        with("--n", v);
+        with("--rf", v);
+        with("--rc", v);
+        with("--capacity", v);
+        with("--max-iters", v);
+        with("--stages", v);
+    }
+    with("--n", "2");
+    with("--rf", "1e20");
+    with("--rc", "1e20");
+    with("--stages", "1000000");
+    assert!(!std::path::Path::new(&out).exists());
+}
+
+#[test]
+fn table_builders_refuse_absurd_parameters() {
+    let dir = scratch("tables");
+    let d = dir.as_str();
+    for v in ABSURD {
+        refused(&["ldbn", "--t", v, "--out-dir", d]);
+        refused(&["ldbn", "--m", v, "--out-dir", d]);
+        refused(&["aa", "--ids", v, "--out-dir", d]);
+        refused(&["aa", "--window", v, "--out-dir", d]);
+        refused(&["aa", "--min-points", v, "--out-dir", d]);
+        refused(&["art", "--ids-bits", v, "--out-dir", d]);
+        refused(&["art", "--period", v, "--out-dir", d]);
+        refused(&["ldbn-trade", "--t-max", v, "--out", &format!("{d}/t.md")]);
+        refused(&["report", "--n", v, "--out", d]);
+    }
+    for args in [
+        &["ldbn", "--t", "3"][..],
+        &["ldbn", "--t", "1024"],
+        &["ldbn", "--m", "32"],
+        &["ldbn", "--swap-passes", "1000000"],
+        &["ldbn", "--profile", "bogus"],
+        &["aa", "--ids", "2"],
+        &["aa", "--window", "1"],
+        &["aa", "--context", "1000000"],
+        &["aa", "--profile", "bogus"],
+        &["art", "--iterations", "1000000000"],
+        &["art", "--ids-bits", "1000"],
+    ] {
+        let mut a = args.to_vec();
+        a.extend(["--out-dir", d]);
+        refused(&a);
+    }
+    refused(&["report", "--n", "1000", "--out", d]);
+    refused(&["report", "--n", "1048576", "--out", d]);
+    refused(&["no-such-command"]);
+    assert_eq!(std::fs::read_dir(d).unwrap().count(), 0, "a refused command wrote into {d}");
+}
+
+#[test]
+fn eval_refuses_bad_files_and_options() {
+    let dir = scratch("eval");
+    let file = |name: &str, text: &str| {
+        let p = format!("{dir}/{name}");
+        std::fs::write(&p, text).unwrap();
+        p
+    };
+    let good = file("good.txt", "0.1 0.2\n0.5 0.5\n0.9 0.7\n0.3 0.8\n");
+    for v in ABSURD {
+        refused(&["eval", &good, "--max-freq", v]);
+    }
+    // A coordinate the triangulation cannot hold (below 1.8e-43, not 0)
+    // used to drop dmin, rc and BOO silently: now it is measured.
+    for text in ["1e-50 0.5\n0.2 0.2\n0.7 0.9\n0.4 0.6\n", "0.5 4e-45\n0.2 0.2\n0.7 0.9\n0.4 0.6\n"] {
+        let r = run(&["eval", &file("tiny.txt", text), "--json"], Duration::from_secs(10));
+        assert_eq!(r.code, Some(0), "{}", r.stderr);
+        let j: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+        for key in ["dmin", "rc", "boo"] {
+            assert!(j[key].as_f64().is_some_and(|v| v > 0.0), "{key}: {}", r.stdout);
+        }
+    }
+    for text in
+        ["0.1 NaN\n0.2 0.2\n0.3 0.3\n", "0.1 inf\n0.2 0.2\n0.3 0.3\n", "1.0 0.5\n0.2 0.2\n0.3 0.3\n", "0.1 0.2\n"]
+    {
+        refused(&["eval", &file("bad.txt", text)]);
+    }
+    refused(&["eval", &format!("{dir}/missing.txt")]);
+    // Three points in the plane have no interior star: "n/a", never NaN.
+    let three = file("three.txt", "0.1 0.2\n0.5 0.6\n0.9 0.1\n");
+    let r = run(&["eval", &three, "--plane"], Duration::from_secs(10));
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert!(!r.stdout.contains("NaN") && r.stdout.contains("n/a"), "{}", r.stdout);
+    let j = run(&["eval", &three, "--plane", "--json"], Duration::from_secs(10));
+    assert!(!j.stdout.contains("NaN"), "{}", j.stdout);
+}
