@@ -385,6 +385,32 @@ impl<'a> Aa<'a> {
     /// ```
     #[inline]
     pub fn for_each(&self, w: &AaWindow, mut f: impl FnMut(AaPoint)) {
+        self.for_each_while(w, |p| {
+            f(p);
+            true
+        });
+    }
+
+    /// As [`Aa::for_each`], stopping as soon as `f` returns false. The work
+    /// is then the rows scanned so far, each across the window's width (the
+    /// first 2·margin + 1 rows, whose samples mostly fall outside, included),
+    /// not the whole window: a short buffer from a tall window returns at
+    /// once, and from a wide one after a few rows of its width.
+    ///
+    /// ```
+    /// # #[cfg(feature = "aa-fpo")] {
+    /// use bluegrid::aa::{AaWindow, FPO};
+    /// let tall = AaWindow::new([0, 0], [4096, 1 << 40]).unwrap(); // ≈10¹⁴ samples
+    /// let mut first = Vec::new();
+    /// FPO.for_each_while(&tall, |p| {
+    ///     first.push(p.grid);
+    ///     first.len() < 5
+    /// });
+    /// assert_eq!(first.len(), 5);
+    /// # }
+    /// ```
+    #[inline]
+    pub fn for_each_while(&self, w: &AaWindow, mut f: impl FnMut(AaPoint) -> bool) {
         let m = self.margin;
         let [ox, oy] = w.origin;
         let (sx, sy) = (w.size[0] as i64, w.size[1] as i64);
@@ -413,19 +439,23 @@ impl<'a> Aa<'a> {
             }
             // Only samples within `m` of an edge can fall outside: the
             // interior of interior rows skips the test.
-            if y >= oy + m && y < oy + sy - m && sx > 2 * m {
-                self.scan::<true>(w, &row, &mut x, &mut d, ox + m, &mut f);
-                self.scan::<false>(w, &row, &mut x, &mut d, ox + sx - m, &mut f);
-                self.scan::<true>(w, &row, &mut x, &mut d, x_hi, &mut f);
+            let go = if y >= oy + m && y < oy + sy - m && sx > 2 * m {
+                self.scan::<true>(w, &row, &mut x, &mut d, ox + m, &mut f)
+                    && self.scan::<false>(w, &row, &mut x, &mut d, ox + sx - m, &mut f)
+                    && self.scan::<true>(w, &row, &mut x, &mut d, x_hi, &mut f)
             } else {
-                self.scan::<true>(w, &row, &mut x, &mut d, x_hi, &mut f);
+                self.scan::<true>(w, &row, &mut x, &mut d, x_hi, &mut f)
+            };
+            if !go {
+                return;
             }
             y += 1;
         }
     }
 
     /// Emits the set points of one row from (x, d) up to `x_end`, testing
-    /// the displaced position against the window when `CHECK`.
+    /// the displaced position against the window when `CHECK`; false when
+    /// `f` asked to stop.
     #[inline(always)]
     fn scan<const CHECK: bool>(
         &self,
@@ -434,8 +464,8 @@ impl<'a> Aa<'a> {
         x: &mut i64,
         d: &mut u64,
         x_end: i64,
-        f: &mut impl FnMut(AaPoint),
-    ) {
+        f: &mut impl FnMut(AaPoint) -> bool,
+    ) -> bool {
         let t = self.t;
         let [s0, s1, s2] = self.steps;
         let (wf, hf) = ((w.size[0] as i64) << FRAC_BITS, (w.size[1] as i64) << FRAC_BITS);
@@ -450,8 +480,11 @@ impl<'a> Aa<'a> {
                 _ => [0, 0],
             };
             let rel = [((xx - w.origin[0]) << FRAC_BITS) + off[0] as i64, row.ry + off[1] as i64];
-            if !CHECK || (rel[0] >= 0 && rel[0] < wf && rel[1] >= 0 && rel[1] < hf) {
-                f(AaPoint { grid: [xx, row.y], offset: off, id: [col, row.row], rel });
+            if (!CHECK || (rel[0] >= 0 && rel[0] < wf && rel[1] >= 0 && rel[1] < hf))
+                && !f(AaPoint { grid: [xx, row.y], offset: off, id: [col, row.row], rel })
+            {
+                (*x, *d) = (xx, dd);
+                return false;
             }
             // Next set point: the smallest of the three returns landing in
             // [0, t), chosen by selects rather than branches (the gaps are
@@ -469,6 +502,7 @@ impl<'a> Aa<'a> {
             xx += 2 * nk as i64;
         }
         (*x, *d) = (xx, dd);
+        true
     }
 
     /// Number of samples in the window.
@@ -480,7 +514,9 @@ impl<'a> Aa<'a> {
 
     /// Writes the window's samples into `out` mapped to [0, 1)² (x by the
     /// window width, y by its height) and returns how many were written;
-    /// stops when `out` is full (size it with [`Aa::count`]).
+    /// stops as soon as `out` is full (size it with [`Aa::count`]), so a
+    /// short buffer costs the rows it reaches, not the whole window (see
+    /// [`Aa::for_each_while`]).
     pub fn fill_unit_f32(&self, w: &AaWindow, out: &mut [[f32; 2]]) -> usize {
         // One multiply per coordinate by 1/width shrunk by 2⁻²²: the three
         // roundings (integer to f32, the scale, the product) stay within
@@ -490,11 +526,13 @@ impl<'a> Aa<'a> {
         let s = [scale(w.size[0]), scale(w.size[1])];
         let mut slots = out.iter_mut();
         let mut i = 0;
-        self.for_each(w, |p| {
-            if let Some(o) = slots.next() {
+        self.for_each_while(w, |p| match slots.next() {
+            Some(o) => {
                 *o = [p.rel[0] as f32 * s[0], p.rel[1] as f32 * s[1]];
                 i += 1;
+                true
             }
+            None => false,
         });
         i
     }
@@ -512,13 +550,15 @@ impl<'a> Aa<'a> {
     /// ```
     pub fn fill_unit_f64(&self, w: &AaWindow, out: &mut [[f64; 2]]) -> usize {
         let s = [1.0 / ((w.size[0] as f64) * ONE), 1.0 / ((w.size[1] as f64) * ONE)];
+        let mut slots = out.iter_mut();
         let mut i = 0;
-        let len = out.len();
-        self.for_each(w, |p| {
-            if i < len {
-                out[i] = [p.rel[0] as f64 * s[0], p.rel[1] as f64 * s[1]];
+        self.for_each_while(w, |p| match slots.next() {
+            Some(o) => {
+                *o = [p.rel[0] as f64 * s[0], p.rel[1] as f64 * s[1]];
                 i += 1;
+                true
             }
+            None => false,
         });
         i
     }
