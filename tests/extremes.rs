@@ -35,11 +35,6 @@ fn ldbn_sizes() -> impl Strategy<Value = u32> {
     ]
 }
 
-fn buffer_len(n: u64) -> impl Strategy<Value = usize> {
-    let n = n.min(1 << 12) as usize;
-    prop_oneof![Just(0usize), Just(1), Just(n.saturating_sub(1)), Just(n), Just(n + 5)]
-}
-
 /// Fills `len` slots behind a sentinel tail and checks count, range and tail.
 fn check_fill(len: usize, expect: usize, fill: impl FnOnce(&mut [[f32; 2]]) -> usize) -> Vec<[f32; 2]> {
     let mut buf = vec![SENTINEL; len + 3];
