@@ -10,7 +10,7 @@ pub const POINT_BITS: u32 = 32;
 
 /// The optimisation environment of §5.4/§5.8.1: the first `period` letters
 /// of T, wrapped, name the columns (and rows) of a `period`×`period` torus of
-/// tiles; tile (X, Y) holds ID pair (col[X], col[Y]).
+/// tiles; tile (X, Y) holds ID pair (`col[X]`, `col[Y]`).
 #[derive(Clone, Debug)]
 pub struct Environment {
     /// The string IDs (n = 21: 64 per axis).
