@@ -4,6 +4,7 @@
 //! stratification, integration error, and PNG plots. Depends on nothing
 //! else in table-gen.
 
+pub mod chart;
 pub mod discrepancy;
 pub mod eval;
 pub mod integration;

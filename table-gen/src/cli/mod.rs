@@ -5,6 +5,7 @@
 //! Bad input never panics or runs without bound: every number has a
 //! documented range, and an error is one line on stderr with exit code 2.
 
+pub mod frontier;
 pub mod measure;
 pub mod points;
 pub mod pushpull;

@@ -22,11 +22,13 @@ pub struct ReportOptions {
     pub seed: u64,
     /// Realisations per N in the integration study.
     pub realisations: u64,
+    /// Every study at full depth (slower; see [`run`]).
+    pub full: bool,
 }
 
 impl Default for ReportOptions {
     fn default() -> Self {
-        ReportOptions { n: 4096, out: PathBuf::from("out"), seed: 0, realisations: 32 }
+        ReportOptions { n: 4096, out: PathBuf::from("out"), seed: 0, realisations: 8, full: false }
     }
 }
 
@@ -56,10 +58,20 @@ pub struct Row {
     pub torus: bool,
 }
 
+/// Push-pull optimises every realisation from scratch: 8 in the full
+/// report, 2 in the quick one.
+fn pushpull_realisations(opts: &ReportOptions) -> u64 {
+    if opts.full {
+        8
+    } else {
+        2
+    }
+}
+
 /// Optimised samplers cost seconds per set: fewer realisations for them.
 fn realisations_for(name: &str, opts: &ReportOptions) -> u64 {
     if name == "pushpull" {
-        opts.realisations.min(8)
+        pushpull_realisations(opts)
     } else {
         opts.realisations
     }
@@ -124,10 +136,12 @@ pub fn markdown(rows: &[Row], opts: &ReportOptions) -> String {
          the plane (no wrap-around, only circumcircles inside the square) for crops of unbounded sets; ν_eff is in units of √n; \
          Ω and ν_eff follow Heck et al. 2013 as PSA computes them, but from the exact periodogram of one set \
          (not an average), so Ω carries that estimate's noise. The slope is that of log MSE against log N for the \
-         disk indicator, N = 64…4096, {} realisations each (8 for pushpull; white noise −1, jittered −1.5). \
+         disk indicator, N = 64…4096, {} realisations each ({} for pushpull; white noise −1, jittered −1.5). \
          Points/s is a quick in-process timing of table-gen's generators (for pushpull: optimising from scratch); \
-         the criterion benches (`cargo bench`) give the authoritative speeds.\n",
-        opts.realisations
+         the frontier below times the runtime's own fills, and the criterion benches (`cargo bench`) give the \
+         authoritative speeds.\n",
+        opts.realisations,
+        pushpull_realisations(opts)
     );
     let _ = writeln!(s, "| sampler | points/s | D* | N·D* | dmin | rc | ν_eff | Ω | BOO | disk MSE slope | domain |");
     let _ = writeln!(s, "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|");
@@ -184,13 +198,20 @@ pub struct PushPullRow {
 /// Optimises the three Table 6.1 settings at n points. Push-pull-3 is out
 /// of reach in one go; it runs by continuation in 5 stages with ∆max 0.1
 /// and reports the best state reached over all stages.
-pub fn pushpull_table(n: usize, seed: u64) -> Vec<PushPullRow> {
+///
+/// The quick report gives Push-pull-3 a budget of 60 iterations per stage
+/// (the full one 200); it reports the best state either way.
+pub fn pushpull_table(n: usize, seed: u64, full: bool) -> Vec<PushPullRow> {
     use crate::optimise::{init, Optimiser, PushPull};
     THESIS_TABLE_6_1
         .iter()
         .map(|&(name, rf, rc, cap, thesis)| {
             let stages = if rf > 0.91 { 5 } else { 1 };
-            let max_iters = if stages > 1 { 200 } else { 1000 };
+            let max_iters = match (stages > 1, full) {
+                (false, _) => 1000,
+                (true, true) => 200,
+                (true, false) => 60,
+            };
             let mut o = Optimiser::new(&init::jitter(n, seed)).expect("a jittered grid is a valid start");
             let t = Instant::now();
             let outcome = o
@@ -257,63 +278,132 @@ pub fn pushpull_markdown(rows: &[PushPullRow], scaling: &[(usize, usize, f64)], 
     s
 }
 
-/// Runs the whole report; returns the path of `report.md`.
+/// Runs the report; returns the path of `report.md`. The quick default
+/// covers every sampler and peer, Table 6.1, the frontier and one line per
+/// trade study; `full` adds the trade studies' depth (LDBN t × m from
+/// optimised references, AA and ART at 65,536 points, push-pull scaling to
+/// 65,536) and 4× the realisations.
 pub fn run(opts: &ReportOptions, show_progress: bool) -> Result<PathBuf, String> {
     std::fs::create_dir_all(&opts.out).map_err(|e| format!("{}: {e}", opts.out.display()))?;
     let names = samplers::names();
-    let bar = if show_progress { ProgressBar::new(names.len() as u64 + 4) } else { ProgressBar::hidden() };
+    let sections = 6u64;
+    let bar = if show_progress { ProgressBar::new(sections) } else { ProgressBar::hidden() };
     bar.set_style(
-        ProgressStyle::with_template("{bar:30} {pos}/{len} {msg} [{elapsed}]")
+        ProgressStyle::with_template("section {pos}/{len} {msg} [{elapsed}]")
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
-    let mut rows = Vec::new();
-    for name in names {
-        bar.set_message(name);
-        rows.push(measure(name, opts)?);
+    let started = Instant::now();
+    let mut timings: Vec<(&str, f64)> = Vec::new();
+    let mut section = |name: &'static str, t: &mut Instant| {
+        timings.push((name, t.elapsed().as_secs_f64()));
+        *t = Instant::now();
         bar.inc(1);
+    };
+    let mut t = Instant::now();
+
+    let mut rows = Vec::new();
+    for name in &names {
+        bar.set_message(format!("samplers at {} points: {name}", opts.n));
+        rows.push(measure(name, opts)?);
     }
-    bar.inc(1);
+    section("samplers and peers", &mut t);
+
+    bar.set_message("speed–accuracy frontier");
+    let realisations = if opts.full { 64 } else { 16 };
+    let frontier = super::frontier::measure(realisations, |name| bar.set_message(format!("frontier: {name}")))?;
+    let frontier_png = opts.out.join("frontier.png");
+    super::frontier::draw(&frontier, &frontier_png)?;
+    section("speed–accuracy frontier", &mut t);
+
     bar.set_message("push-pull: Table 6.1");
-    let table = pushpull_table(opts.n, opts.seed);
+    let table = pushpull_table(opts.n, opts.seed, opts.full);
+    let scaling_ns: &[usize] = if opts.full { &[1024, 4096, 16384, 65536] } else { &[1024, 4096] };
     bar.set_message("push-pull: convergence scaling");
-    let scaling = pushpull_scaling(&[1024, 4096, 16384, 65536], opts.seed);
-    // t = 256 adds minutes (a 65,536-point reference); `table-gen ldbn-trade` has it.
-    let trade = crate::samplers::ldbn::trade_study(
-        &[32, 64, 128],
-        &[1, 2, 4, 8, 16, 32],
-        1,
-        Some(&opts.out.join("cache")),
-        |m| bar.set_message(format!("LDBN trade study: {m}")),
-    )?;
-    bar.set_message("ART: uniform, progressive, adaptive");
-    let art = format!(
-        "\n## ART: uniform, progressive and adaptive (compare thesis Fig. 5.10, 5.17)\n\n{}",
-        crate::samplers::art::study_markdown(opts.seed.max(3))?
-    );
+    let scaling = pushpull_scaling(scaling_ns, opts.seed);
+    section("push-pull (Table 6.1, scaling)", &mut t);
+
+    bar.set_message("LDBN trade");
+    let ldbn = if opts.full {
+        // t = 256 adds minutes (a 65,536-point reference); `table-gen ldbn-trade` has it.
+        let trade = crate::samplers::ldbn::trade_study(
+            &[32, 64, 128],
+            &[1, 2, 4, 8, 16, 32],
+            1,
+            Some(&opts.out.join("cache")),
+            |m| bar.set_message(format!("LDBN trade study: {m}")),
+        )?;
+        format!(
+            "\n## LDBN: the speed/accuracy trade (compare thesis Fig. 4.5)\n\n\
+             Push-pull reference per t (cached in `{}`), Algorithm 4.2 with the swap search; windows at the origin; \
+             ν_eff and dmin of the 128×128 window in the plane. m = 1 is P_vdC. \
+             `table-gen ldbn-trade` adds t = 256.\n\n{}",
+            opts.out.join("cache").display(),
+            crate::samplers::ldbn::trade_markdown(&trade)
+        )
+    } else {
+        let rows = crate::samplers::ldbn::shipped_rows();
+        let mut s = String::from(
+            "\n## LDBN: the shipped tables on the trade (compare thesis Fig. 4.5)\n\n\
+             Measured from the runtime, windows at the origin; ν_eff and dmin of the 128×128 window in the plane. \
+             `report --full` adds the t × m study from optimised references.\n\n",
+        );
+        let table: Vec<_> = rows.iter().map(|(_, r)| r.clone()).collect();
+        let md = crate::samplers::ldbn::trade_markdown(&table);
+        // Name each row: the markdown is per (t, m).
+        let mut lines = md.lines();
+        let _ = writeln!(s, "| table {}", lines.next().unwrap_or_default().trim_start_matches('|'));
+        let _ = writeln!(s, "|---{}", lines.next().unwrap_or_default());
+        for ((name, _), line) in rows.iter().zip(lines) {
+            let _ = writeln!(s, "| {name} {line}");
+        }
+        s
+    };
+    section("LDBN trade", &mut t);
+
     bar.set_message("AA Patterns: table sizes and profiles");
+    let sizes: &[usize] = if opts.full { &[4096, 65536] } else { &[4096] };
     let aa = crate::samplers::aa::trade_study(
         &["fpo16", "fpo32", "fpo", "fpo128", "pushpull", "step"],
         [1 << 31, -(1 << 33)],
+        sizes,
     )?;
-    bar.finish_and_clear();
-    let path = opts.out.join("report.md");
-    let ldbn = format!(
-        "\n## LDBN: the speed/accuracy trade (compare thesis Fig. 4.5)\n\n\
-         Push-pull reference per t (cached in `{}`), Algorithm 4.2 with the swap search; windows at the origin; \
-         ν_eff and dmin of the 128×128 window in the plane. m = 1 is P_vdC. \
-         `table-gen ldbn-trade` adds t = 256.\n\n{}",
-        opts.out.join("cache").display(),
-        crate::samplers::ldbn::trade_markdown(&trade)
-    );
     let aa = format!(
         "\n## AA Patterns: table size against quality (compare thesis Fig. 3.15–3.16)\n\n\
          α = (5 − √3)/2. Each table was learnt on the periodic AA(p/q) shown; \"ref\" is that optimised set on its \
          torus, the runtime columns are windows of the non-periodic AA(α) at grid origin (2³¹, −2³³), measured in \
          the plane. Anisotropy is the mean over rings 1…2√n. Points/s is a quick timing of `fill_unit_f32` over a \
-         ≈1M-point window; `cargo bench` has the criterion figures.\n\n{}",
+         ≈1M-point window; `cargo bench` has the criterion figures.{}\n\n{}",
+        if opts.full { "" } else { " `report --full` adds windows of 65,536 points." },
         crate::samplers::aa::trade_markdown(&aa)
     );
-    write(&path, &(markdown(&rows, opts) + &pushpull_markdown(&table, &scaling, opts.n) + &ldbn + &aa + &art))?;
+    section("AA trade", &mut t);
+
+    bar.set_message("ART: uniform, progressive, adaptive");
+    let art = format!(
+        "\n## ART: uniform, progressive and adaptive (compare thesis Fig. 5.10, 5.17)\n\n{}",
+        crate::samplers::art::study_markdown(opts.seed.max(3), opts.full)?
+    );
+    section("ART study", &mut t);
+    bar.finish_and_clear();
+
+    let path = opts.out.join("report.md");
+    let mut head = markdown(&rows, opts);
+    let _ = write!(
+        head,
+        "\n## The speed–accuracy frontier\n\n![frontier](frontier.png)\n\n\
+         Time per point is the runtime's batched fill into a caller's `[f32; 2]` buffer, timed in this process \
+         (median of batches after a warm-up; push-pull and dart throwing build the set from scratch). Error is the \
+         MSE of the disk and the Gaussian at 4,096 points over {realisations} seeded realisations (push-pull {}), \
+         also as a multiple of white noise's. `art-adaptive` follows a non-uniform density and is left out.\n\n{}",
+        (realisations / 4).max(2),
+        super::frontier::markdown(&frontier)
+    );
+    let mut tail = String::from("\n## Where the time went\n\n| section | seconds |\n|---|---:|\n");
+    for (name, secs) in &timings {
+        let _ = writeln!(tail, "| {name} | {secs:.1} |");
+    }
+    let _ = writeln!(tail, "| total | {:.1} |", started.elapsed().as_secs_f64());
+    write(&path, &(head + &pushpull_markdown(&table, &scaling, opts.n) + &ldbn + &aa + &art + &tail))?;
     Ok(path)
 }
 
@@ -333,12 +423,17 @@ pub struct ReportArgs {
     /// Seed.
     #[arg(long, default_value_t = 0)]
     seed: u64,
+    /// Every study at full depth: the LDBN t × m trade from optimised
+    /// references, AA and ART at 65,536 points, push-pull scaling to 65,536,
+    /// 32 realisations per N (several minutes).
+    #[arg(long)]
+    full: bool,
 }
 
 impl Default for ReportArgs {
     fn default() -> Self {
         let d = ReportOptions::default();
-        ReportArgs { n: d.n, out: d.out, seed: d.seed }
+        ReportArgs { n: d.n, out: d.out, seed: d.seed, full: d.full }
     }
 }
 
@@ -346,7 +441,8 @@ impl Default for ReportArgs {
 pub fn run_cli(a: ReportArgs) -> Result<(), String> {
     let n = super::in_range("n", a.n, 16, 1 << 16)?;
     crate::analysis::peers::exact_sqrt(n, "the report")?;
-    let opts = ReportOptions { n, out: a.out, seed: a.seed, ..Default::default() };
+    let realisations = if a.full { 32 } else { 8 };
+    let opts = ReportOptions { n, out: a.out, seed: a.seed, realisations, full: a.full };
     let path = run(&opts, true)?;
     println!("wrote {} (and one PNG per sampler beside it)", path.display());
     Ok(())

@@ -28,24 +28,25 @@ pub struct TradeRow {
     pub p_q: (i64, i64),
     /// dmin and ν_eff of that set (on its torus).
     pub reference: (f64, f64),
-    /// Runtime windows of ≈4096 and ≈65536 points (in the plane).
-    pub runtime: [Quality; 2],
+    /// Runtime windows of about each requested size (in the plane).
+    pub runtime: Vec<(usize, Quality)>,
     /// Quick in-process rate of `fill_unit_f32` over a ≈1M-point window.
     pub points_per_second: f64,
 }
 
-/// Measures every AA table in `tables/` named in `profiles`.
-pub fn trade_study(profiles: &[&str], origin: [i64; 2]) -> Result<Vec<TradeRow>, String> {
+/// Measures every AA table in `tables/` named in `profiles`, at runtime
+/// windows of about each of `sizes` points.
+pub fn trade_study(profiles: &[&str], origin: [i64; 2], sizes: &[usize]) -> Result<Vec<TradeRow>, String> {
     let mut rows = Vec::new();
     for &profile in profiles {
         let table = crate::table::shipped_table(&format!("aa-{profile}"))?;
         let l = Loaded::from_table(&table)?;
         let a = l.pattern()?;
         let p = |k: &str| table.param(k).unwrap_or(0);
-        let runtime = [
-            Quality::of(&window_points(&a, 4096, origin)?, false)?,
-            Quality::of(&window_points(&a, 65536, origin)?, false)?,
-        ];
+        let runtime = sizes
+            .iter()
+            .map(|&n| Ok((n, Quality::of(&window_points(&a, n, origin)?, false)?)))
+            .collect::<Result<_, String>>()?;
         let w = AaWindow::for_count(origin, 1 << 20, a.density()).map_err(|e| e.to_string())?;
         let mut buf = vec![[0.0f32; 2]; a.count(&w)];
         let mut best = f64::INFINITY;
@@ -71,31 +72,25 @@ pub fn trade_study(profiles: &[&str], origin: [i64; 2]) -> Result<Vec<TradeRow>,
 /// Markdown table of [`trade_study`] rows.
 pub fn trade_markdown(rows: &[TradeRow]) -> String {
     use std::fmt::Write as _;
-    let mut s = String::from(
-        "| table | IDs/axis | bytes | margin | learnt on | ref dmin | ref ν_eff | dmin 4k | ν_eff 4k | anis. 4k (dB) | dmin 65k | ν_eff 65k | anis. 65k (dB) | points/s (quick) |\n\
-         |---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
-    );
+    let k = |n: usize| if n >= 1000 { format!("{}k", n / 1000) } else { n.to_string() };
+    let sizes: Vec<usize> = rows.first().map(|r| r.runtime.iter().map(|q| q.0).collect()).unwrap_or_default();
+    let mut s = String::from("| table | IDs/axis | bytes | margin | learnt on | ref dmin | ref ν_eff |");
+    for &n in &sizes {
+        let _ = write!(s, " dmin {0} | ν_eff {0} | anis. {0} (dB) |", k(n));
+    }
+    s.push_str(" points/s (quick) |\n|---|---:|---:|---:|---|---:|---:|");
+    s.push_str(&"---:|---:|---:|".repeat(sizes.len()));
+    s.push_str("---:|\n");
     for r in rows {
-        let [a, b] = &r.runtime;
-        let _ = writeln!(
+        let _ = write!(
             s,
-            "| aa-{} | {} | {} | {} | AA({}/{}) | {:.3} | {:.3} | {:.3} | {:.3} | {:.2} | {:.3} | {:.3} | {:.2} | {:.3e} |",
-            r.profile,
-            r.ids,
-            r.bytes,
-            r.margin,
-            r.p_q.0,
-            r.p_q.1,
-            r.reference.0,
-            r.reference.1,
-            a.dmin,
-            a.nu_eff,
-            a.anisotropy,
-            b.dmin,
-            b.nu_eff,
-            b.anisotropy,
-            r.points_per_second
+            "| aa-{} | {} | {} | {} | AA({}/{}) | {:.3} | {:.3} |",
+            r.profile, r.ids, r.bytes, r.margin, r.p_q.0, r.p_q.1, r.reference.0, r.reference.1
         );
+        for (_, q) in &r.runtime {
+            let _ = write!(s, " {:.3} | {:.3} | {:.2} |", q.dmin, q.nu_eff, q.anisotropy);
+        }
+        let _ = writeln!(s, " {:.3e} |", r.points_per_second);
     }
     s
 }

@@ -90,7 +90,7 @@ pub fn adaptive_points(a: &Art<'_>, n: usize, seed: u64, kind: DensityKind) -> R
 
 /// The ART section of the report: uniform and progressive quality in the
 /// plane, and how adaptive counts follow the density's integral.
-pub fn study_markdown(seed: u64) -> Result<String, String> {
+pub fn study_markdown(seed: u64, full: bool) -> Result<String, String> {
     use std::fmt::Write as _;
     let l = Loaded::from_profile("lloydfpo")?;
     let a = l.tiles()?;
@@ -110,7 +110,9 @@ pub fn study_markdown(seed: u64) -> Result<String, String> {
         Ok(())
     };
     row("uniform, 64×64 tiles", &uniform_points(&a, 4096, seed)?)?;
-    for n in [256, 1000, 2000, 4096, 10000, 65536] {
+    let prefixes: &[usize] =
+        if full { &[256, 1000, 2000, 4096, 10000, 65536] } else { &[256, 1000, 2000, 4096, 10000] };
+    for &n in prefixes {
         let label = if (n as f64).log(16.0).fract() == 0.0 {
             "progressive, full octave"
         } else {

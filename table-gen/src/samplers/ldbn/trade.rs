@@ -91,25 +91,42 @@ pub fn trade_study(
             let (nib, wide) = (pack(&e), pack_wide(&e));
             let entries = if m <= 16 { Entries::Nibbles(&nib) } else { Entries::Bytes(&wide) };
             let l = Ldbn::new(entries, t as u32, m as u32).map_err(|e| e.to_string())?;
-            let win = |k: u32| {
-                let w = Window::new([0, 0], k).expect("non-empty");
-                (0..k * k).map(|q| l.point_f64(&w, q % k, q / k)).collect::<Vec<Point>>()
-            };
-            let (w64, w128) = (win(64), win(128));
-            let e128 = crate::analysis::eval::evaluate(&w128, Domain::UNIT_PLANE, 256);
-            rows.push(TradeRow {
-                t,
-                m,
-                bytes: l.table_bytes(),
-                star_4096: crate::analysis::discrepancy::star_discrepancy(&w64),
-                star_16384: e128.star,
-                nu_eff: e128.nu_eff,
-                dmin: e128.spatial.map_or(f64::NAN, |s| s.dmin),
-                points_per_second: fill_rate(&l),
-            });
+            rows.push(measure_row(&l));
         }
     }
     Ok(rows)
+}
+
+/// One row of the trade for a sampler: D* of the 64×64 and 128×128
+/// windows at the origin, ν_eff and dmin of the 128×128 one in the plane,
+/// and the quick fill rate.
+pub fn measure_row(l: &Ldbn<'_>) -> TradeRow {
+    let win = |k: u32| {
+        let w = Window::new([0, 0], k).expect("non-empty");
+        (0..k * k).map(|q| l.point_f64(&w, q % k, q / k)).collect::<Vec<Point>>()
+    };
+    let (w64, w128) = (win(64), win(128));
+    let e128 = crate::analysis::eval::evaluate(&w128, Domain::UNIT_PLANE, 256);
+    TradeRow {
+        t: l.table_size() as usize,
+        m: l.chunk() as usize,
+        bytes: l.table_bytes(),
+        star_4096: crate::analysis::discrepancy::star_discrepancy(&w64),
+        star_16384: e128.star,
+        nu_eff: e128.nu_eff,
+        dmin: e128.spatial.map_or(f64::NAN, |s| s.dmin),
+        points_per_second: fill_rate(l),
+    }
+}
+
+/// The trade rows of the shipped tables, measured from the runtime: no
+/// reference is re-optimised.
+pub fn shipped_rows() -> Vec<(&'static str, TradeRow)> {
+    vec![
+        ("ldbn-pushpull", measure_row(&bluegrid::ldbn::PUSHPULL)),
+        ("ldbn-lloydfpo", measure_row(&bluegrid::ldbn::LLOYDFPO)),
+        ("P_vdC (m = 1, no table)", measure_row(&bluegrid::ldbn::PVDC)),
+    ]
 }
 
 /// Markdown for the trade study.
