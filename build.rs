@@ -74,7 +74,13 @@ fn main() {
     let code = codegen::generate(&sources, |t| {
         let name = &t.header.profile;
         let args = match t.header.sampler {
-            format::SamplerKind::Ldbn => format!("ldbn --profile {name} --m {}", t.param("m").unwrap_or(16)),
+            // `balanced64` is profile `balanced` with t = 64.
+            format::SamplerKind::Ldbn => {
+                let base = name.trim_end_matches(|c: char| c.is_ascii_digit());
+                let t_arg =
+                    if base.len() < name.len() { format!(" --t {}", &name[base.len()..]) } else { String::new() };
+                format!("ldbn --profile {base}{t_arg} --m {}", t.param("m").unwrap_or(16))
+            }
             // `aa-fpo16` is profile `fpo` with 16 IDs requested.
             format::SamplerKind::Aa => {
                 let base = name.trim_end_matches(|c: char| c.is_ascii_digit());

@@ -904,6 +904,20 @@ macro_rules! ldbn_from_tables {
 
 table_profile!(
     ldbn_from_tables,
+    "ldbn-balanced",
+    BALANCED: Ldbn<'static>,
+    ldbn_balanced,
+    "The default LDBN (m = 16): the Lloyd–FPO reference, the dmin swap search, then a swap search that charges the L2-star discrepancy of the aligned windows; at 4,096 points D* 0.00137, ν_eff 0.85, dmin 0.71, beating the thesis authors' table on all three (table `tables/ldbn-balanced.bin`, feature `ldbn-balanced`)."
+);
+table_profile!(
+    ldbn_from_tables,
+    "ldbn-balanced64",
+    BALANCED64: Ldbn<'static>,
+    ldbn_balanced64,
+    "As [`BALANCED`] with t = 64: a 4 KiB table for firmware (table `tables/ldbn-balanced64.bin`, feature `ldbn-balanced64`)."
+);
+table_profile!(
+    ldbn_from_tables,
     "ldbn-pushpull",
     PUSHPULL: Ldbn<'static>,
     ldbn_pushpull,

@@ -1,9 +1,16 @@
-#![cfg(all(feature = "ldbn-pushpull", feature = "ldbn-lloydfpo"))]
+#![cfg(all(
+    feature = "ldbn-pushpull",
+    feature = "ldbn-lloydfpo",
+    feature = "ldbn-balanced",
+    feature = "ldbn-balanced64"
+))]
 //! LDBN runtime against thesis ch. 4: stratification and Latin property in
 //! integer arithmetic, extreme coordinates, f32 edges, parity of the three
 //! access paths, golden bits of the shipped tables, and bad input.
 
-use bluegrid::ldbn::{Entries, Ldbn, LdbnError, LdbnHashed, Rect, Window, LLOYDFPO, PUSHPULL, PVDC};
+use bluegrid::ldbn::{
+    Entries, Ldbn, LdbnError, LdbnHashed, Rect, Window, BALANCED, BALANCED64, LLOYDFPO, PUSHPULL, PVDC,
+};
 use bluegrid::parts::{to_f32, to_f64};
 
 /// All points of a window in unit fixed point.
@@ -39,11 +46,11 @@ fn assert_latin(pts: &[[u32; 2]]) {
 
 #[test]
 fn shipped_tables_are_valid() {
-    for (l, t, m) in [(PUSHPULL, 128, 8), (LLOYDFPO, 128, 16)] {
+    for (l, t, m) in [(BALANCED, 128, 16), (BALANCED64, 64, 16), (PUSHPULL, 128, 8), (LLOYDFPO, 128, 16)] {
         assert_eq!(l.validate(), Ok(()));
         assert_eq!((l.table_size(), l.chunk(), l.table_bytes()), (t, m, (t * t) as usize));
     }
-    for id in ["ldbn-lloydfpo", "ldbn-pushpull"] {
+    for id in ["ldbn-balanced", "ldbn-balanced64", "ldbn-lloydfpo", "ldbn-pushpull"] {
         assert!(bluegrid::tables::COMPILED_TABLES.contains(&id));
     }
 }
@@ -54,7 +61,7 @@ fn shipped_tables_are_valid() {
 /// withdrawn, and the cut permutations do break it.
 #[test]
 fn windows_are_latin_exactly_where_is_latin_says() {
-    for l in [PUSHPULL, LLOYDFPO] {
+    for l in [BALANCED, BALANCED64, PUSHPULL, LLOYDFPO] {
         let m = l.chunk();
         for n in [1u32, 2, 4, 8, 16, 32, 64, 128, 256] {
             let mut origins = vec![[0, 0], [m, 3 * m], [7 * n, 0], [0u32.wrapping_sub(n), 0u32.wrapping_sub(n)]];
@@ -196,6 +203,8 @@ fn golden_bits_of_the_shipped_tables() {
     assert_eq!(golden(&PVDC), 0x5d67_2332_9080_4525, "P_vdC");
     assert_eq!(golden(&PUSHPULL), 0x2d45_e097_f99e_1705, "pushpull");
     assert_eq!(golden(&LLOYDFPO), 0x4b4b_3da0_2e10_a885, "lloydfpo");
+    assert_eq!(golden(&BALANCED), 0x6080_ed9d_3cca_e1e5, "balanced");
+    assert_eq!(golden(&BALANCED64), 0xd736_1b25_2ce6_8f85, "balanced64");
 }
 
 #[test]

@@ -109,3 +109,35 @@ fn same_seed_same_table_bytes() {
     };
     assert_eq!(make(), make());
 }
+
+/// The default table against the thesis authors' LDBN (BNOT reference,
+/// t = 128, m = 16), measured with this evaluator on the 64×64 window at
+/// the origin: D* 0.00142, ν_eff 0.847, dmin (plane) 0.50. `balanced` must
+/// beat it on all three at once, and hold D* ≤ 0.00040 at 16,384 points.
+#[test]
+fn the_default_beats_the_authors_table_on_every_measure() {
+    use bluegrid::ldbn::BALANCED;
+    let w64 = window(&BALANCED, &Window::new([0, 0], 64).unwrap());
+    let e = table_gen::analysis::eval::evaluate(&w64, Domain::UNIT_PLANE, 384);
+    let dmin = e.spatial.as_ref().unwrap().dmin;
+    assert!(e.star <= 0.00142, "D* at 4,096: {}", e.star);
+    assert!(e.nu_eff >= 0.85, "nu_eff at 4,096: {}", e.nu_eff);
+    assert!(dmin >= 0.60, "dmin (plane) at 4,096: {dmin}");
+    let d128 = star_discrepancy(&window(&BALANCED, &Window::new([0, 0], 128).unwrap()));
+    assert!(d128 <= 0.00040, "D* at 16,384: {d128}");
+    // The default sampler of `table-gen points ldbn` is this table.
+    let pts = table_gen::samplers::generate("ldbn", 4096, 0).unwrap();
+    assert_eq!(pts, w64.iter().map(|p| [p[0] as f32 as f64, p[1] as f32 as f64]).collect::<Vec<_>>());
+}
+
+/// The 4 KiB firmware profile regenerates byte for byte from its command
+/// (`table-gen ldbn --profile balanced --t 64 --m 16`).
+#[test]
+fn balanced64_regenerates_byte_for_byte() {
+    let (t, m, seed) = (64, 16, 1);
+    let r = ldbn::reference("balanced", t, seed, |_, _| {}).unwrap();
+    let (e, _) = ldbn::build_entries("balanced", &r, t, m, 4);
+    let bytes = ldbn::encode("balanced64", t, m, seed, &e, ldbn::ReferenceMeasures::of(&r, t)).unwrap();
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../tables/ldbn-balanced64.bin");
+    assert!(bytes == std::fs::read(path).unwrap(), "tables/ldbn-balanced64.bin differs from a fresh build");
+}

@@ -14,6 +14,7 @@ fn panic(_: &core::panic::PanicInfo) -> ! {
 const _: () = assert!(
     bluegrid::tables::COMPILED_TABLES.len()
         == cfg!(feature = "ldbn") as usize
+            + cfg!(feature = "ldbn-balanced64") as usize
             + cfg!(feature = "ldbn-lloydfpo") as usize
             + cfg!(feature = "aa") as usize
             + cfg!(feature = "aa-fpo") as usize
@@ -37,14 +38,16 @@ pub extern "C" fn bluegrid_radical_inverse(i: u32) -> f32 {
     bluegrid::parts::to_f32(bluegrid::parts::van_der_corput(i))
 }
 
-#[cfg(any(feature = "ldbn", feature = "ldbn-lloydfpo"))]
+#[cfg(any(feature = "ldbn", feature = "ldbn-balanced64", feature = "ldbn-lloydfpo"))]
 mod ldbn {
     use super::buffer;
     use bluegrid::ldbn::{Ldbn, LdbnHashed, Rect, Window};
 
     #[cfg(feature = "ldbn")]
-    const L: Ldbn<'static> = bluegrid::ldbn::PUSHPULL;
-    #[cfg(all(not(feature = "ldbn"), feature = "ldbn-lloydfpo"))]
+    const L: Ldbn<'static> = bluegrid::ldbn::BALANCED;
+    #[cfg(all(not(feature = "ldbn"), feature = "ldbn-balanced64"))]
+    const L: Ldbn<'static> = bluegrid::ldbn::BALANCED64;
+    #[cfg(all(not(feature = "ldbn"), not(feature = "ldbn-balanced64"), feature = "ldbn-lloydfpo"))]
     const L: Ldbn<'static> = bluegrid::ldbn::LLOYDFPO;
 
     fn window(x: u32, y: u32, size: u32, shift: u64) -> Option<Window> {

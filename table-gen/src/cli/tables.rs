@@ -118,18 +118,37 @@ pub fn ldbn(a: LdbnArgs) -> Result<(), String> {
         bar.set_position(i as u64);
     })?;
     bar.set_message("Algorithm 4.2 and swap search");
-    let mut entries = ldbn::match_reference(&reference, t, m);
     let measure = |p: &[pointset::Point]| {
         crate::analysis::spatial::spatial_stats(p, pointset::Domain::UNIT_TORUS).map_err(|e| e.to_string())
     };
     let r = measure(&reference)?;
-    let before = measure(&ldbn::period_points(&entries, t, m))?;
-    let kept = ldbn::optimise_swaps(&mut entries, t, m, swap_passes);
+    let before = measure(&ldbn::period_points(&ldbn::match_reference(&reference, t, m), t, m))?;
+    let (entries, [kept, balanced]) = ldbn::build_entries(&profile, &reference, t, m, swap_passes);
     let after = measure(&ldbn::period_points(&entries, t, m))?;
     bar.finish_and_clear();
     eprintln!("reference ({}): dmin {:.4}, rc {:.4}", ldbn::describe(&profile), r.dmin, r.rc);
     eprintln!("Algorithm 4.2 (m = {m}): dmin {:.4}, rc {:.4}", before.dmin, before.rc);
-    eprintln!("after {kept} swaps: dmin {:.4}, rc {:.4}", after.dmin, after.rc);
+    eprintln!("after {kept} dmin swaps and {balanced} discrepancy swaps: dmin {:.4}, rc {:.4}", after.dmin, after.rc);
+    let star = |k: u32| {
+        let l = ldbn::period_points(&entries, t, m);
+        // The k×k window at the origin is the lower-left corner of the period.
+        let w: Vec<pointset::Point> = l
+            .iter()
+            .enumerate()
+            .filter(|(q, _)| q % t < k as usize && q / t < k as usize)
+            .map(|(_, p)| [p[0] * t as f64 / k as f64, p[1] * t as f64 / k as f64])
+            .collect();
+        crate::analysis::discrepancy::star_discrepancy(&w)
+    };
+    eprintln!(
+        "D* of the windows at the origin: {}",
+        [32u32, 64, 128]
+            .iter()
+            .filter(|&&k| k as usize <= t)
+            .map(|&k| format!("{k}×{k} {:.6}", star(k)))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
     let fmax = (2.0 * t as f64).ceil() as usize;
     let (sr, sl) =
         (spectrum::spectrum(&reference, fmax), spectrum::spectrum(&ldbn::period_points(&entries, t, m), fmax));
@@ -139,8 +158,10 @@ pub fn ldbn(a: LdbnArgs) -> Result<(), String> {
         sl.effective_nyquist(),
         spectrum::radial_distance(&sr, &sl)
     );
-    let bytes = ldbn::encode(&profile, t, m, seed, &entries, ldbn::ReferenceMeasures::of(&reference, t))?;
-    let path = out_dir.join(format!("ldbn-{profile}.bin"));
+    // Table sizes other than 128 suffix the name (`balanced64`).
+    let name = if t == 128 { profile.clone() } else { format!("{profile}{t}") };
+    let bytes = ldbn::encode(&name, t, m, seed, &entries, ldbn::ReferenceMeasures::of(&reference, t))?;
+    let path = out_dir.join(format!("ldbn-{name}.bin"));
     write_file(&path, bytes)?;
     println!("wrote {}", path.display());
     Ok(())

@@ -9,12 +9,12 @@ pub mod ldbn;
 use crate::analysis::peers;
 use crate::analysis::pointset::Point;
 use crate::optimise::{init, Optimiser, PushPull};
-use bluegrid::ldbn::{LdbnHashed, Window, LLOYDFPO, PUSHPULL};
+use bluegrid::ldbn::{LdbnHashed, Window, BALANCED, BALANCED64, LLOYDFPO, PUSHPULL};
 
 /// Names accepted by `table-gen points` and listed in the report.
 pub fn names() -> Vec<&'static str> {
     let mut v = peers::PEERS.to_vec();
-    v.extend(["pushpull", "ldbn", "ldbn-pushpull", "ldbn-lloydfpo", "ldbn-hashed"]);
+    v.extend(["pushpull", "ldbn", "ldbn-balanced", "ldbn-balanced64", "ldbn-pushpull", "ldbn-lloydfpo", "ldbn-hashed"]);
     v.extend(AA_SAMPLERS);
     v.extend(["art", "art-progressive", "art-adaptive"]);
     v
@@ -81,9 +81,12 @@ fn ldbn_points(sampler: &str, n: usize, seed: u64) -> Result<Vec<Point>, String>
     let hashed = LdbnHashed::new(16, seed as u32).map_err(|e| e.to_string())?;
     let point = |i: u32, j: u32| -> [f32; 2] {
         match sampler {
+            "ldbn-pushpull" => PUSHPULL.point_f32(&w, i, j),
             "ldbn-lloydfpo" => LLOYDFPO.point_f32(&w, i, j),
+            "ldbn-balanced64" => BALANCED64.point_f32(&w, i, j),
             "ldbn-hashed" => hashed.point_f32(&w, i, j),
-            _ => PUSHPULL.point_f32(&w, i, j),
+            // `ldbn` is the default table.
+            _ => BALANCED.point_f32(&w, i, j),
         }
     };
     Ok((0..n as u32).map(|q| point(q % k, q / k)).map(|p| [p[0] as f64, p[1] as f64]).collect())
@@ -142,7 +145,7 @@ pub fn generate_with(name: &str, n: usize, seed: u64, density: &str) -> Result<V
     }
     match name {
         "pushpull" => pushpull(n, seed),
-        "ldbn" | "ldbn-pushpull" | "ldbn-lloydfpo" | "ldbn-hashed" => ldbn_points(name, n, seed),
+        _ if name == "ldbn" || name.starts_with("ldbn-") => ldbn_points(name, n, seed),
         _ if name == "aa" || name.starts_with("aa-") => aa_points(name, n, seed),
         "art" | "art-progressive" | "art-adaptive" => art_points(name, n, seed, density),
         _ => peers::generate(name, n, seed),

@@ -7,17 +7,20 @@ use crate::optimise::{init, Optimiser, PushPull};
 use crate::table::format::{self, Array, Param, SamplerKind};
 use bluegrid::ldbn::{stratum_offsets, Entries, Ldbn, Window};
 
+mod balance;
 mod trade;
+pub use balance::*;
 pub use trade::*;
 
 /// Reference profiles, by name.
-pub const PROFILES: &[&str] = &["pushpull", "lloydfpo"];
+pub const PROFILES: &[&str] = &["pushpull", "lloydfpo", "balanced"];
 
 /// How each profile's stratified reference is made, for docs and reports.
 pub fn describe(profile: &str) -> &'static str {
     match profile {
         "pushpull" => "jittered grid, then 4 cycles of confined push-pull (rf 0.85, rc 0.68, ∆max 0.1) each followed by Latinization, and a final confined push-pull",
         "lloydfpo" => "jittered grid, then 12 confined Lloyd–FPO passes (§5.4.1) with Latinization after every 4th",
+        "balanced" => "the lloydfpo reference; after the dmin swap search, a second one that charges the L2-star discrepancy of the aligned windows (balance.rs)",
         _ => "unknown profile",
     }
 }
@@ -51,7 +54,7 @@ pub fn reference(
             o.push_pull(&PushPull { max_iters: 600, ..p }, seed.wrapping_add(99), |_| {}).map_err(|e| e.to_string())?;
             progress(5, 5);
         }
-        _ => {
+        "lloydfpo" | "balanced" => {
             for it in 0..12 {
                 progress(it, 12);
                 o.lloyd_fpo_iteration(seed.wrapping_add(it as u64));
@@ -61,6 +64,7 @@ pub fn reference(
             }
             progress(12, 12);
         }
+        _ => unreachable!("checked above"),
     }
     Ok(o.positions().to_vec())
 }
@@ -214,6 +218,22 @@ pub fn optimise_swaps(entries: &mut [[u8; 2]], t: usize, m: usize, passes: usize
         }
     }
     kept
+}
+
+/// The table entries of a profile from its reference: Algorithm 4.2, the
+/// dmin swap search (`swap_passes`), and for `balanced` the discrepancy
+/// search. Returns the entries and the swaps each search kept.
+pub fn build_entries(
+    profile: &str,
+    reference: &[Point],
+    t: usize,
+    m: usize,
+    swap_passes: usize,
+) -> (Vec<[u8; 2]>, [usize; 2]) {
+    let mut entries = match_reference(reference, t, m);
+    let kept = optimise_swaps(&mut entries, t, m, swap_passes);
+    let balanced = if profile == "balanced" { optimise_discrepancy(&mut entries, t, m, Balance::default()) } else { 0 };
+    (entries, [kept, balanced])
 }
 
 /// Measures of the reference a table was matched to, stored in the file

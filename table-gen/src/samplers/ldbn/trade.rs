@@ -123,6 +123,8 @@ pub fn measure_row(l: &Ldbn<'_>) -> TradeRow {
 /// reference is re-optimised.
 pub fn shipped_rows() -> Vec<(&'static str, TradeRow)> {
     vec![
+        ("ldbn-balanced", measure_row(&bluegrid::ldbn::BALANCED)),
+        ("ldbn-balanced64", measure_row(&bluegrid::ldbn::BALANCED64)),
         ("ldbn-pushpull", measure_row(&bluegrid::ldbn::PUSHPULL)),
         ("ldbn-lloydfpo", measure_row(&bluegrid::ldbn::LLOYDFPO)),
         ("P_vdC (m = 1, no table)", measure_row(&bluegrid::ldbn::PVDC)),
