@@ -7,7 +7,7 @@
 
 use bluegrid::aa::{self, AaWindow};
 use bluegrid::art::{self, ArtWindow};
-use bluegrid::ldbn::{LdbnHashed, Window, LLOYDFPO, PUSHPULL};
+use bluegrid::ldbn::{LdbnHashed, Window, BALANCED, LLOYDFPO, PUSHPULL};
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
@@ -43,7 +43,13 @@ fn batched(c: &mut Criterion) {
     g.throughput(Throughput::Elements(BATCH as u64));
     let mut buf = vec![[0.0f32; 2]; BATCH];
     // A 64×64 window at a random origin: coherent access along table rows.
-    let w = Window::random(3, 64).unwrap();
+    let w = Window::random(3, [64, 64]).unwrap();
+    g.bench_function(BenchmarkId::new("ldbn_balanced_m16", BATCH), |b| {
+        b.iter(|| {
+            BALANCED.fill(black_box(&w), &mut buf);
+            black_box(&buf);
+        })
+    });
     g.bench_function(BenchmarkId::new("ldbn_pushpull_m8", BATCH), |b| {
         b.iter(|| {
             PUSHPULL.fill(black_box(&w), &mut buf);
@@ -63,15 +69,20 @@ fn batched(c: &mut Criterion) {
             black_box(&buf);
         })
     });
-    // A window whose size is not a power of two takes the division path.
-    let odd = Window::random(3, 63).unwrap();
-    g.throughput(Throughput::Elements(63 * 63));
-    g.bench_function(BenchmarkId::new("ldbn_pushpull_63x63", 63 * 63), |b| {
-        b.iter(|| {
-            PUSHPULL.fill(black_box(&odd), &mut buf);
-            black_box(&buf);
-        })
-    });
+    // Sides that are not powers of two map by the reciprocal, from a column
+    // base that advances by an add; rectangles of any shape.
+    for size in [[63u32, 63u32], [80, 51], [64, 63]] {
+        let odd = Window::random(3, size).unwrap();
+        let n = (size[0] * size[1]) as u64;
+        g.throughput(Throughput::Elements(n));
+        g.bench_function(BenchmarkId::new(format!("ldbn_balanced_{}x{}", size[0], size[1]), n), |b| {
+            b.iter(|| {
+                BALANCED.fill(black_box(&odd), &mut buf);
+                black_box(&buf);
+            })
+        });
+    }
+    g.throughput(Throughput::Elements(BATCH as u64));
     // AA Patterns: a window holding ≈4096 samples; throughput is its count.
     let aw = AaWindow::for_count([1 << 31, -(1 << 33)], BATCH as u64, aa::PUSHPULL.density()).unwrap();
     for (name, pattern) in aa_patterns() {
@@ -143,6 +154,16 @@ fn batched(c: &mut Criterion) {
             black_box(&buf);
         })
     });
+    // sobol_burley's SIMD path: four dimensions per call, two of them used.
+    g.bench_function(BenchmarkId::new("sobol_burley_sample_4d", BATCH), |b| {
+        b.iter(|| {
+            for (i, p) in buf.iter_mut().enumerate() {
+                let v = sobol_burley::sample_4d(i as u32, 0, black_box(7));
+                *p = [v[0], v[1]];
+            }
+            black_box(&buf);
+        })
+    });
     g.finish();
 }
 
@@ -193,7 +214,7 @@ fn large_window(c: &mut Criterion) {
         });
     }
     g.throughput(Throughput::Elements(N as u64));
-    let w = Window::random(3, 1 << 10).unwrap();
+    let w = Window::random(3, [1 << 10, 1 << 10]).unwrap();
     g.bench_function(BenchmarkId::new("ldbn_pushpull_m8", N), |b| {
         b.iter(|| {
             PUSHPULL.fill(black_box(&w), &mut buf);
@@ -237,12 +258,20 @@ fn per_point(c: &mut Criterion) {
         })
     });
     // Random access: a fresh stratum anywhere in the infinite set per call.
-    let w = Window::new([0, 0], 1 << 16).unwrap();
+    let w = Window::square([0, 0], 1 << 16).unwrap();
     let mut k = 0u32;
-    g.bench_function("ldbn_pushpull_random_access", |b| {
+    g.bench_function("ldbn_balanced_random_access", |b| {
         b.iter(|| {
             k = k.wrapping_mul(747_796_405).wrapping_add(2_891_336_453);
-            black_box(PUSHPULL.point_f32(&w, k & 0xffff, k >> 16))
+            black_box(BALANCED.point_f32(&w, k & 0xffff, k >> 16))
+        })
+    });
+    // The same over a 1920×1080 pixel grid (both sides not powers of two).
+    let frame = Window::new([0, 0], [1920, 1080]).unwrap();
+    g.bench_function("ldbn_balanced_random_access_1920x1080", |b| {
+        b.iter(|| {
+            k = k.wrapping_mul(747_796_405).wrapping_add(2_891_336_453);
+            black_box(BALANCED.point_f32(&frame, k % 1920, (k >> 16) % 1080))
         })
     });
     g.finish();

@@ -8,7 +8,7 @@ use bluegrid::ldbn::{Window, PUSHPULL};
 use rand::{Rng, SeedableRng};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let window = Window::random(1, 32)?;
+    let window = Window::random(1, [32, 32])?;
     let mut ldbn = vec![[0.0f32; 2]; 1024];
     PUSHPULL.fill(&window, &mut ldbn);
     let mut rng = rand::rngs::SmallRng::seed_from_u64(1);

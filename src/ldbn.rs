@@ -20,7 +20,7 @@
 //! ```
 //! # #[cfg(feature = "ldbn-pushpull")] {
 //! use bluegrid::ldbn::{Window, PUSHPULL};
-//! let w = Window::new([0, 0], 64).unwrap();
+//! let w = Window::square([0, 0], 64).unwrap();
 //! let mut pts = [[0.0f32; 2]; 64 * 64];
 //! assert_eq!(PUSHPULL.fill(&w, &mut pts), 4096);
 //! assert!(pts.iter().all(|p| p[0] < 1.0 && p[1] < 1.0));
@@ -121,20 +121,116 @@ pub struct Ldbn<'a> {
     m_log2: u32,
 }
 
-/// An n×n block of strata of the infinite set, and an optional toroidal
+/// A W×H block of strata of the infinite set, and an optional toroidal
 /// (Cranley–Patterson) shift of the unit square it is mapped to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Window {
     origin: [u32; 2],
+    /// Width and height, each with its fixed-point mapping.
+    span: [Span; 2],
+    shift: [u32; 2],
+}
+
+/// One axis of a window: its strata count and how column (row) d with
+/// offset o maps to the unit interval, ⌊(d + o/2³²)/n · 2³²⌋.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Span {
     /// Non-zero by construction, and typed so: the modulo and division of
     /// the per-point paths then have no division-by-zero panic path.
-    size: NonZeroU32,
-    /// `Some(k)` when size = 2^k: the fixed-point mapping is a shift.
-    size_log2: Option<u32>,
-    /// ⌊(2⁶⁴ − 1) / size⌋: the reciprocal that maps a non-power-of-two
-    /// window by multiplies instead of a per-point 64-bit division.
+    n: NonZeroU32,
+    /// `Some(k)` when n = 2^k: the mapping is a shift.
+    log2: Option<u32>,
+    /// ⌊(2⁶⁴ − 1) / n⌋: maps a non-power-of-two axis by multiplies instead
+    /// of a per-point 64-bit division.
     recip: u64,
-    shift: [u32; 2],
+    /// ⌈2⁶⁴ / n⌉ as (high, low) 32-bit halves: ⌊o / n⌋ of a 32-bit offset in
+    /// two multiplies (Lemire, Kaser & Kurz 2019), for the batched fills.
+    magic: [u64; 2],
+    /// ⌊2³² / n⌋ and 2³² mod n: how a column's base advances.
+    step: [u32; 2],
+}
+
+impl Span {
+    const fn new(n: u32) -> Option<Span> {
+        let Some(nz) = NonZeroU32::new(n) else { return None };
+        let log2 = if n.is_power_of_two() { Some(n.trailing_zeros()) } else { None };
+        let recip = u64::MAX / n as u64;
+        let m = recip.wrapping_add(1);
+        let wide = 1u64 << 32;
+        Some(Span {
+            n: nz,
+            log2,
+            recip,
+            magic: [m >> 32, m & 0xffff_ffff],
+            step: [(wide / n as u64) as u32, (wide % n as u64) as u32],
+        })
+    }
+
+    /// Index taken modulo n; nearly always already inside, and then no
+    /// division is made.
+    #[inline(always)]
+    const fn wrap(&self, d: u32) -> u32 {
+        let n = self.n.get();
+        if d < n {
+            d
+        } else {
+            d % n
+        }
+    }
+
+    /// Unit-interval fixed point of offset `o` in column `d`:
+    /// ⌊(d + o/2³²)/n · 2³²⌋, kept inside stratum d of the fixed-point grid:
+    /// for n not a power of two a tiny offset can floor to just below the
+    /// stratum's first value, and is then stepped up by one unit (which
+    /// stays inside stratum d for n up to 2³¹).
+    #[inline(always)]
+    const fn unit(&self, d: u32, o: u32) -> u32 {
+        let v = ((d as u64) << 32) | o as u64;
+        match self.log2 {
+            Some(k) => (v >> k) as u32,
+            None => {
+                let n = self.n.get() as u64;
+                // v < n·2³²: the reciprocal's estimate is ⌊v/n⌋ or one less.
+                let mut u = mul_high(v, self.recip);
+                if (u + 1) * n <= v {
+                    u += 1;
+                }
+                (if u * n < (d as u64) << 32 { u + 1 } else { u }) as u32
+            }
+        }
+    }
+
+    /// The base of column d for [`Span::map`]: (⌊d·2³²/n⌋, d·2³² mod n).
+    #[inline(always)]
+    const fn base(&self, d: u32) -> [u32; 2] {
+        let c = self.unit(d, 0) as u64;
+        let c = if c * (self.n.get() as u64) > (d as u64) << 32 { c - 1 } else { c };
+        [c as u32, (((d as u64) << 32) - c * self.n.get() as u64) as u32]
+    }
+
+    /// The base of column d + 1 from that of column d.
+    #[inline(always)]
+    const fn next(&self, [c, r]: [u32; 2]) -> [u32; 2] {
+        let (c, r) = (c.wrapping_add(self.step[0]), r + self.step[1]);
+        if r >= self.n.get() {
+            [c.wrapping_add(1), r - self.n.get()]
+        } else {
+            [c, r]
+        }
+    }
+
+    /// [`Span::unit`] from a column base: with d·2³² = c·n + r,
+    /// ⌊(c·n + r + o)/n⌋ = c + ⌊o/n⌋ + [o mod n + r ≥ n], stepped up when
+    /// that is c and r > 0.
+    #[inline(always)]
+    const fn map(&self, [c, r]: [u32; 2], o: u32) -> u32 {
+        let n = self.n.get();
+        let o64 = o as u64;
+        let q = ((self.magic[0] * o64 + ((self.magic[1] * o64) >> 32)) >> 32) as u32;
+        let rem = o - q * n;
+        let q = q + (rem as u64 + r as u64 >= n as u64) as u32;
+        c.wrapping_add(q).wrapping_add((q == 0 && r > 0) as u32)
+    }
 }
 
 /// A destination rectangle `[x, x + width) × [y, y + height)`.
@@ -176,21 +272,32 @@ const fn splitmix(mut z: u64) -> u64 {
 }
 
 impl Window {
-    /// `size`×`size` strata starting at stratum `origin`; indices wrap at 2³²,
-    /// so a window may straddle the wrap. A size of 0 is
-    /// [`LdbnError::EmptyWindow`].
+    /// `size[0]`×`size[1]` (W×H) strata starting at stratum `origin`;
+    /// indices wrap at 2³², so a window may straddle the wrap. A side of 0
+    /// is [`LdbnError::EmptyWindow`]. Either side may be any size: a
+    /// 1920×1080 pixel grid is one window, one point per pixel.
     ///
     /// ```
     /// use bluegrid::ldbn::{LdbnError, Window};
-    /// let w = Window::new([u32::MAX - 3, 0], 8).unwrap(); // wraps after 4 columns
-    /// assert_eq!((w.size(), w.len()), (8, 64));
-    /// assert_eq!(Window::new([0, 0], 0), Err(LdbnError::EmptyWindow));
+    /// let w = Window::new([u32::MAX - 3, 0], [1920, 1080]).unwrap(); // wraps after 4 columns
+    /// assert_eq!((w.size(), w.len()), ([1920, 1080], 1920 * 1080));
+    /// assert_eq!(Window::new([0, 0], [0, 5]), Err(LdbnError::EmptyWindow));
     /// ```
-    pub const fn new(origin: [u32; 2], size: u32) -> Result<Window, LdbnError> {
-        let Some(nz) = NonZeroU32::new(size) else { return Err(LdbnError::EmptyWindow) };
-        let size_log2 = if size.is_power_of_two() { Some(size.trailing_zeros()) } else { None };
-        let recip = u64::MAX / size as u64;
-        Ok(Window { origin, size: nz, size_log2, recip, shift: [0, 0] })
+    pub const fn new(origin: [u32; 2], size: [u32; 2]) -> Result<Window, LdbnError> {
+        match (Span::new(size[0]), Span::new(size[1])) {
+            (Some(x), Some(y)) => Ok(Window { origin, span: [x, y], shift: [0, 0] }),
+            _ => Err(LdbnError::EmptyWindow),
+        }
+    }
+
+    /// A `side`×`side` window at `origin`.
+    ///
+    /// ```
+    /// use bluegrid::ldbn::Window;
+    /// assert_eq!(Window::square([3, 4], 64), Window::new([3, 4], [64, 64]));
+    /// ```
+    pub const fn square(origin: [u32; 2], side: u32) -> Result<Window, LdbnError> {
+        Window::new(origin, [side, side])
     }
 
     /// A window at a seeded random origin of the infinite set: the preferred
@@ -203,38 +310,41 @@ impl Window {
     /// ```
     /// # #[cfg(feature = "ldbn-pushpull")] {
     /// use bluegrid::ldbn::{Window, PUSHPULL};
-    /// let (a, b) = (Window::random(1, 32).unwrap(), Window::random(2, 32).unwrap());
+    /// let (a, b) = (Window::random(1, [32, 32]).unwrap(), Window::random(2, [32, 32]).unwrap());
     /// assert_ne!(a.origin(), b.origin());
-    /// assert_eq!(a, Window::random(1, 32).unwrap()); // deterministic from the seed
+    /// assert_eq!(a, Window::random(1, [32, 32]).unwrap()); // deterministic from the seed
     /// assert_ne!(PUSHPULL.point_f32(&a, 0, 0), PUSHPULL.point_f32(&b, 0, 0));
     /// # }
     /// ```
-    pub const fn random(seed: u64, size: u32) -> Result<Window, LdbnError> {
+    pub const fn random(seed: u64, size: [u32; 2]) -> Result<Window, LdbnError> {
         let h = splitmix(seed);
         Window::new([h as u32, (h >> 32) as u32], size)
     }
 
-    /// A random origin rounded down to a multiple of `size` when `size` is a
-    /// power of two. Such a window is stratified, and exactly Latin when
-    /// `size` is also at least the sampler's chunk size m (see
-    /// [`Ldbn::is_latin`]); below m a chunk's permutation is cut, and the
-    /// window is Latin only by chance.
+    /// A random origin rounded down, per axis, to a multiple of the side
+    /// when that side is a power of two. Such a window is stratified, and
+    /// exactly Latin when it is square, a power of two and at least the
+    /// sampler's chunk size m (see [`Ldbn::is_latin`]); below m a chunk's
+    /// permutation is cut, and the window is Latin only by chance.
     ///
     /// ```
     /// # #[cfg(feature = "ldbn-pushpull")] {
     /// use bluegrid::ldbn::{Window, PUSHPULL};
-    /// let w = Window::random_aligned(42, 64).unwrap();
+    /// let w = Window::random_aligned(42, [64, 64]).unwrap();
     /// assert_eq!(w.origin()[0] % 64, 0);
     /// assert!(PUSHPULL.is_latin(&w));
-    /// assert!(!PUSHPULL.is_latin(&Window::random_aligned(42, 4).unwrap())); // m = 8
+    /// assert!(!PUSHPULL.is_latin(&Window::random_aligned(42, [4, 4]).unwrap())); // m = 8
     /// # }
     /// ```
-    pub const fn random_aligned(seed: u64, size: u32) -> Result<Window, LdbnError> {
+    pub const fn random_aligned(seed: u64, size: [u32; 2]) -> Result<Window, LdbnError> {
         let h = splitmix(seed);
         let mut origin = [h as u32, (h >> 32) as u32];
-        if size.is_power_of_two() {
-            origin[0] &= !(size - 1);
-            origin[1] &= !(size - 1);
+        let mut k = 0;
+        while k < 2 {
+            if size[k].is_power_of_two() {
+                origin[k] &= !(size[k] - 1);
+            }
+            k += 1;
         }
         Window::new(origin, size)
     }
@@ -246,7 +356,7 @@ impl Window {
     /// ```
     /// # #[cfg(feature = "ldbn-pushpull")] {
     /// use bluegrid::ldbn::{Window, PUSHPULL};
-    /// let w = Window::new([0, 0], 16).unwrap();
+    /// let w = Window::square([0, 0], 16).unwrap();
     /// let p = PUSHPULL.point_f64(&w.with_shift(9), 3, 4);
     /// assert!(p[0] < 1.0 && p[1] < 1.0 && p != PUSHPULL.point_f64(&w, 3, 4));
     /// # }
@@ -256,9 +366,9 @@ impl Window {
         Window { shift: [h as u32, (h >> 32) as u32], ..self }
     }
 
-    /// Strata per side.
-    pub const fn size(&self) -> u32 {
-        self.size.get()
+    /// Strata per axis, `[width, height]`.
+    pub const fn size(&self) -> [u32; 2] {
+        [self.span[0].n.get(), self.span[1].n.get()]
     }
 
     /// First stratum.
@@ -266,9 +376,9 @@ impl Window {
         self.origin
     }
 
-    /// Number of points, size².
+    /// Number of points, width × height.
     pub const fn len(&self) -> u64 {
-        self.size.get() as u64 * self.size.get() as u64
+        self.span[0].n.get() as u64 * self.span[1].n.get() as u64
     }
 
     /// Never true: a window holds at least one stratum.
@@ -277,35 +387,46 @@ impl Window {
     }
 
     /// Column and row indices taken modulo the window, so that position and
-    /// stratum agree for any index. Indices are nearly always inside the
-    /// window: the division is skipped then.
+    /// stratum agree for any index.
     #[inline(always)]
     const fn wrap(&self, i: u32, j: u32) -> [u32; 2] {
-        let n = self.size.get();
-        [if i < n { i } else { i % n }, if j < n { j } else { j % n }]
+        [self.span[0].wrap(i), self.span[1].wrap(j)]
     }
 
-    /// Unit-square fixed-point coordinate of offset `o` in window column `d`:
-    /// floor((d + o/2³²)/size · 2³²), kept inside stratum d of the fixed-point
-    /// grid: for a size that is not a power of two, a tiny offset can floor
-    /// to just below the stratum's first value, and is then stepped up by one
-    /// unit (which stays inside stratum d for sizes up to 2³¹).
-    #[inline(always)]
-    const fn unit(&self, d: u32, o: u32) -> u32 {
-        let v = ((d as u64) << 32) | o as u64;
-        match self.size_log2 {
-            Some(k) => (v >> k) as u32,
-            None => {
-                let n = self.size.get() as u64;
-                // v < n·2³²: the reciprocal's estimate is ⌊v/n⌋ or one less.
-                let mut u = mul_high(v, self.recip);
-                if (u + 1) * n <= v {
-                    u += 1;
-                }
-                (if u * n < (d as u64) << 32 { u + 1 } else { u }) as u32
-            }
+    /// Both axes a power of two: `Some([k_x, k_y])`.
+    const fn log2(&self) -> Option<[u32; 2]> {
+        match (self.span[0].log2, self.span[1].log2) {
+            (Some(a), Some(b)) => Some([a, b]),
+            _ => None,
         }
     }
+}
+
+/// Runs `$body` with the two axis maps of `$window` bound to `$mx`, `$my`:
+/// a shift for power-of-two sides, the reciprocal [`Span`] otherwise, so
+/// each of the four combinations is its own monomorphic loop.
+macro_rules! with_maps {
+    ($window:expr, |$mx:ident, $my:ident| $body:expr) => {{
+        let [sx, sy] = $window.span;
+        match (sx.log2, sy.log2) {
+            (Some(a), Some(b)) => {
+                let ($mx, $my) = (Shift(a), Shift(b));
+                $body
+            }
+            (Some(a), None) => {
+                let ($mx, $my) = (Shift(a), sy);
+                $body
+            }
+            (None, Some(b)) => {
+                let ($mx, $my) = (sx, Shift(b));
+                $body
+            }
+            (None, None) => {
+                let ($mx, $my) = (sx, sy);
+                $body
+            }
+        }
+    }};
 }
 
 impl<'a> Ldbn<'a> {
@@ -400,16 +521,17 @@ impl<'a> Ldbn<'a> {
     /// # #[cfg(feature = "ldbn-lloydfpo")] {
     /// use bluegrid::ldbn::{Window, LLOYDFPO};
     /// assert_eq!(LLOYDFPO.chunk(), 16);
-    /// assert!(LLOYDFPO.is_latin(&Window::new([48, 16], 32).unwrap()));
-    /// assert!(!LLOYDFPO.is_latin(&Window::new([0, 0], 8).unwrap()));
-    /// assert!(!LLOYDFPO.is_latin(&Window::new([3, 0], 32).unwrap()));
+    /// assert!(LLOYDFPO.is_latin(&Window::square([48, 16], 32).unwrap()));
+    /// assert!(!LLOYDFPO.is_latin(&Window::square([0, 0], 8).unwrap()));
+    /// assert!(!LLOYDFPO.is_latin(&Window::square([3, 0], 32).unwrap()));
     /// # }
     /// ```
     pub const fn is_latin(&self, window: &Window) -> bool {
         let m_mask = (1u32 << self.m_log2) - 1;
         let aligned = window.origin[0] & m_mask == 0 && window.origin[1] & m_mask == 0;
         let unshifted = window.shift[0] == 0 && window.shift[1] == 0;
-        window.size_log2.is_some() && window.size.get() >= self.chunk() && aligned && unshifted
+        let [w, h] = window.size();
+        window.log2().is_some() && w == h && w >= self.chunk() && aligned && unshifted
     }
 
     /// Table bytes.
@@ -438,7 +560,7 @@ impl<'a> Ldbn<'a> {
     /// ```
     /// # #[cfg(feature = "ldbn-pushpull")] {
     /// use bluegrid::ldbn::{Window, PUSHPULL};
-    /// let w = Window::new([5, 7], 64).unwrap();
+    /// let w = Window::square([5, 7], 64).unwrap();
     /// let [x, y] = PUSHPULL.point_fixed(&w, 10, 20);
     /// assert_eq!((x >> 26, y >> 26), (10, 20)); // inside stratum (10, 20)
     /// assert_eq!(PUSHPULL.point_fixed(&w, 10 + 64, 20), [x, y]); // indices wrap
@@ -462,7 +584,7 @@ impl<'a> Ldbn<'a> {
     /// # #[cfg(feature = "ldbn-lloydfpo")] {
     /// use bluegrid::ldbn::{Window, LLOYDFPO};
     /// // Random access anywhere in a 65,536² window: one lookup per point.
-    /// let w = Window::new([0, 0], 1 << 16).unwrap();
+    /// let w = Window::square([0, 0], 1 << 16).unwrap();
     /// let p = LLOYDFPO.point_f32(&w, 40_000, 123);
     /// assert_eq!(((p[0] * 65536.0) as u32, (p[1] * 65536.0) as u32), (40_000, 123));
     /// # }
@@ -479,7 +601,7 @@ impl<'a> Ldbn<'a> {
     /// ```
     /// # #[cfg(feature = "ldbn-pushpull")] {
     /// use bluegrid::ldbn::{Window, PUSHPULL};
-    /// let w = Window::new([0, 0], 63).unwrap(); // any size
+    /// let w = Window::square([0, 0], 63).unwrap(); // any size
     /// let p = PUSHPULL.point_f64(&w, 62, 0);
     /// assert!(p[0] >= 62.0 / 63.0 && p[0] < 1.0 && p[1] < 1.0 / 63.0);
     /// # }
@@ -497,7 +619,7 @@ impl<'a> Ldbn<'a> {
     /// ```
     /// # #[cfg(feature = "ldbn-pushpull")] {
     /// use bluegrid::ldbn::{Window, PUSHPULL};
-    /// let w = Window::new([0, 0], 8).unwrap();
+    /// let w = Window::square([0, 0], 8).unwrap();
     /// let mut short = [[9.0f32; 2]; 10];
     /// assert_eq!(PUSHPULL.fill(&w, &mut short), 10); // the first 10 of 64
     /// assert_eq!(short[9], PUSHPULL.point_f32(&w, 1, 1));
@@ -508,27 +630,24 @@ impl<'a> Ldbn<'a> {
         let m_mask = (1u32 << self.m_log2) - 1;
         let t_log2 = self.t_log2;
         // One match per call, not per point: each arm is its own loop.
-        match (self.entries, window.size_log2) {
-            (Entries::Nibbles(e), Some(k)) => self.fill_nibbles(e, window, k, out),
-            (Entries::Nibbles(e), None) => fill_with(window, out, |x, y| {
-                let i = (((y & t_mask) << t_log2) | (x & t_mask)) as usize;
-                let b = e.get(i).copied().unwrap_or(0) as u32;
-                stratum_offsets(x, y, b & 0xf, b >> 4, m_mask)
-            }),
-            (Entries::Bytes(e), _) => fill_with(window, out, |x, y| {
+        match self.entries {
+            Entries::Nibbles(e) => with_maps!(window, |mx, my| self.fill_nibbles(e, window, mx, my, out)),
+            Entries::Bytes(e) => with_maps!(window, |mx, my| fill_with(window, out, mx, my, |x, y| {
                 let i = (((y & t_mask) << t_log2) | (x & t_mask)) as usize;
                 let b = e.get(i).copied().unwrap_or(0) as u32;
                 stratum_offsets(x, y, b & 0xff, b >> 8, m_mask)
-            }),
+            })),
         }
     }
 
-    /// The hot path: nibble table, power-of-two window. Bit reversal is
-    /// linear over disjoint bits, so φ((Y & !mask) | L) = φ(Y & !mask) | φ(L):
-    /// the first term is constant along a row (per chunk of m along a
-    /// column), the second a 16-entry lookup. No per-point bit reversal.
+    /// The hot path: nibble table, any window. Bit reversal is linear over
+    /// disjoint bits, so φ((Y & !mask) | L) = φ(Y & !mask) | φ(L): the first
+    /// term is constant along a row (per chunk of m along a column), the
+    /// second a 16-entry lookup. No per-point bit reversal, and no
+    /// per-point division: a power-of-two axis maps by a shift, any other
+    /// by multiplies from a column base that advances by an add.
     #[inline]
-    fn fill_nibbles(&self, e: &[u8], window: &Window, k: u32, out: &mut [[f32; 2]]) -> usize {
+    fn fill_nibbles<X: Map, Y: Map>(&self, e: &[u8], window: &Window, mx: X, my: Y, out: &mut [[f32; 2]]) -> usize {
         const REV: [u32; 16] = {
             let mut r = [0u32; 16];
             let mut v = 0;
@@ -548,8 +667,8 @@ impl<'a> Ldbn<'a> {
             let start = ((y & t_mask) as usize) << self.t_log2;
             let Some(row) = e.get(start..start + t) else { return false };
             let ry = (y & !m_mask).reverse_bits();
-            // k ≤ 31: a u32 size is at most 2³¹ when a power of two.
-            let vj = (((j as u64) << 32) >> k) as u32;
+            let yb = my.base(j);
+            let mut xb = mx.base(0);
             // Walk the row in segments of 16 columns aligned to 16 (and never
             // across the table period): there φ(X & !15) is constant, and the
             // bits of X between log₂ m and 4 join L_X in the 16-entry lookup
@@ -571,8 +690,9 @@ impl<'a> Ldbn<'a> {
                     let b = b as u32;
                     let ox = ry | REV[((b >> 4) & 15) as usize];
                     let oy = rx | REV[((((low + q as u32) & hi) | b) & 15) as usize];
-                    let u = ((((i + q) as u64) << 32) >> k) as u32 | (ox >> k);
-                    let v = vj | (oy >> k);
+                    let u = mx.map(xb, ox);
+                    let v = my.map(yb, oy);
+                    xb = mx.next(xb);
                     *p = [to_f32(u.wrapping_add(sx)), to_f32(v.wrapping_add(sy))];
                 }
                 i += seg;
@@ -596,7 +716,7 @@ impl<'a> Ldbn<'a> {
     /// ```
     /// # #[cfg(feature = "ldbn-pushpull")] {
     /// use bluegrid::ldbn::{LdbnError, Rect, Window, PUSHPULL};
-    /// let w = Window::new([0, 0], 16).unwrap();
+    /// let w = Window::square([0, 0], 16).unwrap();
     /// let rect = Rect::new(1000.0, 1000.0, 3.0, 7.0).unwrap();
     /// let mut pts = [[0.0f32; 2]; 256];
     /// assert_eq!(PUSHPULL.fill_rect(&w, &rect, &mut pts), Ok(256));
@@ -606,15 +726,16 @@ impl<'a> Ldbn<'a> {
     /// # }
     /// ```
     pub fn fill_rect(&self, window: &Window, rect: &Rect, out: &mut [[f32; 2]]) -> Result<usize, LdbnError> {
-        let ax = Axis::new(rect.x, rect.width, window.size())?;
-        let ay = Axis::new(rect.y, rect.height, window.size())?;
+        let [width, height] = window.size();
+        let ax = Axis::new(rect.x, rect.width, width)?;
+        let ay = Axis::new(rect.y, rect.height, height)?;
         let n = out.len().min(window.len().min(usize::MAX as u64) as usize);
         let (mut i, mut j) = (0u32, 0u32);
         for p in out.iter_mut().take(n) {
             let f = self.point_fixed(window, i, j);
             *p = [ax.map(f[0]), ay.map(f[1])];
             i += 1;
-            if i == window.size() {
+            if i == width {
                 i = 0;
                 j += 1;
             }
@@ -622,12 +743,55 @@ impl<'a> Ldbn<'a> {
         Ok(n)
     }
 
+    /// Point `(i, j)` of `window` in stratum coordinates, `[0, W) × [0, H)`:
+    /// the unit-square point scaled by the window's size, computed exactly
+    /// and truncated to f32, so the point of pixel (i, j) of a W×H grid lies
+    /// in `[i, i + 1) × [j, j + 1)` whenever f32 can tell them apart (side
+    /// up to 2²⁴) and the window has no Cranley–Patterson shift.
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-balanced")] {
+    /// use bluegrid::ldbn::{Window, BALANCED};
+    /// let frame = Window::new([0, 0], [1920, 1080]).unwrap(); // one sample per pixel
+    /// let p = BALANCED.point_strata(&frame, 1919, 540);
+    /// assert!(p[0] >= 1919.0 && p[0] < 1920.0 && p[1] >= 540.0 && p[1] < 541.0);
+    /// # }
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn point_strata(&self, window: &Window, i: u32, j: u32) -> [f32; 2] {
+        let p = self.point_fixed(window, i, j);
+        let [w, h] = window.size();
+        [fixed_to_f32(p[0] as u64 * w as u64), fixed_to_f32(p[1] as u64 * h as u64)]
+    }
+
+    /// Writes the window's points in stratum coordinates (see
+    /// [`Ldbn::point_strata`]), row by row; returns the count written.
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-balanced")] {
+    /// use bluegrid::ldbn::{Window, BALANCED};
+    /// let w = Window::new([7, 7], [5, 3]).unwrap();
+    /// let mut px = [[0.0f32; 2]; 15];
+    /// assert_eq!(BALANCED.fill_strata(&w, &mut px), 15);
+    /// assert!(px.iter().enumerate().all(|(k, p)| p[0] as usize == k % 5 && p[1] as usize == k / 5));
+    /// # }
+    /// ```
+    pub fn fill_strata(&self, window: &Window, out: &mut [[f32; 2]]) -> usize {
+        for_rows(window, out, |j, row| {
+            for (i, p) in row.iter_mut().enumerate() {
+                *p = self.point_strata(window, i as u32, j);
+            }
+            true
+        })
+    }
+
     /// The window's points, row by row, as `f32`.
     ///
     /// ```
     /// # #[cfg(feature = "ldbn-pushpull")] {
     /// use bluegrid::ldbn::{Window, PUSHPULL};
-    /// let w = Window::new([0, 0], 4).unwrap();
+    /// let w = Window::square([0, 0], 4).unwrap();
     /// let left = PUSHPULL.points(&w).filter(|p| p[0] < 0.5).count();
     /// assert_eq!(left, 8); // stratified: half the strata lie left of 0.5
     /// # }
@@ -657,7 +821,7 @@ impl Iterator for Points<'_> {
         let p = self.sampler.point_f32(&self.window, self.i, self.j);
         self.left -= 1;
         self.i += 1;
-        if self.i == self.window.size() {
+        if self.i == self.window.size()[0] {
             self.i = 0;
             self.j += 1;
         }
@@ -687,7 +851,10 @@ const fn mul_high(a: u64, b: u64) -> u64 {
 /// window) whose stratum has offsets `o`.
 #[inline(always)]
 const fn point_fixed(window: &Window, i: u32, j: u32, o: [u32; 2]) -> [u32; 2] {
-    [window.unit(i, o[0]).wrapping_add(window.shift[0]), window.unit(j, o[1]).wrapping_add(window.shift[1])]
+    [
+        window.span[0].unit(i, o[0]).wrapping_add(window.shift[0]),
+        window.span[1].unit(j, o[1]).wrapping_add(window.shift[1]),
+    ]
 }
 
 /// Splits the first `min(out.len(), size²)` slots of `out` into the
@@ -696,7 +863,7 @@ const fn point_fixed(window: &Window, i: u32, j: u32, o: [u32; 2]) -> [u32; 2] {
 /// Splitting by `split_at_mut_checked` keeps the fill free of panic paths.
 #[inline(always)]
 fn for_rows(window: &Window, out: &mut [[f32; 2]], mut row: impl FnMut(u32, &mut [[f32; 2]]) -> bool) -> usize {
-    let size = window.size.get() as usize;
+    let size = window.size()[0] as usize;
     let n = out.len().min(window.len().min(usize::MAX as u64) as usize);
     let mut rest = match out.split_at_mut_checked(n) {
         Some((head, _)) => head,
@@ -715,36 +882,75 @@ fn for_rows(window: &Window, out: &mut [[f32; 2]], mut row: impl FnMut(u32, &mut
     n
 }
 
-/// Row-major fill shared by the table and the table-free samplers. Indices
-/// stay inside the window here, so no modulo is needed, and the power-of-two
-/// mapping (a shift) is chosen once per call.
+/// Row-major fill shared by the byte tables and the table-free samplers:
+/// offsets per stratum, each axis mapped as [`Map`] says (chosen once per
+/// call).
 #[inline(always)]
-fn fill_with(window: &Window, out: &mut [[f32; 2]], offsets: impl Fn(u32, u32) -> [u32; 2]) -> usize {
+fn fill_with<X: Map, Y: Map>(
+    window: &Window,
+    out: &mut [[f32; 2]],
+    mx: X,
+    my: Y,
+    offsets: impl Fn(u32, u32) -> [u32; 2],
+) -> usize {
     let [sx, sy] = window.shift;
-    match window.size_log2 {
-        Some(k) => for_rows(window, out, |j, row| {
-            let y = window.origin[1].wrapping_add(j);
-            // k ≤ 31: a u32 size is at most 2³¹ when a power of two.
-            let vj = ((j as u64) << 32) >> k;
-            for (i, p) in row.iter_mut().enumerate() {
-                let i = i as u32;
-                let o = offsets(window.origin[0].wrapping_add(i), y);
-                let u = ((((i as u64) << 32) >> k) as u32 | (o[0] >> k)).wrapping_add(sx);
-                let v = (vj as u32 | (o[1] >> k)).wrapping_add(sy);
-                *p = [to_f32(u), to_f32(v)];
-            }
-            true
-        }),
-        None => for_rows(window, out, |j, row| {
-            let y = window.origin[1].wrapping_add(j);
-            for (i, p) in row.iter_mut().enumerate() {
-                let i = i as u32;
-                let o = offsets(window.origin[0].wrapping_add(i), y);
-                let f = [window.unit(i, o[0]).wrapping_add(sx), window.unit(j, o[1]).wrapping_add(sy)];
-                *p = [to_f32(f[0]), to_f32(f[1])];
-            }
-            true
-        }),
+    for_rows(window, out, |j, row| {
+        let y = window.origin[1].wrapping_add(j);
+        let yb = my.base(j);
+        let mut xb = mx.base(0);
+        for (i, p) in row.iter_mut().enumerate() {
+            let o = offsets(window.origin[0].wrapping_add(i as u32), y);
+            let (u, v) = (mx.map(xb, o[0]), my.map(yb, o[1]));
+            xb = mx.next(xb);
+            *p = [to_f32(u.wrapping_add(sx)), to_f32(v.wrapping_add(sy))];
+        }
+        true
+    })
+}
+
+/// How a fill maps one axis: column d's base, the next column's, and an
+/// offset within a column, all equal to [`Span::unit`] bit for bit.
+trait Map: Copy {
+    type Base: Copy;
+    fn base(&self, d: u32) -> Self::Base;
+    fn next(&self, b: Self::Base) -> Self::Base;
+    fn map(&self, b: Self::Base, o: u32) -> u32;
+}
+
+/// A power-of-two axis of 2^k strata: ⌊(d·2³² + o) / 2^k⌋ by shifts.
+#[derive(Clone, Copy)]
+struct Shift(u32);
+
+impl Map for Shift {
+    type Base = u32;
+    #[inline(always)]
+    fn base(&self, d: u32) -> u32 {
+        // k ≤ 31: a u32 size is at most 2³¹ when a power of two.
+        (((d as u64) << 32) >> self.0) as u32
+    }
+    #[inline(always)]
+    fn next(&self, b: u32) -> u32 {
+        b.wrapping_add(((1u64 << 32) >> self.0) as u32)
+    }
+    #[inline(always)]
+    fn map(&self, b: u32, o: u32) -> u32 {
+        b | (o >> self.0)
+    }
+}
+
+impl Map for Span {
+    type Base = [u32; 2];
+    #[inline(always)]
+    fn base(&self, d: u32) -> [u32; 2] {
+        Span::base(self, d)
+    }
+    #[inline(always)]
+    fn next(&self, b: [u32; 2]) -> [u32; 2] {
+        Span::next(self, b)
+    }
+    #[inline(always)]
+    fn map(&self, b: [u32; 2], o: u32) -> u32 {
+        Span::map(self, b, o)
     }
 }
 
@@ -802,6 +1008,16 @@ fn f32_step(v: f32) -> f64 {
     f64::from_bits(((e + 1023) as u64) << 52)
 }
 
+/// `v / 2³²` as f32, truncated (never rounded up): the 24 leading bits
+/// scaled by a power of two, both exact.
+const fn fixed_to_f32(v: u64) -> f32 {
+    let bits = 64 - v.leading_zeros() as i32;
+    let shift = if bits > 24 { bits - 24 } else { 0 };
+    let m = (v >> shift) as f32;
+    // 2^(shift − 32) with shift − 32 in −32..=8: a normal f32.
+    m * f32::from_bits(((shift - 32 + 127) as u32) << 23)
+}
+
 /// The largest f32 below `f` (for finite `f`).
 fn next_down(f: f32) -> f32 {
     let b = f.to_bits();
@@ -848,7 +1064,7 @@ impl LdbnHashed {
     /// ```
     /// use bluegrid::ldbn::{LdbnHashed, Window};
     /// let h = LdbnHashed::new(16, 7).unwrap();
-    /// let w = Window::new([0, 0], 32).unwrap();
+    /// let w = Window::square([0, 0], 32).unwrap();
     /// let mut pts = [[0.0f32; 2]; 32 * 32];
     /// assert_eq!(h.fill(&w, &mut pts), 1024);
     /// assert_eq!(pts[33], h.point_f32(&w, 1, 1));
@@ -883,7 +1099,7 @@ impl LdbnHashed {
 
     /// Writes the window's points row by row; returns the count written.
     pub fn fill(&self, window: &Window, out: &mut [[f32; 2]]) -> usize {
-        fill_with(window, out, |x, y| self.offsets(x, y))
+        with_maps!(window, |mx, my| fill_with(window, out, mx, my, |x, y| self.offsets(x, y)))
     }
 }
 

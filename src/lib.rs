@@ -27,7 +27,7 @@
 //! ```
 //! # #[cfg(feature = "ldbn-pushpull")] {
 //! use bluegrid::ldbn::{Window, PUSHPULL};
-//! let window = Window::random(7, 64).unwrap();
+//! let window = Window::random(7, [64, 64]).unwrap();
 //! let mut points = [[0.0f32; 2]; 64 * 64];
 //! PUSHPULL.fill(&window, &mut points);
 //! # }
@@ -63,7 +63,7 @@
 //! use bluegrid::ldbn::{LdbnHashed, Window};
 //! let sampler = LdbnHashed::new(16, 3).unwrap();
 //! let mut points = [[0.0f32; 2]; 32 * 32];
-//! sampler.fill(&Window::new([0, 0], 32).unwrap(), &mut points);
+//! sampler.fill(&Window::square([0, 0], 32).unwrap(), &mut points);
 //! ```
 //!
 //! ## Features: build only what a scene needs

@@ -52,7 +52,7 @@ proptest! {
     #[test]
     fn ldbn_windows_at_the_limits(x in u32_origins(), y in u32_origins(), size in ldbn_sizes(),
                                   seed in any::<u64>(), pick in 0usize..5) {
-        let w = Window::new([x, y], size).unwrap();
+        let w = Window::square([x, y], size).unwrap();
         let w = if seed % 3 == 0 { w.with_shift(seed) } else { w };
         let len = [0usize, 1, 31, 64, 1 << 12][pick];
         for l in [PUSHPULL, LLOYDFPO] {
@@ -77,7 +77,7 @@ proptest! {
         Just(f32::MIN_POSITIVE), Just(1e-45f32), Just(0.0f32), Just(-0.0f32), Just(16_777_216.0f32),
         -1e6f32..1e6f32, 1e-3f32..10.0f32
     ]), size in 1u32..70) {
-        let w = Window::new([3, 9], size).unwrap();
+        let w = Window::square([3, 9], size).unwrap();
         match Rect::new(vals[0], vals[1], vals[2], vals[3]) {
             Err(_) => prop_assert!(!(vals.iter().all(|v| v.is_finite()) && vals[2] > 0.0 && vals[3] > 0.0)
                 || vals[0] as f64 + vals[2] as f64 > f32::MAX as f64 || vals[1] as f64 + vals[3] as f64 > f32::MAX as f64),
@@ -182,7 +182,7 @@ fn golden_hashes_at_the_extremes() {
     let mut buf = vec![[0.0f32; 2]; 4096];
     let mut all = Vec::new();
     for (origin, size) in [([u32::MAX - 20, u32::MAX], 64u32), ([1 << 31, 0], 63), ([0, 0], 1 << 31), ([5, 5], 3)] {
-        let w = Window::new(origin, size).unwrap();
+        let w = Window::square(origin, size).unwrap();
         let n = PUSHPULL.fill(&w, &mut buf);
         all.push(hash(&buf[..n]));
         let n = LLOYDFPO.fill(&w.with_shift(9), &mut buf);

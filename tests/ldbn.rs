@@ -15,7 +15,7 @@ use bluegrid::parts::{to_f32, to_f64};
 
 /// All points of a window in unit fixed point.
 fn fixed(l: &Ldbn<'_>, w: &Window) -> Vec<[u32; 2]> {
-    let k = w.size();
+    let k = w.size()[0];
     (0..k * k).map(|q| l.point_fixed(w, q % k, q / k)).collect()
 }
 
@@ -66,13 +66,13 @@ fn windows_are_latin_exactly_where_is_latin_says() {
         for n in [1u32, 2, 4, 8, 16, 32, 64, 128, 256] {
             let mut origins = vec![[0, 0], [m, 3 * m], [7 * n, 0], [0u32.wrapping_sub(n), 0u32.wrapping_sub(n)]];
             for seed in 0..24 {
-                origins.push(Window::random_aligned(seed, n).unwrap().origin());
-                let r = Window::random(seed, n).unwrap().origin();
+                origins.push(Window::random_aligned(seed, [n, n]).unwrap().origin());
+                let r = Window::random(seed, [n, n]).unwrap().origin();
                 origins.push([r[0] & !(m - 1), r[1] & !(m - 1)]);
             }
             let mut latin = 0;
             for origin in origins {
-                let w = Window::new(origin, n).unwrap();
+                let w = Window::square(origin, n).unwrap();
                 let pts = fixed(&l, &w);
                 assert_stratified(&pts, n);
                 if l.is_latin(&w) {
@@ -85,7 +85,7 @@ fn windows_are_latin_exactly_where_is_latin_says() {
         }
     }
     // The counterexample that disproved the old, unconditional promise.
-    let w = Window::new([0, 0], 2).unwrap();
+    let w = Window::square([0, 0], 2).unwrap();
     assert!(!PUSHPULL.is_latin(&w));
     let x_cells: Vec<u64> = fixed(&PUSHPULL, &w).iter().map(|p| cell(p[0], 4)).collect();
     assert_eq!(x_cells, [1, 3, 0, 3]);
@@ -95,7 +95,7 @@ fn windows_are_latin_exactly_where_is_latin_says() {
 fn any_window_is_stratified() {
     // Unaligned origins, sizes that are not powers of two, and windows that
     // straddle the u32 wrap of the stratum index.
-    let random = Window::random(9, 64).unwrap().origin();
+    let random = Window::random(9, [64, 64]).unwrap().origin();
     for (origin, n) in [
         ([12_345u32, 777_777u32], 48u32),
         ([3, 5], 100),
@@ -103,7 +103,7 @@ fn any_window_is_stratified() {
         ([u32::MAX, 0], 64),
         (random, 64),
     ] {
-        assert_stratified(&fixed(&PUSHPULL, &Window::new(origin, n).unwrap()), n);
+        assert_stratified(&fixed(&PUSHPULL, &Window::square(origin, n).unwrap()), n);
     }
 }
 
@@ -112,7 +112,7 @@ fn hashed_variant_keeps_the_proof_conditions() {
     for seed in [0u32, 1, 0xdead_beef] {
         for m in [1u32, 4, 16, 256] {
             let h = LdbnHashed::new(m, seed).unwrap();
-            let w = Window::new([256 * 5, 256 * 9], 256).unwrap();
+            let w = Window::square([256 * 5, 256 * 9], 256).unwrap();
             let pts: Vec<[u32; 2]> = (0..256 * 256)
                 .map(|q| {
                     let (i, j) = (q % 256, q / 256);
@@ -130,7 +130,7 @@ fn hashed_variant_keeps_the_proof_conditions() {
 #[test]
 fn p_vdc_is_eq_4_5() {
     // m = 1: (X + φ(Y), Y + φ(X)).
-    let w = Window::new([0, 0], 32).unwrap();
+    let w = Window::square([0, 0], 32).unwrap();
     for (x, y) in [(0u32, 0u32), (1, 0), (5, 17), (31, 31)] {
         let p = PVDC.point_f64(&w, x, y);
         assert_eq!(p[0], (x as f64 + to_f64(y.reverse_bits())) / 32.0);
@@ -142,7 +142,7 @@ fn p_vdc_is_eq_4_5() {
 fn f32_never_reaches_one_and_stays_in_its_stratum_at_65536_per_axis() {
     let n = 65_536u32;
     for origin in [[0, 0], [u32::MAX - n + 1, u32::MAX - n + 1]] {
-        let w = Window::new(origin, n).unwrap();
+        let w = Window::square(origin, n).unwrap();
         for j in [0, 1, n / 2, n - 2, n - 1] {
             for i in 0..n {
                 let p = PUSHPULL.point_f32(&w, i, j);
@@ -153,19 +153,19 @@ fn f32_never_reaches_one_and_stays_in_its_stratum_at_65536_per_axis() {
         }
     }
     // The extreme corner of the unit square.
-    let last = Window::new([u32::MAX, u32::MAX], 1).unwrap();
+    let last = Window::square([u32::MAX, u32::MAX], 1).unwrap();
     let p = PUSHPULL.point_f32(&last, 0, 0);
     assert!(p[0] < 1.0 && p[1] < 1.0);
 }
 
 #[test]
 fn per_point_batched_and_iterator_agree_bit_for_bit() {
-    for w in [Window::new([3, 9], 61).unwrap(), Window::random(42, 64).unwrap().with_shift(7)] {
+    for w in [Window::square([3, 9], 61).unwrap(), Window::random(42, [64, 64]).unwrap().with_shift(7)] {
         let n = w.len() as usize;
         let mut batched = vec![[0.0f32; 2]; n];
         assert_eq!(PUSHPULL.fill(&w, &mut batched), n);
         let iter: Vec<[f32; 2]> = PUSHPULL.points(&w).collect();
-        let k = w.size();
+        let k = w.size()[0];
         let single: Vec<[f32; 2]> = (0..n as u32).map(|q| PUSHPULL.point_f32(&w, q % k, q / k)).collect();
         let bits = |v: &[[f32; 2]]| v.iter().flat_map(|p| [p[0].to_bits(), p[1].to_bits()]).collect::<Vec<_>>();
         assert_eq!(bits(&batched), bits(&single));
@@ -177,7 +177,7 @@ fn per_point_batched_and_iterator_agree_bit_for_bit() {
         assert_eq!(bits(&fx), bits(&single));
     }
     // A short buffer gets a prefix, a long one the whole window.
-    let w = Window::new([0, 0], 8).unwrap();
+    let w = Window::square([0, 0], 8).unwrap();
     let mut short = [[0.0f32; 2]; 10];
     assert_eq!(PUSHPULL.fill(&w, &mut short), 10);
     let mut long = vec![[0.0f32; 2]; 100];
@@ -187,7 +187,7 @@ fn per_point_batched_and_iterator_agree_bit_for_bit() {
 /// FNV-1a over the fixed-point coordinates of the first 64×64 window.
 fn golden(l: &Ldbn<'_>) -> u64 {
     let mut h = 0xcbf2_9ce4_8422_2325u64;
-    for p in fixed(l, &Window::new([0, 0], 64).unwrap()) {
+    for p in fixed(l, &Window::square([0, 0], 64).unwrap()) {
         for b in p[0].to_le_bytes().into_iter().chain(p[1].to_le_bytes()) {
             h = (h ^ b as u64).wrapping_mul(0x100_0000_01b3);
         }
@@ -209,8 +209,8 @@ fn golden_bits_of_the_shipped_tables() {
 
 #[test]
 fn bad_input_is_an_error() {
-    assert_eq!(Window::new([0, 0], 0), Err(LdbnError::EmptyWindow));
-    assert_eq!(Window::random(1, 0), Err(LdbnError::EmptyWindow));
+    assert_eq!(Window::square([0, 0], 0), Err(LdbnError::EmptyWindow));
+    assert_eq!(Window::random(1, [0, 0]), Err(LdbnError::EmptyWindow));
     for r in [(0.0, 0.0, 0.0, 1.0), (0.0, 0.0, -1.0, 1.0), (0.0, 0.0, 1.0, f32::NAN), (f32::INFINITY, 0.0, 1.0, 1.0)] {
         assert_eq!(Rect::new(r.0, r.1, r.2, r.3), Err(LdbnError::BadRect));
     }
@@ -241,7 +241,7 @@ fn rect_output_is_always_inside() {
     ] {
         let r = Rect::new(x, y, wd, ht).unwrap();
         for (size, origin) in [(16u32, [0u32, 0u32]), (256, [u32::MAX - 100, 77]), (63, [5, u32::MAX])] {
-            let w = Window::new(origin, size).unwrap();
+            let w = Window::square(origin, size).unwrap();
             let n = match PUSHPULL.fill_rect(&w, &r, &mut b) {
                 Ok(n) => n,
                 Err(e) => {
@@ -264,7 +264,7 @@ fn rect_output_is_always_inside() {
     }
     // Rectangles f32 cannot hold or resolve are refused, never collapsed.
     assert_eq!(Rect::new(f32::MAX, 0.0, f32::MAX, 1.0), Err(LdbnError::BadRect));
-    let w = Window::new([0, 0], 16).unwrap();
+    let w = Window::square([0, 0], 16).unwrap();
     for r in [(16_777_216.0f32, 0.0f32, 1.0f32, 1.0f32), (0.0, 0.0, 1e-45, 1e-45), (0.0, 0.0, 1.0, 1e-44)] {
         let r = Rect::new(r.0, r.1, r.2, r.3).unwrap();
         assert_eq!(PUSHPULL.fill_rect(&w, &r, &mut b), Err(LdbnError::RectTooFine));
@@ -278,7 +278,7 @@ fn rect_output_is_always_inside() {
 fn indices_beyond_the_window_are_their_residues() {
     let h = LdbnHashed::new(16, 3).unwrap();
     for (origin, n) in [([5u32, 7u32], 64u32), ([u32::MAX - 2, 1], 37), ([0, u32::MAX], 1)] {
-        let w = Window::new(origin, n).unwrap();
+        let w = Window::square(origin, n).unwrap();
         for (i, j) in [(0u32, 0u32), (n - 1, n / 2), (n / 3, n - 1)] {
             for k in [1u32, 2, 1000] {
                 let (bi, bj) = (i.wrapping_add(k.wrapping_mul(n)), j.wrapping_add(n));
@@ -303,7 +303,7 @@ fn non_power_of_two_mapping_is_the_exact_division() {
         (if u * (n as u64) < (d as u64) << 32 { u + 1 } else { u }) as u32
     };
     for n in [3u32, 5, 63, 100, 1000, 65_535, 1 << 20 | 1, u32::MAX / 3, u32::MAX - 1, u32::MAX] {
-        let w = Window::new([0, 0], n).unwrap();
+        let w = Window::square([0, 0], n).unwrap();
         for d in [0, 1, n / 2, n - 2, n - 1] {
             let o = PVDC.offsets(d, 0);
             assert_eq!(PVDC.point_fixed(&w, d, 0)[0], exact(d, o[0], n), "n = {n}, d = {d}");
@@ -314,8 +314,47 @@ fn non_power_of_two_mapping_is_the_exact_division() {
         rng = rng.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
         let n = ((rng >> 32) as u32).max(3) | 1;
         let d = (rng as u32) % n;
-        let w = Window::new([0, 0], n).unwrap();
+        let w = Window::square([0, 0], n).unwrap();
         let o = PVDC.offsets(d, 0);
         assert_eq!(PVDC.point_fixed(&w, d, 0)[0], exact(d, o[0], n), "n = {n}, d = {d}");
+    }
+}
+
+/// W×H windows of any size, at origins across the wrap: the batched fill
+/// equals random access bit for bit, every point stays in its stratum on
+/// both axes (integer check), and stratum coordinates keep pixel (i, j)
+/// inside [i, i + 1) × [j, j + 1).
+#[test]
+fn rectangular_windows_of_any_size() {
+    let h = LdbnHashed::new(16, 9).unwrap();
+    for (origin, size) in [
+        ([0u32, 0u32], [1920u32, 1080u32]),
+        ([u32::MAX - 5, 17], [64, 48]),
+        ([3, u32::MAX], [37, 64]),
+        ([1 << 31, 5], [1, 5]),
+        ([9, 9], [5, 1]),
+        ([100, 200], [129, 127]),
+        ([0, 0], [65_536, 3]),
+    ] {
+        let w = Window::new(origin, size).unwrap();
+        let n = w.len() as usize;
+        let mut buf = vec![[0.0f32; 2]; n];
+        let mut strata = vec![[0.0f32; 2]; n];
+        for l in [BALANCED, PUSHPULL] {
+            assert_eq!(l.fill(&w, &mut buf), n);
+            assert_eq!(l.fill_strata(&w, &mut strata), n);
+            for (q, (p, s)) in buf.iter().zip(&strata).enumerate() {
+                let (i, j) = ((q % size[0] as usize) as u32, (q / size[0] as usize) as u32);
+                assert_eq!(*p, l.point_f32(&w, i, j), "{size:?} at ({i}, {j})");
+                let f = l.point_fixed(&w, i, j);
+                assert_eq!((cell(f[0], size[0] as u64), cell(f[1], size[1] as u64)), (i as u64, j as u64));
+                assert!(s[0] >= i as f32 && s[0] < (i + 1) as f32 && s[1] >= j as f32 && s[1] < (j + 1) as f32);
+            }
+        }
+        assert_eq!(h.fill(&w, &mut buf), n);
+        for (q, p) in buf.iter().enumerate().step_by(97) {
+            let (i, j) = ((q % size[0] as usize) as u32, (q / size[0] as usize) as u32);
+            assert_eq!(*p, h.point_f32(&w, i, j));
+        }
     }
 }

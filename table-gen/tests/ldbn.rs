@@ -10,14 +10,14 @@ use table_gen::analysis::spectrum::{radial_distance, spectrum};
 use table_gen::samplers::ldbn;
 
 fn window(l: &bluegrid::ldbn::Ldbn<'_>, w: &Window) -> Vec<Point> {
-    let k = w.size();
+    let k = w.size()[0];
     (0..k * k).map(|q| l.point_f64(w, q % k, q / k)).collect()
 }
 
 #[test]
 fn m_1_reproduces_p_vdc() {
     // Thesis Fig. 4.5, m = 1 (P_S with van der Corput), 32×32: D* = 0.004665374756.
-    let d = star_discrepancy(&window(&PVDC, &Window::new([0, 0], 32).unwrap()));
+    let d = star_discrepancy(&window(&PVDC, &Window::square([0, 0], 32).unwrap()));
     assert!((d - 0.004665374756).abs() < 5e-13, "{d}");
     // Algorithm 4.2 with m = 1 leaves the template untouched.
     let r = table_gen::analysis::peers::jitter(32 * 32, 1).unwrap();
@@ -30,7 +30,7 @@ fn star_discrepancy_decays_as_one_over_n() {
     // N = 256 … 65,536: windows of 16 … 256 strata per side.
     let xy: Vec<(f64, f64)> = [16u32, 32, 64, 128, 256]
         .iter()
-        .map(|&k| ((k * k) as f64, star_discrepancy(&window(&PUSHPULL, &Window::new([0, 0], k).unwrap()))))
+        .map(|&k| ((k * k) as f64, star_discrepancy(&window(&PUSHPULL, &Window::square([0, 0], k).unwrap()))))
         .collect();
     let slope = log_log_slope(&xy);
     assert!((-1.15..=-0.8).contains(&slope), "slope {slope}: {xy:?}");
@@ -39,7 +39,7 @@ fn star_discrepancy_decays_as_one_over_n() {
 #[test]
 fn star_discrepancy_within_1_3_of_owen_sobol_at_4096() {
     let sobol: f64 = (0..8).map(|s| star_discrepancy(&table_gen::analysis::peers::sobol(4096, s))).sum::<f64>() / 8.0;
-    let d = star_discrepancy(&window(&PUSHPULL, &Window::new([0, 0], 64).unwrap()));
+    let d = star_discrepancy(&window(&PUSHPULL, &Window::square([0, 0], 64).unwrap()));
     assert!(d <= 1.3 * sobol, "LDBN {d} vs Sobol {sobol}: ratio {}", d / sobol);
 }
 
@@ -72,7 +72,7 @@ fn shipped_lloydfpo_follows_its_reference_spectrum() {
     // m = 16, the thesis' choice: ν_eff of the 128×128 period within 0.05 of
     // the reference's, as measured when the table was made (stored in the file).
     let r = ldbn::ReferenceMeasures::from_table(&shipped("ldbn-lloydfpo")).unwrap();
-    let w = window(&bluegrid::ldbn::LLOYDFPO, &Window::new([0, 0], 128).unwrap());
+    let w = window(&bluegrid::ldbn::LLOYDFPO, &Window::square([0, 0], 128).unwrap());
     let nu = spectrum(&w, 256).effective_nyquist();
     assert!((nu - r.nu_eff).abs() <= 0.05, "table {nu}, reference {}", r.nu_eff);
 }
@@ -82,7 +82,7 @@ fn shipped_pushpull_trades_spectrum_for_discrepancy() {
     // m = 8 keeps D* within 1.3× Sobol (tested above) and pays in ν_eff; the
     // gap is bounded so a regression in matching would still show.
     let r = ldbn::ReferenceMeasures::from_table(&shipped("ldbn-pushpull")).unwrap();
-    let w = window(&PUSHPULL, &Window::new([0, 0], 128).unwrap());
+    let w = window(&PUSHPULL, &Window::square([0, 0], 128).unwrap());
     let nu = spectrum(&w, 256).effective_nyquist();
     assert!(nu > 0.68 && nu <= r.nu_eff, "table {nu}, reference {}", r.nu_eff);
 }
@@ -92,7 +92,7 @@ fn integration_error_decays_at_least_as_n_to_the_minus_1_4() {
     let gen = |n: usize, seed: u64| {
         let k = (n as f64).sqrt() as u32;
         // A random origin of the infinite set (thesis §4.5.3).
-        window(&PUSHPULL, &Window::random(seed + 1, k).unwrap())
+        window(&PUSHPULL, &Window::random(seed + 1, [k, k]).unwrap())
     };
     let (_, slope) = error_study(gen, &[64, 256, 1024, 4096, 16384], 64, Integrand::Disk);
     assert!(slope <= -1.4, "disk MSE slope {slope}");
@@ -117,13 +117,13 @@ fn same_seed_same_table_bytes() {
 #[test]
 fn the_default_beats_the_authors_table_on_every_measure() {
     use bluegrid::ldbn::BALANCED;
-    let w64 = window(&BALANCED, &Window::new([0, 0], 64).unwrap());
+    let w64 = window(&BALANCED, &Window::square([0, 0], 64).unwrap());
     let e = table_gen::analysis::eval::evaluate(&w64, Domain::UNIT_PLANE, 384);
     let dmin = e.spatial.as_ref().unwrap().dmin;
     assert!(e.star <= 0.00142, "D* at 4,096: {}", e.star);
     assert!(e.nu_eff >= 0.85, "nu_eff at 4,096: {}", e.nu_eff);
     assert!(dmin >= 0.60, "dmin (plane) at 4,096: {dmin}");
-    let d128 = star_discrepancy(&window(&BALANCED, &Window::new([0, 0], 128).unwrap()));
+    let d128 = star_discrepancy(&window(&BALANCED, &Window::square([0, 0], 128).unwrap()));
     assert!(d128 <= 0.00040, "D* at 16,384: {d128}");
     // The default sampler of `table-gen points ldbn` is this table.
     let pts = table_gen::samplers::generate("ldbn", 4096, 0).unwrap();

@@ -51,7 +51,7 @@ mod ldbn {
     const L: Ldbn<'static> = bluegrid::ldbn::LLOYDFPO;
 
     fn window(x: u32, y: u32, size: u32, shift: u64) -> Option<Window> {
-        let w = Window::new([x, y], size).ok()?;
+        let w = Window::square([x, y], size).ok()?;
         Some(if shift != 0 { w.with_shift(shift) } else { w })
     }
 

@@ -94,7 +94,7 @@ fn mse(name: &str, r: u64) -> Result<(f64, f64), String> {
 fn fills() -> Result<Vec<(&'static str, &'static str, usize, Fill)>, String> {
     use bluegrid::ldbn::{LdbnHashed, Window, BALANCED, BALANCED64, LLOYDFPO, PUSHPULL};
     let side = (N as f64).sqrt() as u32;
-    let w = Window::new([0, 0], side).map_err(|e| e.to_string())?;
+    let w = Window::square([0, 0], side).map_err(|e| e.to_string())?;
     let mut v: Vec<(&'static str, &'static str, usize, Fill)> = Vec::new();
     let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(1);
     v.push((

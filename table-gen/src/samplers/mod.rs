@@ -71,13 +71,13 @@ fn aa_points(name: &str, n: usize, seed: u64) -> Result<Vec<Point>, String> {
 pub fn ldbn_window(n: usize, seed: u64) -> Result<Window, String> {
     let k = peers::exact_sqrt(n, "ldbn")?;
     let size = u32::try_from(k).map_err(|_| format!("{k} strata per side is more than u32 holds"))?;
-    let w = if seed == 0 { Window::new([0, 0], size) } else { Window::random(seed, size) };
+    let w = if seed == 0 { Window::square([0, 0], size) } else { Window::random(seed, [size, size]) };
     w.map_err(|e| e.to_string())
 }
 
 fn ldbn_points(sampler: &str, n: usize, seed: u64) -> Result<Vec<Point>, String> {
     let w = ldbn_window(n, seed)?;
-    let k = w.size();
+    let k = w.size()[0];
     let hashed = LdbnHashed::new(16, seed as u32).map_err(|e| e.to_string())?;
     let point = |i: u32, j: u32| -> [f32; 2] {
         match sampler {

@@ -123,7 +123,7 @@ pub fn pack_wide(entries: &[[u8; 2]]) -> Vec<u16> {
 pub fn period_points(entries: &[[u8; 2]], t: usize, m: usize) -> Vec<Point> {
     let wide = pack_wide(entries);
     let l = Ldbn::new(Entries::Bytes(&wide), t as u32, m as u32).expect("valid parameters");
-    let w = Window::new([0, 0], t as u32).expect("t > 0");
+    let w = Window::square([0, 0], t as u32).expect("t > 0");
     (0..t * t).map(|k| l.point_f64(&w, (k % t) as u32, (k / t) as u32)).collect()
 }
 

@@ -55,7 +55,7 @@ pub struct TradeRow {
 }
 
 fn fill_rate(l: &Ldbn<'_>) -> f64 {
-    let w = Window::new([0, 0], 64).expect("non-empty");
+    let w = Window::square([0, 0], 64).expect("non-empty");
     let mut buf = vec![[0.0f32; 2]; 4096];
     let mut best = f64::INFINITY;
     let start = std::time::Instant::now();
@@ -102,7 +102,7 @@ pub fn trade_study(
 /// and the quick fill rate.
 pub fn measure_row(l: &Ldbn<'_>) -> TradeRow {
     let win = |k: u32| {
-        let w = Window::new([0, 0], k).expect("non-empty");
+        let w = Window::square([0, 0], k).expect("non-empty");
         (0..k * k).map(|q| l.point_f64(&w, q % k, q / k)).collect::<Vec<Point>>()
     };
     let (w64, w128) = (win(64), win(128));
