@@ -211,25 +211,27 @@ impl Span {
     /// The base of column d + 1 from that of column d.
     #[inline(always)]
     const fn next(&self, [c, r]: [u32; 2]) -> [u32; 2] {
-        let (c, r) = (c.wrapping_add(self.step[0]), r + self.step[1]);
-        if r >= self.n.get() {
-            [c.wrapping_add(1), r - self.n.get()]
-        } else {
-            [c, r]
-        }
+        // Branch-free: whether r wraps is quasi-random along a row.
+        let r = r as u64 + self.step[1] as u64;
+        let over = (r >= self.n.get() as u64) as u32;
+        [c.wrapping_add(self.step[0]).wrapping_add(over), (r - (over as u64) * self.n.get() as u64) as u32]
     }
 
-    /// [`Span::unit`] from a column base: with d·2³² = c·n + r,
-    /// ⌊(c·n + r + o)/n⌋ = c + ⌊o/n⌋ + [o mod n + r ≥ n], stepped up when
-    /// that is c and r > 0.
+    /// (⌊o/n⌋, o mod n) of a 32-bit offset, by two multiplies.
     #[inline(always)]
-    const fn map(&self, [c, r]: [u32; 2], o: u32) -> u32 {
-        let n = self.n.get();
+    const fn pre(&self, o: u32) -> [u32; 2] {
         let o64 = o as u64;
         let q = ((self.magic[0] * o64 + ((self.magic[1] * o64) >> 32)) >> 32) as u32;
-        let rem = o - q * n;
-        let q = q + (rem as u64 + r as u64 >= n as u64) as u32;
-        c.wrapping_add(q).wrapping_add((q == 0 && r > 0) as u32)
+        [q, o - q * self.n.get()]
+    }
+
+    /// [`Span::unit`] from a column base and an offset's [`Span::pre`]:
+    /// with d·2³² = c·n + r, ⌊(c·n + r + o)/n⌋ = c + ⌊o/n⌋ + [o mod n + r ≥
+    /// n], stepped up when that is c and r > 0.
+    #[inline(always)]
+    const fn apply(&self, [c, r]: [u32; 2], [q, rem]: [u32; 2]) -> u32 {
+        let q = q + (rem as u64 + r as u64 >= self.n.get() as u64) as u32;
+        c.wrapping_add(q).wrapping_add((q == 0) as u32 & (r > 0) as u32)
     }
 }
 
@@ -669,6 +671,9 @@ impl<'a> Ldbn<'a> {
             let ry = (y & !m_mask).reverse_bits();
             let yb = my.base(j);
             let mut xb = mx.base(0);
+            // Along a row an x offset takes one of 16 values, ry | φ(L_Y):
+            // map each once (a shift, or the division by multiplies).
+            let px: [X::Pre; 16] = core::array::from_fn(|v| mx.pre(ry | REV[v]));
             // Walk the row in segments of 16 columns aligned to 16 (and never
             // across the table period): there φ(X & !15) is constant, and the
             // bits of X between log₂ m and 4 join L_X in the 16-entry lookup
@@ -681,6 +686,8 @@ impl<'a> Ldbn<'a> {
                 let seg = (16 - (x & 15) as usize).min(t - at).min(row_out.len() - i);
                 let rx = (x & !15).reverse_bits();
                 let low = x & 15;
+                // Likewise the y offsets of a 16-column segment.
+                let py: [Y::Pre; 16] = core::array::from_fn(|v| my.pre(rx | REV[v]));
                 // `get`, not indexing: no panic path even where the
                 // optimiser cannot prove the bounds.
                 let (Some(entries), Some(slots)) = (row.get(at..at + seg), row_out.get_mut(i..i + seg)) else {
@@ -688,10 +695,8 @@ impl<'a> Ldbn<'a> {
                 };
                 for (q, (p, &b)) in slots.iter_mut().zip(entries).enumerate() {
                     let b = b as u32;
-                    let ox = ry | REV[((b >> 4) & 15) as usize];
-                    let oy = rx | REV[((((low + q as u32) & hi) | b) & 15) as usize];
-                    let u = mx.map(xb, ox);
-                    let v = my.map(yb, oy);
+                    let u = mx.apply(xb, px[((b >> 4) & 15) as usize]);
+                    let v = my.apply(yb, py[((((low + q as u32) & hi) | b) & 15) as usize]);
                     xb = mx.next(xb);
                     *p = [to_f32(u.wrapping_add(sx)), to_f32(v.wrapping_add(sy))];
                 }
@@ -911,10 +916,18 @@ fn fill_with<X: Map, Y: Map>(
 /// How a fill maps one axis: column d's base, the next column's, and an
 /// offset within a column, all equal to [`Span::unit`] bit for bit.
 trait Map: Copy {
+    /// Per column (row): what its strata share.
     type Base: Copy;
+    /// Per offset: what does not depend on the column.
+    type Pre: Copy;
     fn base(&self, d: u32) -> Self::Base;
     fn next(&self, b: Self::Base) -> Self::Base;
-    fn map(&self, b: Self::Base, o: u32) -> u32;
+    fn pre(&self, o: u32) -> Self::Pre;
+    fn apply(&self, b: Self::Base, p: Self::Pre) -> u32;
+    #[inline(always)]
+    fn map(&self, b: Self::Base, o: u32) -> u32 {
+        self.apply(b, self.pre(o))
+    }
 }
 
 /// A power-of-two axis of 2^k strata: ⌊(d·2³² + o) / 2^k⌋ by shifts.
@@ -923,6 +936,7 @@ struct Shift(u32);
 
 impl Map for Shift {
     type Base = u32;
+    type Pre = u32;
     #[inline(always)]
     fn base(&self, d: u32) -> u32 {
         // k ≤ 31: a u32 size is at most 2³¹ when a power of two.
@@ -933,13 +947,18 @@ impl Map for Shift {
         b.wrapping_add(((1u64 << 32) >> self.0) as u32)
     }
     #[inline(always)]
-    fn map(&self, b: u32, o: u32) -> u32 {
-        b | (o >> self.0)
+    fn pre(&self, o: u32) -> u32 {
+        o >> self.0
+    }
+    #[inline(always)]
+    fn apply(&self, b: u32, p: u32) -> u32 {
+        b | p
     }
 }
 
 impl Map for Span {
     type Base = [u32; 2];
+    type Pre = [u32; 2];
     #[inline(always)]
     fn base(&self, d: u32) -> [u32; 2] {
         Span::base(self, d)
@@ -949,8 +968,12 @@ impl Map for Span {
         Span::next(self, b)
     }
     #[inline(always)]
-    fn map(&self, b: [u32; 2], o: u32) -> u32 {
-        Span::map(self, b, o)
+    fn pre(&self, o: u32) -> [u32; 2] {
+        Span::pre(self, o)
+    }
+    #[inline(always)]
+    fn apply(&self, b: [u32; 2], p: [u32; 2]) -> u32 {
+        Span::apply(self, b, p)
     }
 }
 

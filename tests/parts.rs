@@ -87,6 +87,8 @@ proptest! {
 fn compiled_tables_are_exactly_the_enabled_features() {
     let compiled = bluegrid::tables::COMPILED_TABLES;
     let features = [
+        ("ldbn-balanced", cfg!(feature = "ldbn-balanced")),
+        ("ldbn-balanced64", cfg!(feature = "ldbn-balanced64")),
         ("ldbn-pushpull", cfg!(feature = "ldbn-pushpull")),
         ("ldbn-lloydfpo", cfg!(feature = "ldbn-lloydfpo")),
         ("aa-pushpull", cfg!(feature = "aa-pushpull")),
