@@ -342,10 +342,13 @@ pub fn run(opts: &ReportOptions, show_progress: bool) -> Result<PathBuf, String>
         )
     } else {
         let rows = crate::samplers::ldbn::shipped_rows();
-        let mut s = String::from(
-            "\n## LDBN: the shipped tables on the trade (compare thesis Fig. 4.5)\n\n\
-             Measured from the runtime, windows at the origin; ν_eff and dmin of the 128×128 window in the plane. \
-             `report --full` adds the t × m study from optimised references.\n\n",
+        let mut s = format!(
+            "\n## LDBN: every shipped profile beside the thesis authors' table\n\n\
+             Measured from the runtime with this evaluator; windows at the origin unless said, in the plane. \
+             The authors' figures are their shipped table measured the same way at 4,096 points.\n\n{}\n\
+             ### On the trade (compare thesis Fig. 4.5)\n\n\
+             ν_eff and dmin of the 128×128 window. `report --full` adds the t × m study from optimised references.\n\n",
+            crate::samplers::ldbn::profiles_markdown()
         );
         let table: Vec<_> = rows.iter().map(|(_, r)| r.clone()).collect();
         let md = crate::samplers::ldbn::trade_markdown(&table);

@@ -131,6 +131,55 @@ pub fn shipped_rows() -> Vec<(&'static str, TradeRow)> {
     ]
 }
 
+/// The thesis authors' LDBN table (BNOT reference, t = 128, m = 16) as
+/// measured with this evaluator on the 64×64 window at the origin:
+/// D*, ν_eff, dmin in the plane.
+pub const AUTHORS_4096: (f64, f64, f64) = (0.00142, 0.847, 0.50);
+
+/// Every shipped LDBN profile at 1,024, 2,500, 4,096 and 16,384 points
+/// (windows at the origin) and at 4,096 from a random origin, beside the
+/// authors' figures, as markdown.
+pub fn profiles_markdown() -> String {
+    use bluegrid::ldbn::{BALANCED, BALANCED64, LLOYDFPO, PUSHPULL};
+    use std::fmt::Write as _;
+    let win = |l: &Ldbn<'_>, origin: [u32; 2], k: u32| {
+        let w = Window::square(origin, k).expect("non-empty");
+        (0..k * k).map(|q| l.point_f64(&w, q % k, q / k)).collect::<Vec<Point>>()
+    };
+    let star = crate::analysis::discrepancy::star_discrepancy;
+    let mut s = String::from(
+        "| table | t | m | bytes | D* 1,024 | D* 2,500 | D* 4,096 | D* 16,384 | D* 4,096, random origin | ν_eff 4,096 | dmin 4,096 (plane) |\n\
+         |---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+    );
+    let (ad, an, am) = AUTHORS_4096;
+    let _ = writeln!(s, "| thesis authors (BNOT reference) | 128 | 16 | 16384 | | | {ad:.5} | | | {an:.3} | {am:.2} |");
+    let random = Window::random(5, [64, 64]).expect("non-empty").origin();
+    for (name, l) in [
+        ("ldbn-balanced (default)", BALANCED),
+        ("ldbn-balanced64", BALANCED64),
+        ("ldbn-pushpull", PUSHPULL),
+        ("ldbn-lloydfpo", LLOYDFPO),
+    ] {
+        let w64 = win(&l, [0, 0], 64);
+        let e = crate::analysis::eval::evaluate(&w64, Domain::UNIT_PLANE, 384);
+        let _ = writeln!(
+            s,
+            "| {name} | {} | {} | {} | {:.5} | {:.5} | {:.5} | {:.5} | {:.5} | {:.3} | {:.2} |",
+            l.table_size(),
+            l.chunk(),
+            l.table_bytes(),
+            star(&win(&l, [0, 0], 32)),
+            star(&win(&l, [0, 0], 50)),
+            e.star,
+            star(&win(&l, [0, 0], 128)),
+            star(&win(&l, random, 64)),
+            e.nu_eff,
+            e.spatial.map_or(f64::NAN, |s| s.dmin)
+        );
+    }
+    s
+}
+
 /// Markdown for the trade study.
 pub fn trade_markdown(rows: &[TradeRow]) -> String {
     use std::fmt::Write as _;
