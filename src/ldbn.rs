@@ -686,8 +686,6 @@ impl<'a> Ldbn<'a> {
                 let seg = (16 - (x & 15) as usize).min(t - at).min(row_out.len() - i);
                 let rx = (x & !15).reverse_bits();
                 let low = x & 15;
-                // Likewise the y offsets of a 16-column segment.
-                let py: [Y::Pre; 16] = core::array::from_fn(|v| my.pre(rx | REV[v]));
                 // `get`, not indexing: no panic path even where the
                 // optimiser cannot prove the bounds.
                 let (Some(entries), Some(slots)) = (row.get(at..at + seg), row_out.get_mut(i..i + seg)) else {
@@ -696,7 +694,7 @@ impl<'a> Ldbn<'a> {
                 for (q, (p, &b)) in slots.iter_mut().zip(entries).enumerate() {
                     let b = b as u32;
                     let u = mx.apply(xb, px[((b >> 4) & 15) as usize]);
-                    let v = my.apply(yb, py[((((low + q as u32) & hi) | b) & 15) as usize]);
+                    let v = my.map(yb, rx | REV[((((low + q as u32) & hi) | b) & 15) as usize]);
                     xb = mx.next(xb);
                     *p = [to_f32(u.wrapping_add(sx)), to_f32(v.wrapping_add(sy))];
                 }
