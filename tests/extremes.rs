@@ -1,4 +1,10 @@
-#![cfg(all(feature = "ldbn-pushpull", feature = "ldbn-lloydfpo", feature = "aa-fpo", feature = "art-lloydfpo"))]
+#![cfg(all(
+    feature = "ldbn-balanced",
+    feature = "ldbn-pushpull",
+    feature = "ldbn-lloydfpo",
+    feature = "aa-fpo",
+    feature = "art-lloydfpo"
+))]
 //! Every public constructor and sampler at the extremes: origins at the
 //! numeric limits and across the wrap, sizes 0, 1, 2, 3, m − 1, m, 2¹⁶, 2³¹
 //! and the maximum, NaN/inf/subnormal floats, and short, exact and long
@@ -8,7 +14,7 @@
 
 use bluegrid::aa::{AaWindow, FPO, HEADROOM, MAX_SIDE};
 use bluegrid::art::{ArtWindow, FnDensity, ImageDensity, LLOYDFPO as ART};
-use bluegrid::ldbn::{LdbnHashed, Rect, Window, LLOYDFPO, PUSHPULL};
+use bluegrid::ldbn::{LdbnHashed, Rect, Window, BALANCED, LLOYDFPO, PUSHPULL};
 use proptest::prelude::*;
 
 const SENTINEL: [f32; 2] = [-7.0, -7.0];
@@ -51,18 +57,19 @@ proptest! {
 
     #[test]
     fn ldbn_windows_at_the_limits(x in u32_origins(), y in u32_origins(), size in ldbn_sizes(),
-                                  seed in any::<u64>(), pick in 0usize..5) {
-        let w = Window::square([x, y], size).unwrap();
+                                  height in ldbn_sizes(), seed in any::<u64>(), pick in 0usize..5) {
+        // Square half the time, else W×H with any pairing of the sizes.
+        let w = Window::new([x, y], [size, if seed % 2 == 0 { size } else { height }]).unwrap();
         let w = if seed % 3 == 0 { w.with_shift(seed) } else { w };
         let len = [0usize, 1, 31, 64, 1 << 12][pick];
-        for l in [PUSHPULL, LLOYDFPO] {
+        for l in [BALANCED, PUSHPULL, LLOYDFPO] {
             let pts = check_fill(len, w.len().min(usize::MAX as u64) as usize, |b| l.fill(&w, b));
             for (q, p) in pts.iter().enumerate() {
                 let (i, j) = ((q as u64 % size as u64) as u32, (q as u64 / size as u64) as u32);
                 prop_assert_eq!(*p, l.point_f32(&w, i, j));
             }
             // Random access anywhere, including indices past the window.
-            for (i, j) in [(0, 0), (u32::MAX, u32::MAX), (size - 1, size / 2), (seed as u32, (seed >> 32) as u32)] {
+            for (i, j) in [(0, 0), (u32::MAX, u32::MAX), (size - 1, height / 2), (seed as u32, (seed >> 32) as u32)] {
                 let p = l.point_f64(&w, i, j);
                 prop_assert!((0.0..1.0).contains(&p[0]) && (0.0..1.0).contains(&p[1]));
             }
