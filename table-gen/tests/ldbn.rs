@@ -39,8 +39,11 @@ fn star_discrepancy_decays_as_one_over_n() {
 #[test]
 fn star_discrepancy_within_1_3_of_owen_sobol_at_4096() {
     let sobol: f64 = (0..8).map(|s| star_discrepancy(&table_gen::analysis::peers::sobol(4096, s))).sum::<f64>() / 8.0;
-    let d = star_discrepancy(&window(&PUSHPULL, &Window::square([0, 0], 64).unwrap()));
-    assert!(d <= 1.3 * sobol, "LDBN {d} vs Sobol {sobol}: ratio {}", d / sobol);
+    // The pushpull profile, and the default the crate docs point users to.
+    for l in [PUSHPULL, bluegrid::ldbn::BALANCED] {
+        let d = star_discrepancy(&window(&l, &Window::square([0, 0], 64).unwrap()));
+        assert!(d <= 1.3 * sobol, "LDBN {d} vs Sobol {sobol}: ratio {}", d / sobol);
+    }
 }
 
 #[test]
