@@ -62,6 +62,14 @@ fn batched(c: &mut Criterion) {
             black_box(&buf);
         })
     });
+    // The same table at the origin: rows start on a 16-column boundary.
+    let w0 = Window::square([0, 0], 64).unwrap();
+    g.bench_function(BenchmarkId::new("ldbn_balanced_m16_origin", BATCH), |b| {
+        b.iter(|| {
+            BALANCED.fill(black_box(&w0), &mut buf);
+            black_box(&buf);
+        })
+    });
     let hashed = LdbnHashed::new(16, 7).unwrap();
     g.bench_function(BenchmarkId::new("ldbn_hashed_alg4_1", BATCH), |b| {
         b.iter(|| {

@@ -77,12 +77,42 @@ pub enum Entries<'a> {
     Nibbles(&'a [u8]),
     /// m ≤ 256: L_X in the low byte, L_Y in the high byte.
     Bytes(&'a [u16]),
+    /// m ≤ 16, each nibble bit-reversed (rev₄ L_X low, rev₄ L_Y high): the
+    /// form the baked tables take ([`reverse_nibbles`] of a
+    /// [`Entries::Nibbles`] table). The samplers then OR a table nibble
+    /// straight into the top bits of an offset, with no lookup per point.
+    Reversed(&'a [u8]),
+}
+
+/// rev₄ of every nibble.
+const REV4: [u8; 16] = [0, 8, 4, 12, 2, 10, 6, 14, 1, 9, 5, 13, 3, 11, 7, 15];
+
+/// A nibble table in the [`Entries::Reversed`] form: each nibble's 4 bits
+/// reversed, so the baked tables are converted at compile time.
+///
+/// ```
+/// use bluegrid::ldbn::{reverse_nibbles, Entries, Ldbn};
+/// let natural = [0x00, 0x11, 0x11, 0x00]; // 2×2, m = 2
+/// let reversed = reverse_nibbles(&natural);
+/// assert_eq!(reversed, [0x00, 0x88, 0x88, 0x00]);
+/// let (a, b) = (Ldbn::new(Entries::Nibbles(&natural), 2, 2).unwrap(), Ldbn::new(Entries::Reversed(&reversed), 2, 2).unwrap());
+/// assert_eq!(a.offsets(5, 9), b.offsets(5, 9));
+/// ```
+#[must_use]
+pub const fn reverse_nibbles<const N: usize>(table: &[u8; N]) -> [u8; N] {
+    let mut r = [0u8; N];
+    let mut i = 0;
+    while i < N {
+        r[i] = REV4[(table[i] & 15) as usize] | (REV4[(table[i] >> 4) as usize] << 4);
+        i += 1;
+    }
+    r
 }
 
 impl Entries<'_> {
     const fn len(&self) -> usize {
         match self {
-            Entries::Nibbles(e) => e.len(),
+            Entries::Nibbles(e) | Entries::Reversed(e) => e.len(),
             Entries::Bytes(e) => e.len(),
         }
     }
@@ -100,6 +130,10 @@ impl Entries<'_> {
                 let b = if index < e.len() { e[index] } else { 0 } as u32;
                 (b & 0xff, b >> 8)
             }
+            Entries::Reversed(e) => {
+                let b = if index < e.len() { e[index] } else { 0 };
+                (REV4[(b & 15) as usize] as u32, REV4[(b >> 4) as usize] as u32)
+            }
         }
     }
 }
@@ -111,6 +145,15 @@ impl Entries<'_> {
 #[must_use]
 pub const fn stratum_offsets(x: u32, y: u32, lx: u32, ly: u32, m_mask: u32) -> [u32; 2] {
     [((y & !m_mask) | ly).reverse_bits(), ((x & !m_mask) | lx).reverse_bits()]
+}
+
+/// [φ(y), φ(x)] by one 64-bit reversal: rev₆₄(x·2³² + y) is
+/// rev₃₂(y)·2³² + rev₃₂(x), about half the work of two 32-bit reversals
+/// where the target has no bit-reverse instruction.
+#[inline(always)]
+const fn reverse_pair(x: u32, y: u32) -> [u32; 2] {
+    let r = (((x as u64) << 32) | y as u64).reverse_bits();
+    [(r >> 32) as u32, r as u32]
 }
 
 /// An LDBN sampler: a table and its parameters. `Copy`, 32 bytes.
@@ -405,30 +448,74 @@ impl Window {
 }
 
 /// Runs `$body` with the two axis maps of `$window` bound to `$mx`, `$my`:
-/// a shift for power-of-two sides, the reciprocal [`Span`] otherwise, so
-/// each of the four combinations is its own monomorphic loop.
+/// a shift for power-of-two sides, otherwise [`Scaled`] where it applies
+/// and the reciprocal [`Span`] elsewhere, so each combination is its own
+/// monomorphic loop.
 macro_rules! with_maps {
     ($window:expr, |$mx:ident, $my:ident| $body:expr) => {{
-        let [sx, sy] = $window.span;
-        match (sx.log2, sy.log2) {
-            (Some(a), Some(b)) => {
+        let w = &$window;
+        match [AxisKind::of(w, 0), AxisKind::of(w, 1)] {
+            [AxisKind::Shift(a), AxisKind::Shift(b)] => {
                 let ($mx, $my) = (Shift(a), Shift(b));
                 $body
             }
-            (Some(a), None) => {
-                let ($mx, $my) = (Shift(a), sy);
+            [AxisKind::Shift(a), AxisKind::Span(b)] => {
+                let ($mx, $my) = (Shift(a), b);
                 $body
             }
-            (None, Some(b)) => {
-                let ($mx, $my) = (sx, Shift(b));
+            [AxisKind::Span(a), AxisKind::Shift(b)] => {
+                let ($mx, $my) = (a, Shift(b));
                 $body
             }
-            (None, None) => {
-                let ($mx, $my) = (sx, sy);
+            [AxisKind::Span(a), AxisKind::Span(b)] => {
+                let ($mx, $my) = (a, b);
                 $body
             }
+            #[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+            [AxisKind::Scaled(a), AxisKind::Scaled(b)] => {
+                let ($mx, $my) = (a, b);
+                $body
+            }
+            #[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+            [AxisKind::Scaled(a), AxisKind::Shift(b)] => {
+                let ($mx, $my) = (a, Shift(b));
+                $body
+            }
+            #[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+            [AxisKind::Shift(a), AxisKind::Scaled(b)] => {
+                let ($mx, $my) = (Shift(a), b);
+                $body
+            }
+            // A window is either scaled on every non-power-of-two axis or
+            // on none (`AxisKind::of`), so the mixed pairs cannot occur.
+            #[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+            [AxisKind::Scaled(_), AxisKind::Span(_)] | [AxisKind::Span(_), AxisKind::Scaled(_)] => 0,
         }
     }};
+}
+
+/// How a fill maps one axis of a window.
+#[derive(Clone, Copy)]
+enum AxisKind {
+    Shift(u32),
+    Span(Span),
+    #[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+    Scaled(Scaled),
+}
+
+impl AxisKind {
+    #[inline(always)]
+    fn of(w: &Window, axis: usize) -> AxisKind {
+        let span = w.span[axis & 1];
+        if let Some(k) = span.log2 {
+            return AxisKind::Shift(k);
+        }
+        #[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+        if let Some(s) = Scaled::new(w) {
+            return AxisKind::Scaled(s[axis & 1]);
+        }
+        AxisKind::Span(span)
+    }
 }
 
 impl<'a> Ldbn<'a> {
@@ -451,7 +538,7 @@ impl<'a> Ldbn<'a> {
             return Err(LdbnError::NotPowerOfTwo);
         }
         let limit = match entries {
-            Entries::Nibbles(_) => 16,
+            Entries::Nibbles(_) | Entries::Reversed(_) => 16,
             Entries::Bytes(_) => 256,
         };
         if m > t || m > limit {
@@ -539,7 +626,7 @@ impl<'a> Ldbn<'a> {
     /// Table bytes.
     pub const fn table_bytes(&self) -> usize {
         match self.entries {
-            Entries::Nibbles(e) => e.len(),
+            Entries::Nibbles(e) | Entries::Reversed(e) => e.len(),
             Entries::Bytes(e) => e.len() * 2,
         }
     }
@@ -550,10 +637,19 @@ impl<'a> Ldbn<'a> {
     #[must_use]
     pub const fn offsets(&self, x: u32, y: u32) -> [u32; 2] {
         let t_mask = (1u32 << self.t_log2) - 1;
-        let m_mask = (1u32 << self.m_log2) - 1;
+        let high = !((1u32 << self.m_log2) - 1);
         let index = (((y & t_mask) << self.t_log2) | (x & t_mask)) as usize;
-        let (lx, ly) = self.entries.get(index);
-        stratum_offsets(x, y, lx, ly, m_mask)
+        match self.entries {
+            Entries::Reversed(e) => {
+                let b = if index < e.len() { e[index] } else { 0 } as u32;
+                let [ox, oy] = reverse_pair(x & high, y & high);
+                [ox | (b >> 4) << 28, oy | b << 28]
+            }
+            _ => {
+                let (lx, ly) = self.entries.get(index);
+                reverse_pair((x & high) | lx, (y & high) | ly)
+            }
+        }
     }
 
     /// Point `(i, j)` of `window` (column i, row j, taken modulo the window)
@@ -628,75 +724,79 @@ impl<'a> Ldbn<'a> {
     /// # }
     /// ```
     pub fn fill(&self, window: &Window, out: &mut [[f32; 2]]) -> usize {
-        let t_mask = (1u32 << self.t_log2) - 1;
-        let m_mask = (1u32 << self.m_log2) - 1;
-        let t_log2 = self.t_log2;
         // One match per call, not per point: each arm is its own loop.
         match self.entries {
-            Entries::Nibbles(e) => with_maps!(window, |mx, my| self.fill_nibbles(e, window, mx, my, out)),
-            Entries::Bytes(e) => with_maps!(window, |mx, my| fill_with(window, out, mx, my, |x, y| {
-                let i = (((y & t_mask) << t_log2) | (x & t_mask)) as usize;
-                let b = e.get(i).copied().unwrap_or(0) as u32;
-                stratum_offsets(x, y, b & 0xff, b >> 8, m_mask)
-            })),
+            Entries::Reversed(e) if self.t_log2 >= 4 => {
+                with_maps!(window, |mx, my| self.fill_reversed(e, window, mx, my, out))
+            }
+            _ => with_maps!(window, |mx, my| fill_with(window, out, mx, my, |x, y| self.offsets(x, y))),
         }
     }
 
-    /// The hot path: nibble table, any window. Bit reversal is linear over
-    /// disjoint bits, so φ((Y & !mask) | L) = φ(Y & !mask) | φ(L): the first
-    /// term is constant along a row (per chunk of m along a column), the
-    /// second a 16-entry lookup. No per-point bit reversal, and no
-    /// per-point division: a power-of-two axis maps by a shift, any other
-    /// by multiplies from a column base that advances by an add.
+    /// The hot path: a reversed-nibble table (t ≥ 16), any window. Bit
+    /// reversal is linear over disjoint bits, so φ((Y & !mask) | L) =
+    /// φ(Y & !mask) | φ(L): the first term is constant along a row, and φ(L)
+    /// is the stored nibble moved to the top. A row is walked in blocks of
+    /// 16 columns: inside one, φ(X & !15) takes two values and the bits of X
+    /// between log₂ m and 4 a fixed pattern, so on power-of-two axes a point
+    /// is a few shifts, ORs and adds that the compiler vectorises (no table
+    /// but the row's bytes).
+    /// Other axes map by multiplies from a column base that advances by an
+    /// add; no per-point division either way.
     #[inline]
-    fn fill_nibbles<X: Map, Y: Map>(&self, e: &[u8], window: &Window, mx: X, my: Y, out: &mut [[f32; 2]]) -> usize {
-        const REV: [u32; 16] = {
-            let mut r = [0u32; 16];
-            let mut v = 0;
-            while v < 16 {
-                r[v] = (v as u32).reverse_bits();
-                v += 1;
-            }
-            r
-        };
+    fn fill_reversed<X: Map, Y: Map>(&self, e: &[u8], window: &Window, mx: X, my: Y, out: &mut [[f32; 2]]) -> usize {
         let t = 1usize << self.t_log2;
         let t_mask = t as u32 - 1;
         let m_mask = (1u32 << self.m_log2) - 1;
-        let [sx, sy] = window.shift;
+        let hi = !m_mask & 15;
+        let shift = window.shift;
         let [x0, y0] = window.origin;
+        // Every block of a row starts at the same x mod 16: lane q holds
+        // column x + q, in the first aligned group of 16 while `first[q]`,
+        // and `cols[q]` is the reversal of its bits between log₂ m and 4.
+        let low = (x0 & 15) as usize;
+        let cols: [u32; 16] = core::array::from_fn(|q| (((low + q) & 15) as u32 & hi).reverse_bits());
+        let first: [u32; 16] = core::array::from_fn(|q| if low + q < 16 { u32::MAX } else { 0 });
         for_rows(window, out, |j, row_out| {
             let y = y0.wrapping_add(j);
             let start = ((y & t_mask) as usize) << self.t_log2;
             let Some(row) = e.get(start..start + t) else { return false };
-            let ry = (y & !m_mask).reverse_bits();
             let yb = my.base(j);
+            let px = mx.row((y & !m_mask).reverse_bits());
             let mut xb = mx.base(0);
-            // Along a row an x offset takes one of 16 values, ry | φ(L_Y):
-            // map each once (a shift, or the division by multiplies).
-            let px: [X::Pre; 16] = core::array::from_fn(|v| mx.pre(ry | REV[v]));
-            // Walk the row in segments of 16 columns aligned to 16 (and never
-            // across the table period): there φ(X & !15) is constant, and the
-            // bits of X between log₂ m and 4 join L_X in the 16-entry lookup
-            // (they are disjoint from L_X < m), so m ≤ 16 costs the same.
-            let hi = !m_mask & 15;
             let mut i = 0usize;
             while i < row_out.len() {
                 let x = x0.wrapping_add(i as u32);
                 let at = (x & t_mask) as usize;
-                let seg = (16 - (x & 15) as usize).min(t - at).min(row_out.len() - i);
-                let rx = (x & !15).reverse_bits();
-                let low = x & 15;
+                // The block's 16 columns x..x + 16 straddle two aligned
+                // groups of 16, with φ(X & !15) = ra before and rb after.
+                let ra = (x & !15).reverse_bits();
+                let rb = (x & !15).wrapping_add(16).reverse_bits();
+                let ycol: [u32; 16] = core::array::from_fn(|q| (ra & first[q]) | (rb & !first[q]) | cols[q]);
                 // `get`, not indexing: no panic path even where the
                 // optimiser cannot prove the bounds.
-                let (Some(entries), Some(slots)) = (row.get(at..at + seg), row_out.get_mut(i..i + seg)) else {
-                    return false;
+                // Read in place (a copy on the stack can stall the loads
+                // behind the output's stores); copied only across the
+                // table period, where the block wraps within the row.
+                let wrapped: [u8; 16];
+                let ent: &[u8; 16] = match row.get(at..at + 16).and_then(|b| <&[u8; 16]>::try_from(b).ok()) {
+                    Some(b) => b,
+                    None => {
+                        wrapped = core::array::from_fn(|q| row.get((at + q) & (t - 1)).copied().unwrap_or(0));
+                        &wrapped
+                    }
                 };
-                for (q, (p, &b)) in slots.iter_mut().zip(entries).enumerate() {
-                    let b = b as u32;
-                    let u = mx.apply(xb, px[((b >> 4) & 15) as usize]);
-                    let v = my.map(yb, rx | REV[((((low + q as u32) & hi) | b) & 15) as usize]);
-                    xb = mx.next(xb);
-                    *p = [to_f32(u.wrapping_add(sx)), to_f32(v.wrapping_add(sy))];
+                let seg = 16.min(row_out.len() - i);
+                let Some(slots) = row_out.get_mut(i..i + seg) else { return false };
+                if let Ok(full) = <&mut [[f32; 2]; 16]>::try_from(&mut *slots) {
+                    xb = block16(mx, my, ent, xb, &px, yb, &ycol, shift, full);
+                } else {
+                    // The row's last, short block (`xb` is not used after).
+                    let mut tmp = [[0.0f32; 2]; 16];
+                    block16(mx, my, ent, xb, &px, yb, &ycol, shift, &mut tmp);
+                    for (d, s) in slots.iter_mut().zip(tmp.iter()) {
+                        *d = *s;
+                    }
                 }
                 i += seg;
             }
@@ -911,17 +1011,51 @@ fn fill_with<X: Map, Y: Map>(
     })
 }
 
+/// 16 points of one aligned block of a row: table bytes `ent`, the x base
+/// of the block's first column, the row's x offsets `row`, the y base and
+/// the y offsets of the 16 columns less φ(L_X). Returns the x base after
+/// the block. Branch-free and gather-free for [`Shift`] axes.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn block16<X: Map, Y: Map>(
+    mx: X,
+    my: Y,
+    ent: &[u8; 16],
+    mut xb: X::Base,
+    row: &X::Row,
+    yb: Y::Base,
+    ycol: &[u32; 16],
+    [sx, sy]: [u32; 2],
+    out: &mut [[f32; 2]; 16],
+) -> X::Base {
+    for q in 0..16 {
+        let b = ent[q] as u32;
+        let u = mx.apply(xb, mx.row_pre(row, b >> 4));
+        let v = my.map(yb, ycol[q] | b << 28);
+        xb = mx.next(xb);
+        out[q] = [to_f32(u.wrapping_add(sx)), to_f32(v.wrapping_add(sy))];
+    }
+    xb
+}
+
 /// How a fill maps one axis: column d's base, the next column's, and an
-/// offset within a column, all equal to [`Span::unit`] bit for bit.
+/// offset within a column, all equal to [`Span::unit`] in the bits that
+/// [`to_f32`] keeps (all bits, but for [`Scaled`]).
 trait Map: Copy {
     /// Per column (row): what its strata share.
     type Base: Copy;
     /// Per offset: what does not depend on the column.
     type Pre: Copy;
+    /// Per row: the x offsets φ(Y & !mask) | φ(L_Y) for the 16 values of
+    /// φ(L_Y), ready to apply.
+    type Row: Copy;
     fn base(&self, d: u32) -> Self::Base;
     fn next(&self, b: Self::Base) -> Self::Base;
     fn pre(&self, o: u32) -> Self::Pre;
     fn apply(&self, b: Self::Base, p: Self::Pre) -> u32;
+    fn row(&self, ry: u32) -> Self::Row;
+    /// [`Map::pre`] of `ry | v·2²⁸` for the row's `ry`, v < 16.
+    fn row_pre(&self, row: &Self::Row, v: u32) -> Self::Pre;
     #[inline(always)]
     fn map(&self, b: Self::Base, o: u32) -> u32 {
         self.apply(b, self.pre(o))
@@ -952,6 +1086,15 @@ impl Map for Shift {
     fn apply(&self, b: u32, p: u32) -> u32 {
         b | p
     }
+    type Row = u32;
+    #[inline(always)]
+    fn row(&self, ry: u32) -> u32 {
+        ry
+    }
+    #[inline(always)]
+    fn row_pre(&self, ry: &u32, v: u32) -> u32 {
+        (ry | v << 28) >> self.0
+    }
 }
 
 impl Map for Span {
@@ -972,6 +1115,100 @@ impl Map for Span {
     #[inline(always)]
     fn apply(&self, b: [u32; 2], p: [u32; 2]) -> u32 {
         Span::apply(self, b, p)
+    }
+    type Row = [[u32; 2]; 16];
+    #[inline(always)]
+    fn row(&self, ry: u32) -> [[u32; 2]; 16] {
+        core::array::from_fn(|v| Span::pre(self, ry | (v as u32) << 28))
+    }
+    #[inline(always)]
+    fn row_pre(&self, row: &[[u32; 2]; 16], v: u32) -> [u32; 2] {
+        row[(v & 15) as usize]
+    }
+}
+
+/// A non-power-of-two axis of n < 2²⁶ strata in a window without a
+/// Cranley–Patterson shift, mapped in f64 where the hardware has vector
+/// f64 (results are the same bits as [`Span`]'s; this is only faster).
+///
+/// f32 keeps the top 24 bits of ⌊(d·2³² + max(o, n − 1))/n⌋ (the `max` is
+/// [`Span::unit`]'s step into the stratum), and by nested floors those are
+/// F = ⌊(d·2²⁴ + max(⌊o/2⁸⌋, ⌊(n − 1)/2⁸⌋))/n⌋. The numerator is below
+/// 2⁵⁰, so exact in f64; times r, the f64 just above 1/n, the product is
+/// at least F and less than F + 2⁻²⁶·⁶ ≤ F + 1/n below the next integer,
+/// so truncation gives F exactly. `apply` returns F·2⁸, which
+/// [`to_f32`] turns into the same f32 as the exact value.
+#[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+#[derive(Clone, Copy)]
+struct Scaled {
+    /// ⌊(n − 1)/2⁸⌋.
+    lo: f64,
+    /// The smallest f64 above fl(1/n), so above 1/n.
+    r: f64,
+}
+
+#[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+impl Scaled {
+    /// Both axes' maps, or `None` if the window is shifted or an axis is
+    /// too long; power-of-two axes get a (unused) map too.
+    #[inline(always)]
+    fn new(w: &Window) -> Option<[Scaled; 2]> {
+        let [a, b] = w.span;
+        if w.shift != [0, 0] || a.n.get() >= 1 << 26 || b.n.get() >= 1 << 26 {
+            return None;
+        }
+        let of = |n: u32| Scaled {
+            lo: ((n - 1) >> 8) as f64,
+            // 1/n > 0 is finite, so the next f64 up is the next bit pattern.
+            r: f64::from_bits((1.0 / n as f64).to_bits() + 1),
+        };
+        Some([of(a.n.get()), of(b.n.get())])
+    }
+}
+
+#[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+impl Map for Scaled {
+    // The column itself: an integer induction vectorises, an f64 one (in
+    // strict IEEE arithmetic) does not.
+    type Base = u32;
+    type Pre = f64;
+    #[inline(always)]
+    fn base(&self, d: u32) -> u32 {
+        d
+    }
+    #[inline(always)]
+    fn next(&self, d: u32) -> u32 {
+        d.wrapping_add(1)
+    }
+    #[inline(always)]
+    fn pre(&self, o: u32) -> f64 {
+        let v = (o >> 8) as f64;
+        // A compare, not `f64::max`: one vector max instruction.
+        if v > self.lo {
+            v
+        } else {
+            self.lo
+        }
+    }
+    #[inline(always)]
+    fn apply(&self, d: u32, p: f64) -> u32 {
+        // ⌊q⌋ without a float-to-int conversion (Rust's saturating `as`
+        // does not vectorise): q + 2⁵² holds the integer nearest q in its
+        // low mantissa bits; one less where that rounded up.
+        const BIG: f64 = 4_503_599_627_370_496.0;
+        let q = (d as f64 * 16_777_216.0 + p) * self.r;
+        let big = q + BIG;
+        let up = (big - BIG > q) as u32;
+        ((big.to_bits() as u32).wrapping_sub(up)) << 8
+    }
+    type Row = u32;
+    #[inline(always)]
+    fn row(&self, ry: u32) -> u32 {
+        ry
+    }
+    #[inline(always)]
+    fn row_pre(&self, ry: &u32, v: u32) -> f64 {
+        self.pre(ry | v << 28)
     }
 }
 
@@ -1134,8 +1371,12 @@ pub const PVDC: Ldbn<'static> = match Ldbn::new(Entries::Nibbles(&[0]), 1, 1) {
 #[allow(unused_macros)]
 macro_rules! ldbn_from_tables {
     ($t:ident) => {
-        // Shipped tables use m ≤ 16, one byte per stratum (build.rs checks).
-        Ldbn::new(Entries::Nibbles(&$t::ENTRIES), $t::T as u32, $t::M as u32)
+        // Shipped tables use m ≤ 16, one byte per stratum (build.rs checks),
+        // reversed at compile time for the hot path.
+        {
+            const REVERSED: [u8; $t::ENTRIES.len()] = reverse_nibbles(&$t::ENTRIES);
+            Ldbn::new(Entries::Reversed(&REVERSED), $t::T as u32, $t::M as u32)
+        }
     };
 }
 
@@ -1152,6 +1393,13 @@ table_profile!(
     BALANCED64: Ldbn<'static>,
     ldbn_balanced64,
     "As [`BALANCED`] with t = 64: a 4 KiB table for firmware (table `tables/ldbn-balanced64.bin`, feature `ldbn-balanced64`)."
+);
+table_profile!(
+    ldbn_from_tables,
+    "ldbn-step",
+    STEP: Ldbn<'static>,
+    ldbn_step,
+    "Step blue noise (m = 16): the Lloyd–FPO reference descended to no periodogram power below 0.85·√n, then Algorithm 4.2 and the dmin swap search (table `tables/ldbn-step.bin`, feature `ldbn-step`)."
 );
 table_profile!(
     ldbn_from_tables,

@@ -2,14 +2,15 @@
     feature = "ldbn-pushpull",
     feature = "ldbn-lloydfpo",
     feature = "ldbn-balanced",
-    feature = "ldbn-balanced64"
+    feature = "ldbn-balanced64",
+    feature = "ldbn-step"
 ))]
 //! LDBN runtime against thesis ch. 4: stratification and Latin property in
 //! integer arithmetic, extreme coordinates, f32 edges, parity of the three
 //! access paths, golden bits of the shipped tables, and bad input.
 
 use bluegrid::ldbn::{
-    Entries, Ldbn, LdbnError, LdbnHashed, Rect, Window, BALANCED, BALANCED64, LLOYDFPO, PUSHPULL, PVDC,
+    Entries, Ldbn, LdbnError, LdbnHashed, Rect, Window, BALANCED, BALANCED64, LLOYDFPO, PUSHPULL, PVDC, STEP,
 };
 use bluegrid::parts::{to_f32, to_f64};
 
@@ -46,11 +47,13 @@ fn assert_latin(pts: &[[u32; 2]]) {
 
 #[test]
 fn shipped_tables_are_valid() {
-    for (l, t, m) in [(BALANCED, 128, 16), (BALANCED64, 64, 16), (PUSHPULL, 128, 8), (LLOYDFPO, 128, 16)] {
+    for (l, t, m) in
+        [(BALANCED, 128, 16), (BALANCED64, 64, 16), (PUSHPULL, 128, 8), (LLOYDFPO, 128, 16), (STEP, 128, 16)]
+    {
         assert_eq!(l.validate(), Ok(()));
         assert_eq!((l.table_size(), l.chunk(), l.table_bytes()), (t, m, (t * t) as usize));
     }
-    for id in ["ldbn-balanced", "ldbn-balanced64", "ldbn-lloydfpo", "ldbn-pushpull"] {
+    for id in ["ldbn-balanced", "ldbn-balanced64", "ldbn-lloydfpo", "ldbn-pushpull", "ldbn-step"] {
         assert!(bluegrid::tables::COMPILED_TABLES.contains(&id));
     }
 }
@@ -61,7 +64,7 @@ fn shipped_tables_are_valid() {
 /// withdrawn, and the cut permutations do break it.
 #[test]
 fn windows_are_latin_exactly_where_is_latin_says() {
-    for l in [BALANCED, BALANCED64, PUSHPULL, LLOYDFPO] {
+    for l in [BALANCED, BALANCED64, PUSHPULL, LLOYDFPO, STEP] {
         let m = l.chunk();
         for n in [1u32, 2, 4, 8, 16, 32, 64, 128, 256] {
             let mut origins = vec![[0, 0], [m, 3 * m], [7 * n, 0], [0u32.wrapping_sub(n), 0u32.wrapping_sub(n)]];
@@ -205,6 +208,7 @@ fn golden_bits_of_the_shipped_tables() {
     assert_eq!(golden(&LLOYDFPO), 0x4b4b_3da0_2e10_a885, "lloydfpo");
     assert_eq!(golden(&BALANCED), 0x6080_ed9d_3cca_e1e5, "balanced");
     assert_eq!(golden(&BALANCED64), 0xd736_1b25_2ce6_8f85, "balanced64");
+    assert_eq!(golden(&STEP), 0x7b46_6738_d105_5765, "step");
 }
 
 #[test]
@@ -355,6 +359,50 @@ fn rectangular_windows_of_any_size() {
         for (q, p) in buf.iter().enumerate().step_by(97) {
             let (i, j) = ((q % size[0] as usize) as u32, (q / size[0] as usize) as u32);
             assert_eq!(*p, h.point_f32(&w, i, j));
+        }
+    }
+}
+
+/// The batched fill maps a side that is not a power of two in f64 on
+/// 64-bit hosts (below 2²⁶ strata, unshifted) and by integer reciprocals
+/// elsewhere; both must equal random access bit for bit, up to the largest
+/// side each handles and across the switch between them.
+#[test]
+fn fill_equals_random_access_on_every_side_kind() {
+    let mut rng = 0x9e37_79b9_7f4a_7c15u64;
+    let mut next = move || {
+        rng = rng.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+        (rng >> 32) as u32
+    };
+    let sizes = [
+        [3u32, 3u32],
+        [63, 65],
+        [1, (1 << 26) - 1],
+        [(1 << 26) - 3, 1],
+        [1, (1 << 26) + 1],
+        [5, (1 << 26) - 5],
+        [(1 << 20) + 7, 2],
+        [17, 1 << 20],
+        [1 << 12, 4095],
+        [u32::MAX, 1],
+        [1, u32::MAX - 2],
+    ];
+    let mut buf = vec![[0.0f32; 2]; 1 << 18];
+    for size in sizes {
+        for trial in 0..6 {
+            let origin = [next(), next()];
+            let mut w = Window::new(origin, size).unwrap();
+            if trial % 3 == 2 {
+                w = w.with_shift(next() as u64);
+            }
+            for l in [BALANCED, PUSHPULL, LLOYDFPO, STEP] {
+                let n = l.fill(&w, &mut buf);
+                assert_eq!(n as u64, w.len().min(buf.len() as u64));
+                for (q, p) in buf[..n].iter().enumerate() {
+                    let (i, j) = ((q as u64 % size[0] as u64) as u32, (q as u64 / size[0] as u64) as u32);
+                    assert_eq!(*p, l.point_f32(&w, i, j), "{size:?} at {origin:?}, point ({i}, {j})");
+                }
+            }
         }
     }
 }

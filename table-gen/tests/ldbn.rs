@@ -144,3 +144,19 @@ fn balanced64_regenerates_byte_for_byte() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../tables/ldbn-balanced64.bin");
     assert!(bytes == std::fs::read(path).unwrap(), "tables/ldbn-balanced64.bin differs from a fresh build");
 }
+
+/// The Step profile against its target (no power below 0.85·√n): over one
+/// table period its band power is the lowest of every shipped profile and
+/// far below white noise's 1, and it keeps LDBN's discrepancy.
+#[test]
+fn step_profile_meets_its_target_and_keeps_low_discrepancy() {
+    use bluegrid::ldbn::{BALANCED, LLOYDFPO, PUSHPULL, STEP};
+    let step = ldbn::step_band_power(&STEP);
+    let others: Vec<f64> = [BALANCED, PUSHPULL, LLOYDFPO].iter().map(ldbn::step_band_power).collect();
+    println!("step band power {step:.4}; balanced, pushpull, lloydfpo {others:.4?}");
+    assert!(others.iter().all(|&o| step < o), "step {step} is not the lowest of {others:?}");
+    assert!(step < 0.2, "band power {step}");
+    let row = ldbn::measure_row(&STEP);
+    println!("step: D* 4,096 {:.5}, 16,384 {:.5}, nu_eff {:.3}", row.star_4096, row.star_16384, row.nu_eff);
+    assert!(row.star_4096 <= 0.00150 && row.star_16384 <= 0.00045, "{row:?}");
+}

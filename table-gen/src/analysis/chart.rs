@@ -206,6 +206,76 @@ pub fn scatter_png(path: &Path, title: &str, note: &str, panels: &[Panel<'_>]) -
     root.present().map_err(|e| err(&e))
 }
 
+/// One curve of a line chart.
+pub struct Series<'a> {
+    /// Legend entry.
+    pub name: &'a str,
+    /// (x, y) in data units, in drawing order; non-finite points are skipped.
+    pub points: Vec<(f64, f64)>,
+    /// Dashed (for targets and references) rather than solid.
+    pub dashed: bool,
+}
+
+/// Draws `series` as lines on linear axes into a PNG at `path`: a title,
+/// labelled axes, a legend and a `note` line at the bottom.
+pub fn lines_png(
+    path: &Path,
+    title: &str,
+    [x_label, y_label]: [&str; 2],
+    note: &str,
+    series: &[Series<'_>],
+) -> Result<(), String> {
+    fonts()?;
+    let (w, h) = (1000u32, 640u32);
+    let root = BitMapBackend::new(path, (w, h)).into_drawing_area();
+    let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let root = root.titled(title, ("sans-serif", 26)).map_err(|e| err(&e))?;
+    let (main, foot) = root.split_vertically(h - 70);
+    foot.draw_text(note, &("sans-serif", 15).into_text_style(&foot), (20, 30)).map_err(|e| err(&e))?;
+    let finite = |s: &&Series<'_>| s.points.clone().into_iter().filter(|p| p.0.is_finite() && p.1.is_finite());
+    let xr = axis_range(series.iter().flat_map(|s| finite(&s).map(|p| p.0)).collect::<Vec<_>>().into_iter(), false);
+    let yr = axis_range(series.iter().flat_map(|s| finite(&s).map(|p| p.1)).collect::<Vec<_>>().into_iter(), false);
+    let mut chart = ChartBuilder::on(&main)
+        .margin(20)
+        .x_label_area_size(55)
+        .y_label_area_size(70)
+        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+        .map_err(|e| err(&e))?;
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .x_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| tick(*v))
+        .axis_desc_style(("sans-serif", 18))
+        .label_style(("sans-serif", 14))
+        .draw()
+        .map_err(|e| err(&e))?;
+    for (k, s) in series.iter().enumerate() {
+        let c = PALETTE[k % PALETTE.len()];
+        let style = ShapeStyle::from(&c).stroke_width(if s.dashed { 2 } else { 3 });
+        let pts: Vec<(f64, f64)> = finite(&s).collect();
+        if s.dashed {
+            chart.draw_series(DashedLineSeries::new(pts, 8, 6, style)).map_err(|e| err(&e))?
+        } else {
+            chart.draw_series(LineSeries::new(pts, style)).map_err(|e| err(&e))?
+        }
+        .label(s.name)
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(3)));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 15))
+        .position(SeriesLabelPosition::LowerRight)
+        .draw()
+        .map_err(|e| err(&e))?;
+    root.present().map_err(|e| err(&e))?;
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

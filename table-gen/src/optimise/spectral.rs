@@ -12,6 +12,7 @@
 use crate::analysis::pointset::{Domain, Point};
 use crate::analysis::spectrum::phases;
 use crate::optimise::torus::wrap_point;
+use crate::optimise::Bounds;
 use rayon::prelude::*;
 use std::f64::consts::PI;
 
@@ -131,11 +132,48 @@ pub fn minimise_band(
     pts: &mut [Point],
     groups: &[u32],
     params: &Band,
+    progress: impl FnMut(usize, f64),
+) -> Result<f64, String> {
+    if groups.len() != pts.len() {
+        return Err(format!("{} points with {} group ids", pts.len(), groups.len()));
+    }
+    descend(pts, groups, None, params, progress)
+}
+
+/// [`minimise_band`] for points confined to cells (`cells[i]` holds point
+/// i, each moving alone): a move that would take a point out of its cell is
+/// skipped for that step, the policy thesis §4.4.2 prefers to clamping
+/// because it biases the cell edges less.
+pub fn minimise_band_confined(
+    pts: &mut [Point],
+    cells: &[Bounds],
+    params: &Band,
+    progress: impl FnMut(usize, f64),
+) -> Result<f64, String> {
+    if cells.len() != pts.len() {
+        return Err(format!("{} points with {} cells", pts.len(), cells.len()));
+    }
+    if pts.iter().zip(cells).any(|(p, c)| !inside(p, c)) {
+        return Err("a point starts outside its cell".into());
+    }
+    let groups: Vec<u32> = (0..pts.len() as u32).collect();
+    descend(pts, &groups, Some(cells), params, progress)
+}
+
+fn inside(p: &Point, [lo, hi]: &Bounds) -> bool {
+    (lo[0]..hi[0]).contains(&p[0]) && (lo[1]..hi[1]).contains(&p[1])
+}
+
+fn descend(
+    pts: &mut [Point],
+    groups: &[u32],
+    cells: Option<&[Bounds]>,
+    params: &Band,
     mut progress: impl FnMut(usize, f64),
 ) -> Result<f64, String> {
     let n = pts.len();
-    if n < 3 || groups.len() != n {
-        return Err(format!("{n} points with {} group ids", groups.len()));
+    if n < 3 {
+        return Err(format!("{n} points; the band needs at least 3"));
     }
     if !(params.cutoff > 0.0 && params.cutoff <= 4.0 && params.step > 0.0 && params.step.is_finite()) {
         return Err("cut-off must be in (0, 4] and the step positive".into());
@@ -151,8 +189,19 @@ pub fn minimise_band(
             break;
         }
         let k = step / gmax;
-        let trial: Vec<Point> =
-            pts.iter().zip(&g).map(|(p, v)| wrap_point([p[0] - k * v[0], p[1] - k * v[1]])).collect();
+        let trial: Vec<Point> = pts
+            .iter()
+            .zip(&g)
+            .enumerate()
+            .map(|(i, (p, v))| {
+                let q = [p[0] - k * v[0], p[1] - k * v[1]];
+                match cells {
+                    Some(c) if !inside(&q, &c[i]) => *p,
+                    Some(_) => q,
+                    None => wrap_point(q),
+                }
+            })
+            .collect();
         let (e2, mut g2) = energy_gradient(&trial, rr, &ks);
         if e2 < e {
             pts.copy_from_slice(&trial);

@@ -3,6 +3,7 @@
 //! permutations, and the table file.
 
 use crate::analysis::pointset::{Domain, Point};
+use crate::optimise::spectral::{minimise_band_confined, Band};
 use crate::optimise::{init, Optimiser, PushPull};
 use crate::table::format::{self, Array, Param, SamplerKind};
 use bluegrid::ldbn::{stratum_offsets, Entries, Ldbn, Window};
@@ -13,7 +14,7 @@ pub use balance::*;
 pub use trade::*;
 
 /// Reference profiles, by name.
-pub const PROFILES: &[&str] = &["pushpull", "lloydfpo", "balanced"];
+pub const PROFILES: &[&str] = &["pushpull", "lloydfpo", "balanced", "step"];
 
 /// How each profile's stratified reference is made, for docs and reports.
 pub fn describe(profile: &str) -> &'static str {
@@ -21,9 +22,13 @@ pub fn describe(profile: &str) -> &'static str {
         "pushpull" => "jittered grid, then 4 cycles of confined push-pull (rf 0.85, rc 0.68, ∆max 0.1) each followed by Latinization, and a final confined push-pull",
         "lloydfpo" => "jittered grid, then 12 confined Lloyd–FPO passes (§5.4.1) with Latinization after every 4th",
         "balanced" => "the lloydfpo reference; after the dmin swap search, a second one that charges the L2-star discrepancy of the aligned windows (balance.rs)",
+        "step" => "the lloydfpo reference, then gradient descent on the periodogram's power below 0.85·√n (Step blue noise, Heck et al. 2013), moves that leave a stratum skipped (§4.4.2)",
         _ => "unknown profile",
     }
 }
+
+/// The Step target of the `step` profile: no power below 0.85·√n.
+pub const STEP_BAND: Band = Band { cutoff: 0.85, iters: 100, step: 0.05 };
 
 /// A t×t stratified reference on the unit torus: point `Y·t + X` lies in
 /// stratum (X, Y). `progress(step, steps)` is called as the work advances.
@@ -63,6 +68,20 @@ pub fn reference(
                 }
             }
             progress(12, 12);
+        }
+        "step" => {
+            let band = STEP_BAND;
+            let total = 12 + band.iters;
+            for it in 0..12 {
+                progress(it, total);
+                o.lloyd_fpo_iteration(seed.wrapping_add(it as u64));
+                if it % 4 == 3 {
+                    o.latinize(t).map_err(|e| e.to_string())?;
+                }
+            }
+            let mut pts = o.positions().to_vec();
+            minimise_band_confined(&mut pts, &init::strata(t), &band, |it, _| progress(12 + it, total))?;
+            return Ok(pts);
         }
         _ => unreachable!("checked above"),
     }

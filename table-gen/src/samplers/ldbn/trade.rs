@@ -127,6 +127,7 @@ pub fn shipped_rows() -> Vec<(&'static str, TradeRow)> {
         ("ldbn-balanced64", measure_row(&bluegrid::ldbn::BALANCED64)),
         ("ldbn-pushpull", measure_row(&bluegrid::ldbn::PUSHPULL)),
         ("ldbn-lloydfpo", measure_row(&bluegrid::ldbn::LLOYDFPO)),
+        ("ldbn-step", measure_row(&bluegrid::ldbn::STEP)),
         ("P_vdC (m = 1, no table)", measure_row(&bluegrid::ldbn::PVDC)),
     ]
 }
@@ -140,7 +141,7 @@ pub const AUTHORS_4096: (f64, f64, f64) = (0.00142, 0.847, 0.50);
 /// (windows at the origin) and at 4,096 from a random origin, beside the
 /// authors' figures, as markdown.
 pub fn profiles_markdown() -> String {
-    use bluegrid::ldbn::{BALANCED, BALANCED64, LLOYDFPO, PUSHPULL};
+    use bluegrid::ldbn::{BALANCED, BALANCED64, LLOYDFPO, PUSHPULL, STEP};
     use std::fmt::Write as _;
     let win = |l: &Ldbn<'_>, origin: [u32; 2], k: u32| {
         let w = Window::square(origin, k).expect("non-empty");
@@ -148,23 +149,25 @@ pub fn profiles_markdown() -> String {
     };
     let star = crate::analysis::discrepancy::star_discrepancy;
     let mut s = String::from(
-        "| table | t | m | bytes | D* 1,024 | D* 2,500 | D* 4,096 | D* 16,384 | D* 4,096, random origin | ν_eff 4,096 | dmin 4,096 (plane) |\n\
-         |---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+        "| table | t | m | bytes | D* 1,024 | D* 2,500 | D* 4,096 | D* 16,384 | D* 4,096, random origin | ν_eff 4,096 | dmin 4,096 (plane) | step band power |\n\
+         |---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
     );
     let (ad, an, am) = AUTHORS_4096;
-    let _ = writeln!(s, "| thesis authors (BNOT reference) | 128 | 16 | 16384 | | | {ad:.5} | | | {an:.3} | {am:.2} |");
+    let _ =
+        writeln!(s, "| thesis authors (BNOT reference) | 128 | 16 | 16384 | | | {ad:.5} | | | {an:.3} | {am:.2} | |");
     let random = Window::random(5, [64, 64]).expect("non-empty").origin();
     for (name, l) in [
         ("ldbn-balanced (default)", BALANCED),
         ("ldbn-balanced64", BALANCED64),
         ("ldbn-pushpull", PUSHPULL),
         ("ldbn-lloydfpo", LLOYDFPO),
+        ("ldbn-step", STEP),
     ] {
         let w64 = win(&l, [0, 0], 64);
         let e = crate::analysis::eval::evaluate(&w64, Domain::UNIT_PLANE, 384);
         let _ = writeln!(
             s,
-            "| {name} | {} | {} | {} | {:.5} | {:.5} | {:.5} | {:.5} | {:.5} | {:.3} | {:.2} |",
+            "| {name} | {} | {} | {} | {:.5} | {:.5} | {:.5} | {:.5} | {:.5} | {:.3} | {:.2} | {:.3} |",
             l.table_size(),
             l.chunk(),
             l.table_bytes(),
@@ -174,10 +177,24 @@ pub fn profiles_markdown() -> String {
             star(&win(&l, [0, 0], 128)),
             star(&win(&l, random, 64)),
             e.nu_eff,
-            e.spatial.map_or(f64::NAN, |s| s.dmin)
+            e.spatial.map_or(f64::NAN, |s| s.dmin),
+            step_band_power(&l)
         );
     }
+    s.push_str(
+        "\nStep band power: the mean periodogram of one table period (t × t points on the torus) over \
+         0 < |k| < 0.85·√n, the band the Step target empties; 0 is the target, 1 white noise.\n",
+    );
     s
+}
+
+/// Mean periodogram power of one table period over the Step profile's
+/// band ([`STEP_BAND`]): 0 on target, 1 for white noise.
+pub fn step_band_power(l: &Ldbn<'_>) -> f64 {
+    let t = l.table_size();
+    let w = Window::square([0, 0], t).expect("non-empty");
+    let period: Vec<Point> = (0..t * t).map(|q| l.point_f64(&w, q % t, q / t)).collect();
+    crate::optimise::spectral::band_power(&period, STEP_BAND.cutoff)
 }
 
 /// Markdown for the trade study.
@@ -194,4 +211,50 @@ pub fn trade_markdown(rows: &[TradeRow]) -> String {
         );
     }
     s
+}
+
+/// The radial power spectrum of one table period of the Step profile
+/// beside its target (0 below the cut-off, 1 above) and two other
+/// profiles, as a labelled chart at `path`. Returns the Step profile's
+/// RMS distance to the target over 0 < |k| ≤ 2·√n.
+pub fn step_spectrum_png(path: &std::path::Path) -> Result<f64, String> {
+    use crate::analysis::chart::{lines_png, Series};
+    use crate::analysis::spectrum::spectrum;
+    use bluegrid::ldbn::{BALANCED, PUSHPULL, STEP};
+    let period = |l: &Ldbn<'_>| {
+        let t = l.table_size();
+        let w = Window::square([0, 0], t).expect("non-empty");
+        (0..t * t).map(|q| l.point_f64(&w, q % t, q / t)).collect::<Vec<Point>>()
+    };
+    let cut = STEP_BAND.cutoff;
+    let mut series = Vec::new();
+    let mut distance = 0.0;
+    for (name, l) in [("ldbn-step", STEP), ("ldbn-balanced (default)", BALANCED), ("ldbn-pushpull", PUSHPULL)] {
+        let pts = period(&l);
+        let root = (pts.len() as f64).sqrt();
+        let s = spectrum(&pts, (2.0 * root) as usize);
+        let curve: Vec<(f64, f64)> = s.radial.iter().enumerate().skip(1).map(|(b, &p)| (b as f64 / root, p)).collect();
+        if name == "ldbn-step" {
+            let target = |r: f64| if r < cut { 0.0 } else { 1.0 };
+            let sq: f64 = curve.iter().map(|&(r, p)| (p - target(r)).powi(2)).sum();
+            distance = (sq / curve.len() as f64).sqrt();
+        }
+        series.push(Series { name, points: curve, dashed: false });
+    }
+    series.push(Series {
+        name: "Step target (Heck et al. 2013)",
+        points: vec![(0.0, 0.0), (cut, 0.0), (cut, 1.0), (2.0, 1.0)],
+        dashed: true,
+    });
+    lines_png(
+        path,
+        "LDBN radial power spectrum: the Step profile against its target",
+        [
+            "frequency |k| / √n (one table period, n = 16,384 points on the torus)",
+            "radial mean power P(k) (white noise = 1)",
+        ],
+        &format!("Step profile RMS distance to the target over 0 < |k| ≤ 2√n: {distance:.3}. Rings of integer |k|."),
+        &series,
+    )?;
+    Ok(distance)
 }
