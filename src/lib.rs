@@ -69,9 +69,9 @@
 //! ## Features: build only what a scene needs
 //!
 //! Each baked table is a Cargo feature named `<sampler>-<profile>`
-//! (`ldbn-pushpull`, `ldbn-lloydfpo`, `aa-pushpull`, `aa-fpo`, `aa-step`,
-//! `art-lloydfpo` by default; `aa-fpo16`, `aa-fpo32`, `aa-fpo128` on
-//! request). With `default-features = false` and one feature, a build
+//! (`ldbn-balanced`, `ldbn-balanced64`, `ldbn-step`, `ldbn-pushpull`,
+//! `ldbn-lloydfpo`, `aa-pushpull`, `aa-fpo`, `aa-step`, `art-lloydfpo` by
+//! default; `aa-fpo16`, `aa-fpo32`, `aa-fpo128` on request). With `default-features = false` and one feature, a build
 //! carries exactly that table; [`tables::COMPILED_TABLES`] lists them.
 //!
 //! ## Conventions

@@ -245,15 +245,6 @@ pub fn run(opts: &ReportOptions, show_progress: bool) -> Result<PathBuf, String>
              ν_eff and dmin of the 128×128 window. `report --full` adds the t × m study from optimised references.\n\n",
             crate::samplers::ldbn::profiles_markdown()
         );
-        let png = opts.out.join("ldbn-step-spectrum.png");
-        let distance = crate::samplers::ldbn::step_spectrum_png(&png)?;
-        let _ = writeln!(
-            s,
-            "### The Step profile's spectrum\n\n![radial power of ldbn-step against its target]({})\n\n\
-             RMS distance of `ldbn-step`'s radial power to the Step target over 0 < |k| ≤ 2√n: {distance:.3} \
-             (the blue-noise peak just above the cut-off counts against it).\n",
-            png.file_name().and_then(|f| f.to_str()).unwrap_or_default()
-        );
         let table: Vec<_> = rows.iter().map(|(_, r)| r.clone()).collect();
         let md = crate::samplers::ldbn::trade_markdown(&table);
         // Name each row: the markdown is per (t, m).
@@ -263,6 +254,15 @@ pub fn run(opts: &ReportOptions, show_progress: bool) -> Result<PathBuf, String>
         for ((name, _), line) in rows.iter().zip(lines) {
             let _ = writeln!(s, "| {name} {line}");
         }
+        let png = opts.out.join("ldbn-step-spectrum.png");
+        let distance = crate::samplers::ldbn::step_spectrum_png(&png)?;
+        let _ = writeln!(
+            s,
+            "\n### The Step profile's spectrum\n\n![radial power of ldbn-step against its target]({})\n\n\
+             RMS distance of `ldbn-step`'s radial power to the Step target over 0 < |k| ≤ 2√n: {distance:.3} \
+             (the blue-noise peak just above the cut-off counts against it).\n",
+            png.file_name().and_then(|f| f.to_str()).unwrap_or_default()
+        );
         s
     };
     section("LDBN trade", &mut t);
