@@ -285,5 +285,45 @@ fn per_point(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, batched, large_window, per_point);
+/// LDBN points warped onto the disk and the cosine-weighted hemisphere
+/// (feature `libm`), beside the raw fill of the same window.
+#[cfg(feature = "libm")]
+fn warps(c: &mut Criterion) {
+    use bluegrid::warp;
+    let mut g = c.benchmark_group("warp");
+    g.throughput(Throughput::Elements(BATCH as u64));
+    let w = Window::random(3, [64, 64]).unwrap();
+    let mut buf = vec![[0.0f32; 2]; BATCH];
+    let mut dirs = vec![[0.0f32; 3]; BATCH];
+    g.bench_function("ldbn_fill_only", |b| {
+        b.iter(|| {
+            BALANCED.fill(black_box(&w), &mut buf);
+            black_box(&buf);
+        })
+    });
+    g.bench_function("ldbn_disk_concentric", |b| {
+        b.iter(|| {
+            BALANCED.fill(black_box(&w), &mut buf);
+            for p in buf.iter_mut() {
+                *p = warp::disk_concentric(*p);
+            }
+            black_box(&buf);
+        })
+    });
+    g.bench_function("ldbn_hemisphere_cosine", |b| {
+        b.iter(|| {
+            BALANCED.fill(black_box(&w), &mut buf);
+            for (d, p) in dirs.iter_mut().zip(&buf) {
+                *d = warp::hemisphere_cosine(*p);
+            }
+            black_box(&dirs);
+        })
+    });
+    g.finish();
+}
+
+#[cfg(not(feature = "libm"))]
+fn warps(_: &mut Criterion) {}
+
+criterion_group!(benches, batched, large_window, per_point, warps);
 criterion_main!(benches);

@@ -15,6 +15,7 @@
 //! | scattering objects over an unbounded world (trees, rocks, stars) | [`aa`] | non-periodic blue noise at any `i64` coordinate, exact; adjacent windows tile without seams |
 //! | stippling, importance sampling, progressive refinement | [`art`] | one sample per tile at any depth, ordered for progressive use; adaptive to a density |
 //! | no table at all | [`ldbn::LdbnHashed`], [`ldbn::PVDC`] | low discrepancy from a hash or the plain van der Corput template |
+//! | disks, hemispheres, spheres, triangles, annuli | `warp` (feature `libm`) | measure-preserving maps from the unit square, so stratification carries over |
 //!
 //! The README beside this crate's manifest measures every sampler's speed
 //! and quality side by side (sections *Speed*, *The speed/accuracy trade*
@@ -118,6 +119,8 @@ pub mod aa;
 pub mod art;
 pub mod ldbn;
 pub mod parts;
+#[cfg(feature = "libm")]
+pub mod warp;
 
 /// The tables compiled into this build (see the crate docs on features).
 ///

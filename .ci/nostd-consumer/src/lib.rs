@@ -215,3 +215,35 @@ mod art {
         n
     }
 }
+
+#[cfg(feature = "warp")]
+mod warps {
+    use bluegrid::warp;
+
+    #[no_mangle]
+    pub extern "C" fn bluegrid_warp_disk(u: &[f32; 2], out: &mut [f32; 2]) {
+        *out = warp::disk_concentric(*u);
+    }
+
+    #[no_mangle]
+    pub extern "C" fn bluegrid_warp_hemispheres(u: &[f32; 2], out: &mut [[f32; 3]; 2]) -> f32 {
+        *out = [warp::hemisphere_uniform(*u), warp::hemisphere_cosine(*u)];
+        warp::hemisphere_cosine_pdf(out[1][2])
+    }
+
+    #[no_mangle]
+    pub extern "C" fn bluegrid_warp_sphere_triangle(u: &[f32; 2], out: &mut [[f32; 3]; 2]) {
+        *out = [warp::sphere_uniform(*u), warp::triangle_uniform(*u)];
+    }
+
+    #[no_mangle]
+    pub extern "C" fn bluegrid_warp_annulus(inner: f32, outer: f32, u: &[f32; 2], out: &mut [f32; 2]) -> bool {
+        match warp::Annulus::new(inner, outer) {
+            Ok(a) => {
+                *out = a.sample(*u);
+                true
+            }
+            Err(_) => false,
+        }
+    }
+}
