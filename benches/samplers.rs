@@ -274,6 +274,17 @@ fn per_point(c: &mut Criterion) {
             black_box(BALANCED.point_f32(&w, k & 0xffff, k >> 16))
         })
     });
+    // The pixel sampler: a 1920×1080 frame at 16 spp, sample 0 (one LDBN
+    // lookup) and sample 5 (a second lookup in the finer window).
+    let pixels = bluegrid::pixel::PixelSampler::new(&BALANCED, [1920, 1080], 16, 1).unwrap();
+    for index in [0u32, 5] {
+        g.bench_function(format!("pixel_sampler_1920x1080_16spp_index{index}"), |b| {
+            b.iter(|| {
+                k = k.wrapping_mul(747_796_405).wrapping_add(2_891_336_453);
+                black_box(pixels.sample_2d([k % 1920, (k >> 16) % 1080], index, 0))
+            })
+        });
+    }
     // The same over a 1920×1080 pixel grid (both sides not powers of two).
     let frame = Window::new([0, 0], [1920, 1080]).unwrap();
     g.bench_function("ldbn_balanced_random_access_1920x1080", |b| {

@@ -308,13 +308,7 @@ impl Rect {
     }
 }
 
-/// SplitMix64: seeds the random origin and shift.
-const fn splitmix(mut z: u64) -> u64 {
-    z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    z ^ (z >> 31)
-}
+use crate::parts::splitmix64 as splitmix;
 
 impl Window {
     /// `size[0]`×`size[1]` (W×H) strata starting at stratum `origin`;

@@ -15,6 +15,7 @@
 //! | scattering objects over an unbounded world (trees, rocks, stars) | [`aa`] | non-periodic blue noise at any `i64` coordinate, exact; adjacent windows tile without seams |
 //! | stippling, importance sampling, progressive refinement | [`art`] | one sample per tile at any depth, ordered for progressive use; adaptive to a density |
 //! | no table at all | [`ldbn::LdbnHashed`], [`ldbn::PVDC`] | low discrepancy from a hash or the plain van der Corput template |
+//! | a renderer's per-pixel samples (any W×H, any spp) | [`pixel::PixelSampler`] | stateless `sample_2d(pixel, index, pair)`: LDBN between pixels at 1 spp, every power-of-two prefix stratified inside a pixel |
 //! | disks, hemispheres, spheres, triangles, annuli | `warp` (feature `libm`) | measure-preserving maps from the unit square, so stratification carries over |
 //!
 //! The README beside this crate's manifest measures every sampler's speed
@@ -119,6 +120,7 @@ pub mod aa;
 pub mod art;
 pub mod ldbn;
 pub mod parts;
+pub mod pixel;
 #[cfg(feature = "libm")]
 pub mod warp;
 

@@ -97,3 +97,20 @@ pub const fn thue_morse_window(x: u32, n: u32) -> u32 {
     // LSB-first window to MSB-first string.
     bits.reverse_bits() >> (32 - n)
 }
+
+/// SplitMix64 (Steele, Lea & Flood 2014): a bijective 64-bit mix, how every
+/// sampler turns a `u64` seed into origins, shifts and scrambles.
+///
+/// ```
+/// use bluegrid::parts::splitmix64;
+/// assert_ne!(splitmix64(1), splitmix64(2));
+/// assert_eq!(splitmix64(0), 0xe220_a839_7b1d_cdaf);
+/// ```
+#[inline]
+#[must_use]
+pub const fn splitmix64(mut z: u64) -> u64 {
+    z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}

@@ -181,3 +181,33 @@ fn eval_refuses_bad_files_and_options() {
     let j = run(&["eval", &three, "--plane", "--json"], Duration::from_secs(10));
     assert!(!j.stdout.contains("NaN"), "{}", j.stdout);
 }
+
+#[test]
+fn pixels_refuses_absurd_grids_and_prints_image_plane_samples() {
+    for v in ABSURD {
+        refused(&["pixels", "--width", v, "--height", "4"]);
+        refused(&["pixels", "--width", "4", "--height", v]);
+        refused(&["pixels", "--width", "4", "--height", "4", "--spp", v]);
+    }
+    refused(&["pixels", "--width", "4", "--height", "4", "--spp", "70000"]);
+    refused(&["pixels", "--width", "4", "--height", "4", "--spp", "4", "--index", "4"]);
+    refused(&["pixels", "--width", "100000", "--height", "100000"]);
+    refused(&["pixels", "--width", "4"]);
+    let r = run(&["pixels", "--width", "5", "--height", "3", "--spp", "4"], Duration::from_secs(10));
+    let pts: Vec<[f64; 2]> = r
+        .stdout
+        .lines()
+        .map(|l| {
+            let mut it = l.split(' ').map(|v| v.parse::<f64>().unwrap());
+            [it.next().unwrap(), it.next().unwrap()]
+        })
+        .collect();
+    assert_eq!(pts.len(), 5 * 3 * 4);
+    for (q, p) in pts.iter().enumerate() {
+        let pixel = q / 4;
+        assert_eq!([p[0] as usize, p[1] as usize], [pixel % 5, pixel / 5], "line {q}: {p:?}");
+    }
+    let one = run(&["pixels", "--width", "5", "--height", "3", "--spp", "4", "--index", "2"], Duration::from_secs(10));
+    let every: Vec<&str> = r.stdout.lines().skip(2).step_by(4).collect();
+    assert_eq!(one.stdout.lines().collect::<Vec<_>>(), every);
+}

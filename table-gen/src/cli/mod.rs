@@ -7,6 +7,7 @@
 
 pub mod frontier;
 pub mod measure;
+pub mod pixels;
 pub mod points;
 pub mod pushpull;
 pub mod report;
@@ -28,6 +29,8 @@ struct Cli {
 enum Command {
     /// Print N points of a sampler, one `x y` per line, exactly.
     Points(points::PointsArgs),
+    /// A renderer's pixel samples, `x y` per line in image-plane coordinates.
+    Pixels(pixels::PixelsArgs),
     /// Measure a point file (`x y` per line in [0,1)²).
     Eval(measure::EvalArgs),
     /// Push-pull blue-noise optimisation (thesis ch. 6) on the unit torus.
@@ -59,6 +62,7 @@ pub fn run<I: IntoIterator<Item = T>, T: Into<OsString> + Clone>(args: I) -> Res
     match cli.command {
         None => report::run_cli(report::ReportArgs::default()),
         Some(Command::Points(a)) => points::run(a),
+        Some(Command::Pixels(a)) => pixels::run(a),
         Some(Command::Eval(a)) => measure::run(a),
         Some(Command::Pushpull(a)) => pushpull::run(a),
         Some(Command::Ldbn(a)) => tables::ldbn(a),

@@ -1,0 +1,233 @@
+//! A stateless pixel sampler for renderers: `sample_2d(pixel, index, pair)`
+//! on any W×H grid at any sample count per pixel, in the shape of pbrt-v4's
+//! `Sampler::Get2D`, with a per-frame reseed.
+//!
+//! * **Between pixels, sample 0 is LDBN.** Sample 0 of every pixel is the
+//!   LDBN point of that pixel's stratum in a W×H window at a seeded random
+//!   origin: at 1 spp the image's samples are one low-discrepancy
+//!   blue-noise set, so the error is blue noise.
+//! * **Inside a pixel, every power-of-two prefix is stratified.** With L
+//!   levels (4^L ≥ spp), sample i lies in sub-cell (t ⊕ a(i)) of the
+//!   2^L × 2^L grid of the pixel, where t is sample 0's sub-cell and a(i)
+//!   reads i's base-4 digits, lowest first, as the top bits of the cell
+//!   (digit 0, 1, 2, 3 → quadrant (0,0), (1,1), (1,0), (0,1)). So the first
+//!   4^m samples hold one point in each cell of the 2^m × 2^m grid, and the
+//!   first 2·4^m one in each cell of the 2^(m+1) × 2^m and the 2^m × 2^(m+1)
+//!   grids; a renderer that stops early keeps a stratified prefix. Inside
+//!   its sub-cell sample i takes the LDBN point of a second, finer window
+//!   (W·2^L × H·2^L strata), so the samples of all pixels at one level are
+//!   blue noise too.
+//! * **Pairs are decorrelated** (pbrt's padding): each dimension pair seeds
+//!   its own window origins. [`PixelSampler::with_frame`] reseeds everything
+//!   for the next frame.
+//! * **The odd dimension**: [`PixelSampler::sample_1d`] is a per-pixel,
+//!   per-dimension digitally shifted van der Corput sequence, stratified for
+//!   every power-of-two prefix.
+//!
+//! ```
+//! # #[cfg(feature = "ldbn-balanced")] {
+//! use bluegrid::ldbn::BALANCED;
+//! use bluegrid::pixel::PixelSampler;
+//! let sampler = PixelSampler::new(&BALANCED, [1920, 1080], 16, 7).unwrap();
+//! let frame = sampler.with_frame(3);
+//! let [u, v] = frame.sample_2d([100, 200], 5, 0).unwrap(); // pixel, sample, pair
+//! assert!((0.0..1.0).contains(&u) && (0.0..1.0).contains(&v));
+//! let lens = frame.sample_2d([100, 200], 5, 1).unwrap(); // another pair
+//! assert_ne!([u, v], lens);
+//! # }
+//! ```
+
+use crate::ldbn::Ldbn;
+use crate::parts::{splitmix64, to_f32};
+
+/// Why a pixel sampler could not be built or could not sample.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PixelError {
+    /// A grid side of 0.
+    EmptyGrid,
+    /// Samples per pixel must be in 1..=[`PixelSampler::MAX_SPP`].
+    BadSampleCount,
+    /// W·2^L or H·2^L (L levels for the sample count) exceeds 2³², so
+    /// pixels would share strata.
+    GridTooLarge,
+    /// The pixel lies outside the grid.
+    PixelOutside,
+    /// The sample index is not below the sample count.
+    IndexOutside,
+}
+
+impl core::fmt::Display for PixelError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(match self {
+            PixelError::EmptyGrid => "a pixel grid needs a width and a height of at least 1",
+            PixelError::BadSampleCount => "samples per pixel must be between 1 and 65,536",
+            PixelError::GridTooLarge => "the grid times the per-pixel subdivision exceeds 2^32 strata per side",
+            PixelError::PixelOutside => "the pixel lies outside the grid",
+            PixelError::IndexOutside => "the sample index is not below the samples per pixel",
+        })
+    }
+}
+
+impl core::error::Error for PixelError {}
+
+/// The sampler: an LDBN table, a grid, a sample count and a seed. `Copy`.
+#[derive(Clone, Copy, Debug)]
+pub struct PixelSampler<'a> {
+    ldbn: Ldbn<'a>,
+    size: [u32; 2],
+    spp: u32,
+    levels: u32,
+    seed: u64,
+}
+
+/// Salts that keep the coarse window, the fine window, the 1D sequence and
+/// frames apart when they are derived from one seed.
+const FINE: u64 = 0x6a09_e667_f3bc_c908;
+const ONE_D: u64 = 0xbb67_ae85_84ca_a73b;
+const FRAME: u64 = 0x3c6e_f372_fe94_f82b;
+
+/// (a, b): the sub-cell offsets of sample `i` on a 2^levels grid, digit k of
+/// i (base 4, lowest first) giving bit levels − 1 − k.
+#[inline(always)]
+const fn digits(i: u32, levels: u32) -> [u32; 2] {
+    let (mut a, mut b, mut k) = (0, 0, 0);
+    while k < levels {
+        let d = (i >> (2 * k)) & 3;
+        a |= ((d ^ (d >> 1)) & 1) << (levels - 1 - k);
+        b |= (d & 1) << (levels - 1 - k);
+        k += 1;
+    }
+    [a, b]
+}
+
+impl<'a> PixelSampler<'a> {
+    /// The largest sample count per pixel: 4⁸ (8 levels of subdivision).
+    pub const MAX_SPP: u32 = 1 << 16;
+
+    /// A sampler for a `size` = [W, H] grid with `spp` samples per pixel
+    /// from the LDBN table `ldbn`.
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-balanced")] {
+    /// use bluegrid::ldbn::BALANCED;
+    /// use bluegrid::pixel::{PixelError, PixelSampler};
+    /// assert!(PixelSampler::new(&BALANCED, [640, 480], 8, 1).is_ok());
+    /// assert_eq!(PixelSampler::new(&BALANCED, [0, 480], 8, 1).err(), Some(PixelError::EmptyGrid));
+    /// assert_eq!(PixelSampler::new(&BALANCED, [640, 480], 0, 1).err(), Some(PixelError::BadSampleCount));
+    /// assert_eq!(PixelSampler::new(&BALANCED, [1 << 31, 1], 4, 1).err(), Some(PixelError::GridTooLarge));
+    /// # }
+    /// ```
+    pub const fn new(ldbn: &Ldbn<'a>, size: [u32; 2], spp: u32, seed: u64) -> Result<PixelSampler<'a>, PixelError> {
+        if size[0] == 0 || size[1] == 0 {
+            return Err(PixelError::EmptyGrid);
+        }
+        if spp == 0 || spp > Self::MAX_SPP {
+            return Err(PixelError::BadSampleCount);
+        }
+        // L = ⌈log₄ spp⌉.
+        let levels = (32 - (spp - 1).leading_zeros()).div_ceil(2);
+        if (size[0] as u64) << levels > 1 << 32 || (size[1] as u64) << levels > 1 << 32 {
+            return Err(PixelError::GridTooLarge);
+        }
+        Ok(PixelSampler { ldbn: *ldbn, size, spp, levels, seed })
+    }
+
+    /// The same sampler reseeded for frame `frame`: every sample changes,
+    /// every property holds.
+    #[must_use]
+    pub const fn with_frame(self, frame: u64) -> PixelSampler<'a> {
+        PixelSampler { seed: splitmix64(self.seed ^ splitmix64(frame ^ FRAME)), ..self }
+    }
+
+    /// Grid size [W, H].
+    #[must_use]
+    pub const fn size(&self) -> [u32; 2] {
+        self.size
+    }
+
+    /// Samples per pixel.
+    #[must_use]
+    pub const fn spp(&self) -> u32 {
+        self.spp
+    }
+
+    const fn check(&self, pixel: [u32; 2], index: u32) -> Result<(), PixelError> {
+        if pixel[0] >= self.size[0] || pixel[1] >= self.size[1] {
+            Err(PixelError::PixelOutside)
+        } else if index >= self.spp {
+            Err(PixelError::IndexOutside)
+        } else {
+            Ok(())
+        }
+    }
+
+    /// Sample `index` of `pixel` for dimension pair `pair`, in the pixel's
+    /// own `[0, 1)²` (add the pixel's corner for image-plane coordinates).
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-balanced")] {
+    /// use bluegrid::ldbn::BALANCED;
+    /// use bluegrid::pixel::{PixelError, PixelSampler};
+    /// let s = PixelSampler::new(&BALANCED, [4, 4], 4, 9).unwrap();
+    /// // The 4 samples of a pixel: one per quadrant.
+    /// let mut quadrants: Vec<_> =
+    ///     (0..4).map(|i| s.sample_2d([1, 2], i, 0).unwrap()).map(|[u, v]| ((u * 2.0) as u32, (v * 2.0) as u32)).collect();
+    /// quadrants.sort();
+    /// assert_eq!(quadrants, [(0, 0), (0, 1), (1, 0), (1, 1)]);
+    /// assert_eq!(s.sample_2d([4, 0], 0, 0), Err(PixelError::PixelOutside));
+    /// assert_eq!(s.sample_2d([0, 0], 4, 0), Err(PixelError::IndexOutside));
+    /// # }
+    /// ```
+    pub const fn sample_2d(&self, pixel: [u32; 2], index: u32, pair: u32) -> Result<[f32; 2], PixelError> {
+        if let Err(e) = self.check(pixel, index) {
+            return Err(e);
+        }
+        let [u, v] = self.fixed_2d(pixel, index, pair);
+        Ok([to_f32(u), to_f32(v)])
+    }
+
+    /// [`PixelSampler::sample_2d`] in 32-bit fixed point (value / 2³²),
+    /// for a valid pixel and index.
+    const fn fixed_2d(&self, [x, y]: [u32; 2], index: u32, pair: u32) -> [u32; 2] {
+        // One mix per window: the pair's coarse origin, and (index ≥ 1) the
+        // fine one mixed from it.
+        let h = splitmix64(self.seed ^ (pair as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15));
+        let o = self.ldbn.offsets((h as u32).wrapping_add(x), ((h >> 32) as u32).wrapping_add(y));
+        if index == 0 {
+            return o;
+        }
+        // index ≥ 1 implies spp ≥ 2, so 1 ≤ L ≤ 8.
+        let l = self.levels;
+        let [a, b] = digits(index, l);
+        let (cx, cy) = ((o[0] >> (32 - l)) ^ a, (o[1] >> (32 - l)) ^ b);
+        let f = splitmix64(h ^ FINE);
+        let fo =
+            self.ldbn.offsets((f as u32).wrapping_add((x << l) | cx), ((f >> 32) as u32).wrapping_add((y << l) | cy));
+        [(cx << (32 - l)) | (fo[0] >> l), (cy << (32 - l)) | (fo[1] >> l)]
+    }
+
+    /// Sample `index` of `pixel` for the single dimension `dim`, in
+    /// `[0, 1)`: the van der Corput sequence with a per-pixel, per-dimension
+    /// digital shift, so its first 2^k values fall one in each 2^−k interval.
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-balanced")] {
+    /// use bluegrid::ldbn::BALANCED;
+    /// use bluegrid::pixel::PixelSampler;
+    /// let s = PixelSampler::new(&BALANCED, [8, 8], 8, 2).unwrap();
+    /// let mut halves = [0; 2];
+    /// for i in 0..2 {
+    ///     halves[(s.sample_1d([3, 3], i, 4).unwrap() * 2.0) as usize] += 1;
+    /// }
+    /// assert_eq!(halves, [1, 1]);
+    /// # }
+    /// ```
+    pub const fn sample_1d(&self, pixel: [u32; 2], index: u32, dim: u32) -> Result<f32, PixelError> {
+        if let Err(e) = self.check(pixel, index) {
+            return Err(e);
+        }
+        let key = splitmix64(self.seed ^ ONE_D ^ splitmix64(dim as u64));
+        let h = splitmix64(key ^ (((pixel[1] as u64) << 32) | pixel[0] as u64));
+        Ok(to_f32(index.reverse_bits() ^ h as u32))
+    }
+}
