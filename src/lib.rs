@@ -118,6 +118,7 @@ macro_rules! table_profile {
 
 pub mod aa;
 pub mod art;
+mod integrations;
 pub mod ldbn;
 pub mod parts;
 pub mod pixel;

@@ -114,7 +114,7 @@ impl<'a> PixelSampler<'a> {
     /// assert!(PixelSampler::new(&BALANCED, [640, 480], 8, 1).is_ok());
     /// assert_eq!(PixelSampler::new(&BALANCED, [0, 480], 8, 1).err(), Some(PixelError::EmptyGrid));
     /// assert_eq!(PixelSampler::new(&BALANCED, [640, 480], 0, 1).err(), Some(PixelError::BadSampleCount));
-    /// assert_eq!(PixelSampler::new(&BALANCED, [1 << 31, 1], 4, 1).err(), Some(PixelError::GridTooLarge));
+    /// assert_eq!(PixelSampler::new(&BALANCED, [u32::MAX, 1], 4, 1).err(), Some(PixelError::GridTooLarge));
     /// # }
     /// ```
     pub const fn new(ldbn: &Ldbn<'a>, size: [u32; 2], spp: u32, seed: u64) -> Result<PixelSampler<'a>, PixelError> {

@@ -55,6 +55,19 @@ mod ldbn {
         Some(if shift != 0 { w.with_shift(shift) } else { w })
     }
 
+    /// A renderer's pixel sample (2D and 1D), as a shader would call it.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_pixel_sample(size: &[u32; 2], spp: u32, px: &[u32; 2], i: u32, pair: u32, out: &mut [f32; 3]) -> bool {
+        let Ok(s) = bluegrid::pixel::PixelSampler::new(&L, *size, spp, 7) else { return false };
+        match (s.with_frame(pair as u64).sample_2d(*px, i, pair), s.sample_1d(*px, i, pair)) {
+            (Ok([u, v]), Ok(w)) => {
+                *out = [u, v, w];
+                true
+            }
+            _ => false,
+        }
+    }
+
     /// One point of any window, as firmware would call it per sample.
     #[no_mangle]
     pub extern "C" fn bluegrid_ldbn_point(x: u32, y: u32, size: u32, i: u32, j: u32, out: &mut [f32; 2]) -> bool {
@@ -234,6 +247,12 @@ mod warps {
     #[no_mangle]
     pub extern "C" fn bluegrid_warp_sphere_triangle(u: &[f32; 2], out: &mut [[f32; 3]; 2]) {
         *out = [warp::sphere_uniform(*u), warp::triangle_uniform(*u)];
+    }
+
+    #[no_mangle]
+    pub extern "C" fn bluegrid_warp_triangle_point(u: &[f32; 2], corners: &[[f32; 3]; 3], out: &mut [f32; 3]) {
+        let c = corners.map(glam::Vec3::from);
+        *out = warp::vec::triangle_point(glam::Vec2::from(*u), c).to_array();
     }
 
     #[no_mangle]

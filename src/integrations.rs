@@ -1,0 +1,141 @@
+//! Optional integrations, each behind its own feature: `glam` vector
+//! outputs and `rand` seeding. Neither changes a single sample: a `glam`
+//! method returns exactly the array method's values, and a `rand` seed is
+//! one `u64` drawn from the generator.
+
+#[cfg(feature = "glam")]
+mod with_glam {
+    use crate::ldbn::{Ldbn, Window};
+    use crate::pixel::{PixelError, PixelSampler};
+    use glam::{DVec2, Vec2};
+
+    impl Ldbn<'_> {
+        /// [`Ldbn::point_f32`] as a `glam::Vec2` (feature `glam`).
+        ///
+        /// ```
+        /// # #[cfg(feature = "ldbn-balanced")] {
+        /// use bluegrid::ldbn::{Window, BALANCED};
+        /// let w = Window::square([0, 0], 8).unwrap();
+        /// assert_eq!(BALANCED.point_vec2(&w, 3, 4).to_array(), BALANCED.point_f32(&w, 3, 4));
+        /// # }
+        /// ```
+        #[must_use]
+        pub fn point_vec2(&self, window: &Window, i: u32, j: u32) -> Vec2 {
+            Vec2::from(self.point_f32(window, i, j))
+        }
+
+        /// [`Ldbn::point_f64`] as a `glam::DVec2` (feature `glam`).
+        #[must_use]
+        pub fn point_dvec2(&self, window: &Window, i: u32, j: u32) -> DVec2 {
+            DVec2::from(self.point_f64(window, i, j))
+        }
+    }
+
+    impl PixelSampler<'_> {
+        /// [`PixelSampler::sample_2d`] as a `glam::Vec2` (feature `glam`).
+        ///
+        /// ```
+        /// # #[cfg(feature = "ldbn-balanced")] {
+        /// use bluegrid::ldbn::BALANCED;
+        /// use bluegrid::pixel::PixelSampler;
+        /// let s = PixelSampler::new(&BALANCED, [64, 64], 4, 1).unwrap();
+        /// assert_eq!(s.sample_vec2([3, 3], 1, 0).unwrap().to_array(), s.sample_2d([3, 3], 1, 0).unwrap());
+        /// # }
+        /// ```
+        pub fn sample_vec2(&self, pixel: [u32; 2], index: u32, pair: u32) -> Result<Vec2, PixelError> {
+            self.sample_2d(pixel, index, pair).map(Vec2::from)
+        }
+    }
+
+    /// The warps on `glam` types (features `glam` and `libm`): the same
+    /// values as [`crate::warp`]'s array functions.
+    ///
+    /// ```
+    /// use bluegrid::warp;
+    /// use glam::Vec2;
+    /// let d = warp::vec::hemisphere_cosine(Vec2::new(0.3, 0.8));
+    /// assert_eq!(d.to_array(), warp::hemisphere_cosine([0.3, 0.8]));
+    /// ```
+    #[cfg(feature = "libm")]
+    pub mod vec {
+        use crate::warp;
+        use glam::{Vec2, Vec3};
+
+        /// [`warp::disk_concentric`].
+        #[must_use]
+        pub fn disk_concentric(u: Vec2) -> Vec2 {
+            Vec2::from(warp::disk_concentric(u.to_array()))
+        }
+        /// [`warp::hemisphere_uniform`].
+        #[must_use]
+        pub fn hemisphere_uniform(u: Vec2) -> Vec3 {
+            Vec3::from(warp::hemisphere_uniform(u.to_array()))
+        }
+        /// [`warp::hemisphere_cosine`].
+        #[must_use]
+        pub fn hemisphere_cosine(u: Vec2) -> Vec3 {
+            Vec3::from(warp::hemisphere_cosine(u.to_array()))
+        }
+        /// [`warp::sphere_uniform`].
+        #[must_use]
+        pub fn sphere_uniform(u: Vec2) -> Vec3 {
+            Vec3::from(warp::sphere_uniform(u.to_array()))
+        }
+        /// [`warp::triangle_uniform`]: the barycentrics as a `Vec3`.
+        #[must_use]
+        pub fn triangle_uniform(u: Vec2) -> Vec3 {
+            Vec3::from(warp::triangle_uniform(u.to_array()))
+        }
+        /// A point of triangle (a, b, c), uniform in area.
+        ///
+        /// ```
+        /// use bluegrid::warp::vec::triangle_point;
+        /// use glam::{Vec2, Vec3};
+        /// let p = triangle_point(Vec2::new(0.2, 0.7), [Vec3::ZERO, Vec3::X, Vec3::Y]);
+        /// assert!(p.x >= 0.0 && p.y >= 0.0 && p.x + p.y <= 1.0 + 1e-6 && p.z == 0.0);
+        /// ```
+        #[must_use]
+        pub fn triangle_point(u: Vec2, [a, b, c]: [Vec3; 3]) -> Vec3 {
+            let [b0, b1, b2] = warp::triangle_uniform(u.to_array());
+            a * b0 + b * b1 + c * b2
+        }
+    }
+}
+
+#[cfg(all(feature = "glam", feature = "libm"))]
+pub use with_glam::vec;
+
+#[cfg(feature = "rand")]
+mod with_rand {
+    use crate::ldbn::{LdbnError, Window};
+    use crate::pixel::{PixelError, PixelSampler};
+    use rand_core::RngCore;
+
+    impl Window {
+        /// [`Window::random`] seeded from `rng` (feature `rand`): one
+        /// `next_u64`.
+        ///
+        /// ```
+        /// use bluegrid::ldbn::Window;
+        /// use rand::{rngs::SmallRng, SeedableRng};
+        /// let mut rng = SmallRng::seed_from_u64(5);
+        /// let (a, b) = (Window::random_from(&mut rng, [64, 64]).unwrap(), Window::random_from(&mut rng, [64, 64]).unwrap());
+        /// assert_ne!(a.origin(), b.origin());
+        /// ```
+        pub fn random_from<R: RngCore + ?Sized>(rng: &mut R, size: [u32; 2]) -> Result<Window, LdbnError> {
+            Window::random(rng.next_u64(), size)
+        }
+    }
+
+    impl<'a> PixelSampler<'a> {
+        /// [`PixelSampler::new`] seeded from `rng` (feature `rand`).
+        pub fn from_rng<R: RngCore + ?Sized>(
+            ldbn: &crate::ldbn::Ldbn<'a>,
+            size: [u32; 2],
+            spp: u32,
+            rng: &mut R,
+        ) -> Result<PixelSampler<'a>, PixelError> {
+            PixelSampler::new(ldbn, size, spp, rng.next_u64())
+        }
+    }
+}
