@@ -16,6 +16,9 @@ mod codegen;
 #[path = "build/format.rs"]
 #[allow(dead_code)]
 mod format;
+#[path = "build/spacing.rs"]
+#[allow(dead_code)]
+mod spacing;
 
 use std::path::{Path, PathBuf};
 

@@ -70,6 +70,20 @@ fn batched(c: &mut Criterion) {
             black_box(&buf);
         })
     });
+    // Scatter in world units: a 64×64-strata world rectangle (≈4,096
+    // points at 6 m spacing), f64 world coordinates.
+    let trees = bluegrid::scatter::Scatter::with_spacing(&BALANCED, 6.0, 1).unwrap();
+    let side = 64.0 * trees.step();
+    let rect = bluegrid::scatter::WorldRect::new([1000.0, -500.0], [1000.0 + side, -500.0 + side]).unwrap();
+    let mut world = vec![[0.0f64; 2]; 2 * BATCH];
+    let count = trees.fill(&rect, &mut world).unwrap().0;
+    g.throughput(Throughput::Elements(count as u64));
+    g.bench_function(BenchmarkId::new("scatter_ldbn_balanced_world", count), |b| {
+        b.iter(|| {
+            black_box(trees.fill(black_box(&rect), &mut world).unwrap());
+        })
+    });
+    g.throughput(Throughput::Elements(BATCH as u64));
     let hashed = LdbnHashed::new(16, 7).unwrap();
     g.bench_function(BenchmarkId::new("ldbn_hashed_alg4_1", BATCH), |b| {
         b.iter(|| {

@@ -77,6 +77,11 @@ pub fn generate(sources: &[Source<'_>], regenerate: impl Fn(&Table) -> String) -
             let _ = writeln!(out, "    /// Parameter `{}` as stored in the table file.", p.name);
             let _ = writeln!(out, "    pub const {}: i64 = {};", p.name.to_uppercase(), p.value);
         }
+        if let Some(d) = super::spacing::min_distance(t) {
+            let _ = writeln!(out, "    /// Guaranteed minimum distance of the infinite set, in strata (grid steps),");
+            let _ = writeln!(out, "    /// exact over every neighbour configuration (`build/spacing.rs`).");
+            let _ = writeln!(out, "    pub const MIN_DISTANCE: f64 = {d:?};");
+        }
         for a in &t.arrays {
             write_array(&mut out, &a.name, a.elem, &a.dims, &a.values_u64());
         }

@@ -156,12 +156,15 @@ const fn reverse_pair(x: u32, y: u32) -> [u32; 2] {
     [(r >> 32) as u32, r as u32]
 }
 
-/// An LDBN sampler: a table and its parameters. `Copy`, 32 bytes.
+/// An LDBN sampler: a table and its parameters. `Copy`, 48 bytes.
 #[derive(Clone, Copy, Debug)]
 pub struct Ldbn<'a> {
     entries: Entries<'a>,
     t_log2: u32,
     m_log2: u32,
+    /// Guaranteed minimum distance of the infinite set in strata, where
+    /// known (baked tables).
+    min_distance: Option<f64>,
 }
 
 /// A W×H block of strata of the infinite set, and an optional toroidal
@@ -541,7 +544,7 @@ impl<'a> Ldbn<'a> {
         if entries.len() as u64 != t as u64 * t as u64 {
             return Err(LdbnError::WrongLength);
         }
-        Ok(Ldbn { entries, t_log2: t.trailing_zeros(), m_log2: m.trailing_zeros() })
+        Ok(Ldbn { entries, t_log2: t.trailing_zeros(), m_log2: m.trailing_zeros(), min_distance: None })
     }
 
     /// Checks that every chunk of m entries along a column (L_Y) and along a
@@ -580,6 +583,24 @@ impl<'a> Ldbn<'a> {
             line += 1;
         }
         Ok(())
+    }
+
+    /// The guaranteed minimum distance between any two points of the
+    /// infinite set, in strata (one stratum = one unit): exact over every
+    /// neighbour configuration the table and the bit reversal can produce
+    /// (`build/spacing.rs` derives it when the table is baked). `None` for
+    /// a table made at run time with [`Ldbn::new`].
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-balanced")] {
+    /// use bluegrid::ldbn::BALANCED;
+    /// let d = BALANCED.min_distance().unwrap();
+    /// assert!(d > 0.75 && d < 0.77); // 0.71 of the densest packing's spacing
+    /// # }
+    /// ```
+    #[must_use]
+    pub const fn min_distance(&self) -> Option<f64> {
+        self.min_distance
     }
 
     /// Table size t.
@@ -1369,7 +1390,10 @@ macro_rules! ldbn_from_tables {
         // reversed at compile time for the hot path.
         {
             const REVERSED: [u8; $t::ENTRIES.len()] = reverse_nibbles(&$t::ENTRIES);
-            Ldbn::new(Entries::Reversed(&REVERSED), $t::T as u32, $t::M as u32)
+            match Ldbn::new(Entries::Reversed(&REVERSED), $t::T as u32, $t::M as u32) {
+                Ok(l) => Ok(Ldbn { min_distance: Some($t::MIN_DISTANCE), ..l }),
+                Err(e) => Err(e),
+            }
         }
     };
 }

@@ -89,6 +89,7 @@ fn compiled_tables_are_exactly_the_enabled_features() {
     let features = [
         ("ldbn-balanced", cfg!(feature = "ldbn-balanced")),
         ("ldbn-balanced64", cfg!(feature = "ldbn-balanced64")),
+        ("ldbn-step", cfg!(feature = "ldbn-step")),
         ("ldbn-pushpull", cfg!(feature = "ldbn-pushpull")),
         ("ldbn-lloydfpo", cfg!(feature = "ldbn-lloydfpo")),
         ("aa-pushpull", cfg!(feature = "aa-pushpull")),

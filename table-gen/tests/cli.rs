@@ -211,3 +211,42 @@ fn pixels_refuses_absurd_grids_and_prints_image_plane_samples() {
     let every: Vec<&str> = r.stdout.lines().skip(2).step_by(4).collect();
     assert_eq!(one.stdout.lines().collect::<Vec<_>>(), every);
 }
+
+#[test]
+fn scatter_refuses_absurd_input_and_is_the_same_set_in_any_chunks() {
+    for v in ["0", "-1", "NaN", "inf", "-inf", "abc"] {
+        refused(&["scatter", "ldbn", "--rect", "0", "0", "10", "10", "--spacing", v]);
+    }
+    for v in ["0", "-1", "NaN", "inf", "-inf", "1e12", "18446744073709551615"] {
+        refused(&["scatter", "ldbn", "--rect", "0", "0", v, "10", "--spacing", "1"]);
+    }
+    for v in ["NaN", "inf", "-inf", "1e12", "-18446744073709551615"] {
+        refused(&["scatter", "ldbn", "--rect", v, "0", "10", "10", "--spacing", "1"]);
+    }
+    refused(&["scatter", "ldbn", "--rect", "0", "0", "10", "10", "--spacing", "1", "--chunk", "-1"]);
+    refused(&["scatter", "ldbn", "--rect", "0", "0", "1e9", "1e9", "--spacing", "1"]);
+    refused(&["scatter", "ldbn", "--rect", "0", "0", "10", "--spacing", "1"]);
+    refused(&["scatter", "no-such", "--rect", "0", "0", "10", "10", "--spacing", "1"]);
+    let parse = |s: &str| -> Vec<[f64; 2]> {
+        let mut v: Vec<[f64; 2]> = s
+            .lines()
+            .map(|l| {
+                let mut it = l.split(' ').map(|v| v.parse::<f64>().unwrap());
+                [it.next().unwrap(), it.next().unwrap()]
+            })
+            .collect();
+        v.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+        v
+    };
+    let base = ["scatter", "ldbn-step", "--rect", "-40.5", "17.25", "90", "60", "--spacing", "2.5", "--seed", "9"];
+    let whole = parse(&run(&base, Duration::from_secs(10)).stdout);
+    let chunked = parse(&run(&[&base[..], &["--chunk", "6.4"]].concat(), Duration::from_secs(10)).stdout);
+    assert_eq!(whole, chunked);
+    assert!(whole.len() > 400);
+    for (i, a) in whole.iter().enumerate() {
+        assert!((-40.5..49.5).contains(&a[0]) && (17.25..77.25).contains(&a[1]), "{a:?} outside");
+        for b in &whole[i + 1..] {
+            assert!((a[0] - b[0]).hypot(a[1] - b[1]) >= 2.5, "{a:?} and {b:?} closer than 2.5");
+        }
+    }
+}

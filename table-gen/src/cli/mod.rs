@@ -11,6 +11,7 @@ pub mod pixels;
 pub mod points;
 pub mod pushpull;
 pub mod report;
+pub mod scatter;
 pub mod tables;
 
 use clap::{Parser, Subcommand};
@@ -29,6 +30,8 @@ struct Cli {
 enum Command {
     /// Print N points of a sampler, one `x y` per line, exactly.
     Points(points::PointsArgs),
+    /// Points at least D apart over a world rectangle, in world units.
+    Scatter(scatter::ScatterArgs),
     /// A renderer's pixel samples, `x y` per line in image-plane coordinates.
     Pixels(pixels::PixelsArgs),
     /// Measure a point file (`x y` per line in [0,1)²).
@@ -62,6 +65,7 @@ pub fn run<I: IntoIterator<Item = T>, T: Into<OsString> + Clone>(args: I) -> Res
     match cli.command {
         None => report::run_cli(report::ReportArgs::default()),
         Some(Command::Points(a)) => points::run(a),
+        Some(Command::Scatter(a)) => scatter::run(a),
         Some(Command::Pixels(a)) => pixels::run(a),
         Some(Command::Eval(a)) => measure::run(a),
         Some(Command::Pushpull(a)) => pushpull::run(a),

@@ -15,6 +15,9 @@ pub mod checks;
 #[path = "../../../build/codegen.rs"]
 pub mod codegen;
 
+#[path = "../../../build/spacing.rs"]
+pub mod spacing;
+
 /// Reads and decodes the workspace's `tables/<id>.bin` (e.g. `aa-fpo16`),
 /// for the tables table-gen reads at run time rather than through bluegrid's
 /// features, so they can be regenerated even when missing.

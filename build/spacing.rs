@@ -1,0 +1,94 @@
+//! Guaranteed minimum distances of the infinite point sets the tables
+//! make, computed exactly from the table over every neighbour
+//! configuration the runtime can produce (not from a sample window).
+//! `build.rs` bakes them as `MIN_DISTANCE`; table-gen tests them.
+
+use super::format::{ElemType, SamplerKind, Table};
+
+/// The guaranteed minimum distance of a table's infinite set in its own
+/// units (LDBN: strata), or `None` where it is not derived yet (AA, ART).
+pub fn min_distance(table: &Table) -> Option<f64> {
+    match table.header.sampler {
+        SamplerKind::Ldbn => {
+            let t = table.param("t")? as usize;
+            let m = table.param("m")? as usize;
+            let a = table.array("entries")?;
+            let wide = a.elem == ElemType::U16;
+            let entries: Vec<(u32, u32)> = a
+                .values_u64()
+                .iter()
+                .map(|&v| if wide { ((v & 0xff) as u32, (v >> 8) as u32) } else { ((v & 15) as u32, (v >> 4) as u32) })
+                .collect();
+            ldbn_min_distance(&entries, t, m)
+        }
+        SamplerKind::Aa | SamplerKind::Art => None,
+    }
+}
+
+/// LDBN: the point of stratum (X, Y) is (X + o_x, Y + o_y) with
+/// o_x = rev(L_Y)/m + e(Y) and o_y = rev(L_X)/m + e(X), where rev reverses
+/// log₂ m bits and e(Z) = φ(Z with its low log₂ m bits cleared)/2³² lies in
+/// [0, 1/m). Within a chunk of m rows (columns) e is common and cancels;
+/// from Z to Z + 1 across a chunk, with k = Z >> log₂ m ending in j ones,
+/// e rises by (3·2^−(j+1) − 1)/m (and by (2^−B − 1)/m where k wraps, B =
+/// 32 − log₂ m), and j is fixed by the table position unless its low bits
+/// are all ones. Points two strata apart on an axis are at least 1 apart,
+/// so the four neighbour directions decide (the result is checked < 1).
+/// `entries[Y·t + X] = (L_X, L_Y)`. Returns `None` for bad parameters.
+pub fn ldbn_min_distance(entries: &[(u32, u32)], t: usize, m: usize) -> Option<f64> {
+    if !t.is_power_of_two() || !m.is_power_of_two() || m > t || entries.len() != t * t || m > 256 {
+        return None;
+    }
+    let k = m.trailing_zeros();
+    let big_b = 32 - k;
+    let low_bits = (t / m).trailing_zeros();
+    let mf = m as f64;
+    let rev = |v: u32| if k == 0 { 0.0 } else { (v.reverse_bits() >> (32 - k)) as f64 / mf };
+    // e(Z + 1) − e(Z) for a crossing with j trailing ones, j = 0..=B.
+    let rise = |j: u32| {
+        if j >= big_b {
+            ((-(big_b as f64)).exp2() - 1.0) / mf
+        } else {
+            (3.0 * (-(j as f64) - 1.0).exp2() - 1.0) / mf
+        }
+    };
+    // The rises possible from table position z (Z mod t) to z + 1.
+    let rises = |z: usize| -> Vec<f64> {
+        if z % m != m - 1 {
+            return vec![0.0];
+        }
+        let kl = (z / m) as u32;
+        let all = if low_bits == 0 { 0 } else { (1u32 << low_bits) - 1 };
+        if kl != all {
+            vec![rise(kl.trailing_ones())]
+        } else {
+            (low_bits..=big_b).map(rise).collect()
+        }
+    };
+    let at = |x: usize, y: usize| entries[(y % t) * t + (x % t)];
+    let mut best = f64::INFINITY;
+    for y in 0..t {
+        for x in 0..t {
+            let (lx1, ly1) = at(x, y);
+            for (dx, dy) in [(1i32, 0i32), (0, 1), (1, 1), (1, -1)] {
+                let (x2, y2) = (x + dx as usize, (y + t).wrapping_add_signed(dy as isize));
+                let (lx2, ly2) = at(x2, y2);
+                let bx = dx as f64 + rev(ly2) - rev(ly1);
+                let by = dy as f64 + rev(lx2) - rev(lx1);
+                // x offsets follow the row: Y → Y + dy; y offsets the column.
+                let ex: Vec<f64> = match dy {
+                    0 => vec![0.0],
+                    1 => rises(y),
+                    _ => rises((y + t - 1) % t).iter().map(|r| -r).collect(),
+                };
+                let ey: Vec<f64> = if dx == 1 { rises(x) } else { vec![0.0] };
+                for &a in &ex {
+                    for &b in &ey {
+                        best = best.min((bx + a).hypot(by + b));
+                    }
+                }
+            }
+        }
+    }
+    (best < 1.0).then_some(best)
+}

@@ -1,0 +1,236 @@
+//! Scatter in world units: state the scene (a rectangle in metres, a
+//! spacing or a density, a seed) and get the points of one infinite LDBN
+//! set, in any chunks, without seams.
+//!
+//! * **The spacing is guaranteed.** The grid step is derived from the
+//!   spacing and the table's exact minimum distance
+//!   ([`Ldbn::min_distance`]), so no two points of the infinite set are
+//!   closer than the spacing asked for: across chunk borders too, since a
+//!   chunk is only a view. Any step is allowed, not just integer ones.
+//! * **Chunks are exact.** A point belongs to a rectangle `[x0, x1) ×
+//!   [y0, y1)` by its world position, which depends on the point alone;
+//!   so any partition of a rectangle into rectangles (a streaming world's
+//!   chunks) gives exactly the points of the whole, bit for bit, each once.
+//! * **Seeds pick other sets.** A seed translates the infinite set by a
+//!   whole number of strata (at most 2³² each way), which keeps every
+//!   property; different seeds give different points.
+//!
+//! World coordinates must stay within 2³⁰ grid steps of the world origin
+//! (the LDBN set repeats every 2³² strata, and f64 then still resolves
+//! every offset well inside the spacing margin).
+//!
+//! ```
+//! # #[cfg(feature = "ldbn-balanced")] {
+//! use bluegrid::ldbn::BALANCED;
+//! use bluegrid::scatter::{Scatter, WorldRect};
+//! // Trees at least 6 m apart over a 2 km square, streamed in 64 m chunks.
+//! let trees = Scatter::with_spacing(&BALANCED, 6.0, 42).unwrap();
+//! let chunk = WorldRect::new([640.0, -128.0], [704.0, -64.0]).unwrap();
+//! let mut n = 0;
+//! trees.for_each(&chunk, |[x, y]| {
+//!     assert!((640.0..704.0).contains(&x) && (-128.0..-64.0).contains(&y));
+//!     n += 1;
+//! }).unwrap();
+//! // About 64² / step² points, step = 6 m / 0.76.
+//! assert!((55..80).contains(&n));
+//! # }
+//! ```
+
+use crate::ldbn::Ldbn;
+use crate::parts::splitmix64;
+
+/// Why a scatter could not be made or run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ScatterError {
+    /// The spacing or density must be positive and finite.
+    BadSpacing,
+    /// The table has no known minimum distance (a table made at run time);
+    /// give a density instead.
+    UnknownSpacing,
+    /// A rectangle needs finite corners with `x0 < x1` and `y0 < y1`.
+    BadRect,
+    /// The rectangle reaches more than 2³⁰ grid steps from the origin.
+    OutOfRange,
+}
+
+impl core::fmt::Display for ScatterError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(match self {
+            ScatterError::BadSpacing => "the spacing (or density) must be positive and finite",
+            ScatterError::UnknownSpacing => "this table has no known minimum distance; give a density",
+            ScatterError::BadRect => "a rectangle needs finite corners with x0 < x1 and y0 < y1",
+            ScatterError::OutOfRange => "the rectangle reaches more than 2^30 grid steps from the world origin",
+        })
+    }
+}
+
+impl core::error::Error for ScatterError {}
+
+/// A half-open world rectangle `[x0, x1) × [y0, y1)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WorldRect {
+    lo: [f64; 2],
+    hi: [f64; 2],
+}
+
+impl WorldRect {
+    /// The rectangle from corner `lo` (included) to corner `hi` (excluded).
+    pub fn new(lo: [f64; 2], hi: [f64; 2]) -> Result<WorldRect, ScatterError> {
+        let finite = lo.iter().chain(&hi).all(|v| v.is_finite());
+        if finite && lo[0] < hi[0] && lo[1] < hi[1] {
+            Ok(WorldRect { lo, hi })
+        } else {
+            Err(ScatterError::BadRect)
+        }
+    }
+
+    /// Lower (included) and upper (excluded) corners.
+    #[must_use]
+    pub fn corners(&self) -> [[f64; 2]; 2] {
+        [self.lo, self.hi]
+    }
+}
+
+/// ⌊v⌋ for |v| < 2⁶² (core has no `f64::floor`).
+fn floor(v: f64) -> i64 {
+    let t = v as i64;
+    if (t as f64) > v {
+        t - 1
+    } else {
+        t
+    }
+}
+
+/// √v for finite v > 0 by Newton's method from a halved exponent (core has
+/// no `f64::sqrt`): within an ulp or two, and the same bits everywhere.
+fn sqrt(v: f64) -> f64 {
+    let mut r = f64::from_bits((v.to_bits() >> 1) + (1023u64 << 51));
+    for _ in 0..8 {
+        r = 0.5 * (r + v / r);
+    }
+    r
+}
+
+/// Largest distance from the world origin, in grid steps.
+const RANGE: f64 = (1u64 << 30) as f64;
+
+/// One infinite LDBN set laid over the world at a grid step, translated by
+/// a seed. `Copy`.
+#[derive(Clone, Copy, Debug)]
+pub struct Scatter<'a> {
+    ldbn: Ldbn<'a>,
+    step: f64,
+    origin: [u32; 2],
+}
+
+impl<'a> Scatter<'a> {
+    /// Points at least `spacing` apart (world units), as dense as the
+    /// table allows: the step is `spacing / min_distance`, inflated by one
+    /// part in 2²⁰ so that f64 rounding of world positions cannot eat into
+    /// the spacing.
+    pub fn with_spacing(ldbn: &Ldbn<'a>, spacing: f64, seed: u64) -> Result<Scatter<'a>, ScatterError> {
+        if !(spacing > 0.0 && spacing.is_finite()) {
+            return Err(ScatterError::BadSpacing);
+        }
+        let d = ldbn.min_distance().ok_or(ScatterError::UnknownSpacing)?;
+        Scatter::with_step(ldbn, spacing / d * (1.0 + 1.0 / (1u64 << 20) as f64), seed)
+    }
+
+    /// `density` points per unit area on average (one per stratum, so the
+    /// step is 1/√density); the spacing is then [`Scatter::spacing`].
+    pub fn with_density(ldbn: &Ldbn<'a>, density: f64, seed: u64) -> Result<Scatter<'a>, ScatterError> {
+        if !(density > 0.0 && density.is_finite()) {
+            return Err(ScatterError::BadSpacing);
+        }
+        Scatter::with_step(ldbn, 1.0 / sqrt(density), seed)
+    }
+
+    fn with_step(ldbn: &Ldbn<'a>, step: f64, seed: u64) -> Result<Scatter<'a>, ScatterError> {
+        if !(step > 0.0 && step.is_finite()) {
+            return Err(ScatterError::BadSpacing);
+        }
+        let h = splitmix64(seed ^ 0x2545_f491_4f6c_dd1d);
+        Ok(Scatter { ldbn: *ldbn, step, origin: [h as u32, (h >> 32) as u32] })
+    }
+
+    /// The grid step (side of one stratum) in world units.
+    #[must_use]
+    pub fn step(&self) -> f64 {
+        self.step
+    }
+
+    /// The guaranteed minimum distance between points, in world units
+    /// (`None` for a table without a known one).
+    #[must_use]
+    pub fn spacing(&self) -> Option<f64> {
+        self.ldbn.min_distance().map(|d| d * self.step)
+    }
+
+    /// Mean points per unit area: one per stratum.
+    #[must_use]
+    pub fn density(&self) -> f64 {
+        1.0 / (self.step * self.step)
+    }
+
+    /// World position of the point of world stratum (sx, sy).
+    #[inline]
+    fn position(&self, sx: i64, sy: i64) -> [f64; 2] {
+        let o = self.ldbn.offsets((sx as u32).wrapping_add(self.origin[0]), (sy as u32).wrapping_add(self.origin[1]));
+        let frac = 1.0 / 4_294_967_296.0;
+        [(sx as f64 + o[0] as f64 * frac) * self.step, (sy as f64 + o[1] as f64 * frac) * self.step]
+    }
+
+    /// Calls `f` with every point in `rect`, row by row of strata; returns
+    /// how many. The same point always has the same position, whatever
+    /// rectangle it is found through.
+    pub fn for_each(&self, rect: &WorldRect, mut f: impl FnMut([f64; 2])) -> Result<u64, ScatterError> {
+        let mut n = 0;
+        self.for_each_while(rect, |p| {
+            f(p);
+            n += 1;
+            true
+        })?;
+        Ok(n)
+    }
+
+    /// Like [`Scatter::for_each`], stopping as soon as `f` returns false.
+    pub fn for_each_while(&self, rect: &WorldRect, mut f: impl FnMut([f64; 2]) -> bool) -> Result<(), ScatterError> {
+        let s = |v: f64| v / self.step;
+        let [lo, hi] = [rect.lo, rect.hi];
+        if [lo[0], lo[1], hi[0], hi[1]].iter().any(|&v| s(v).abs() >= RANGE) {
+            return Err(ScatterError::OutOfRange);
+        }
+        // A stratum's point lies in [s, s + 1) steps up to rounding: one
+        // stratum of slack each side, and the exact test decides.
+        let range = |a: f64, b: f64| (floor(s(a)) - 1)..=(floor(s(b)) + 1);
+        for sy in range(lo[1], hi[1]) {
+            for sx in range(lo[0], hi[0]) {
+                let p = self.position(sx, sy);
+                if p[0] >= lo[0] && p[0] < hi[0] && p[1] >= lo[1] && p[1] < hi[1] && !f(p) {
+                    return Ok(());
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Writes the points in `rect` into `out`, in [`Scatter::for_each`]
+    /// order; returns how many were written (at most `out.len()`) and
+    /// whether that was all of them.
+    pub fn fill(&self, rect: &WorldRect, out: &mut [[f64; 2]]) -> Result<(usize, bool), ScatterError> {
+        let mut n = 0;
+        let mut complete = true;
+        self.for_each_while(rect, |p| match out.get_mut(n) {
+            Some(slot) => {
+                *slot = p;
+                n += 1;
+                true
+            }
+            None => {
+                complete = false;
+                false
+            }
+        })?;
+        Ok((n, complete))
+    }
+}

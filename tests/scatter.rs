@@ -1,0 +1,188 @@
+#![cfg(all(
+    feature = "ldbn-balanced",
+    feature = "ldbn-balanced64",
+    feature = "ldbn-pushpull",
+    feature = "ldbn-lloydfpo",
+    feature = "ldbn-step"
+))]
+//! Scatter in world units: the baked minimum distances hold (and are
+//! attained) on large windows at extreme origins, any partition into chunks
+//! gives the whole bit for bit, the spacing holds across chunk borders,
+//! seeds differ, and bad input is an error.
+
+use bluegrid::ldbn::{Entries, Ldbn, BALANCED, BALANCED64, LLOYDFPO, PUSHPULL, STEP};
+use bluegrid::scatter::{Scatter, ScatterError, WorldRect};
+
+/// Smallest distance, in strata, between the points of a k×k block of
+/// strata starting at `origin` (wrapping at 2³²), over neighbours within 2.
+fn block_dmin(l: &Ldbn<'_>, origin: [u32; 2], k: u32) -> f64 {
+    let frac = 1.0 / 4_294_967_296.0;
+    let p = |i: u32, j: u32| {
+        let o = l.offsets(origin[0].wrapping_add(i), origin[1].wrapping_add(j));
+        [i as f64 + o[0] as f64 * frac, j as f64 + o[1] as f64 * frac]
+    };
+    let mut best = f64::INFINITY;
+    for j in 0..k {
+        for i in 0..k {
+            let a = p(i, j);
+            for (di, dj) in [(1i32, 0i32), (2, 0), (0, 1), (0, 2), (1, 1), (-1, 1), (2, 1), (-2, 1), (1, 2), (-1, 2)] {
+                let (x, y) = (i as i64 + di as i64, j as i64 + dj as i64);
+                if x >= 0 && x < k as i64 && y < k as i64 {
+                    let b = p(x as u32, y as u32);
+                    best = best.min((a[0] - b[0]).hypot(a[1] - b[1]));
+                }
+            }
+        }
+    }
+    best
+}
+
+#[test]
+fn baked_minimum_distances_hold_and_are_attained() {
+    for (name, l) in [
+        ("balanced", BALANCED),
+        ("balanced64", BALANCED64),
+        ("pushpull", PUSHPULL),
+        ("lloydfpo", LLOYDFPO),
+        ("step", STEP),
+    ] {
+        let d = l.min_distance().expect("baked tables know their spacing");
+        let mut origins =
+            vec![[0u32, 0u32], [u32::MAX - 150, u32::MAX - 150], [(1 << 31) - 140, 7], [u32::MAX - 15, 1 << 31]];
+        let mut h = 0x1234_5678_9abc_def0u64;
+        for _ in 0..4 {
+            h = bluegrid::parts::splitmix64(h);
+            origins.push([h as u32, (h >> 32) as u32]);
+        }
+        let mut seen = f64::INFINITY;
+        for o in origins {
+            let m = block_dmin(&l, o, 300);
+            assert!(m >= d - 1e-12, "{name}: {m} < the guaranteed {d} at origin {o:?}");
+            seen = seen.min(m);
+        }
+        println!("{name}: guaranteed {d:.6}, smallest seen {seen:.6}");
+        // The bound is a real distance of the set, not a loose floor.
+        assert!(seen <= d * 1.01, "{name}: the bound {d} is never approached (smallest {seen})");
+    }
+}
+
+/// All points of `rect`, as exact bit patterns, sorted.
+fn points(s: &Scatter<'_>, rect: &WorldRect) -> Vec<[u64; 2]> {
+    let mut v = Vec::new();
+    s.for_each(rect, |p| v.push(p.map(f64::to_bits))).unwrap();
+    v.sort_unstable();
+    v
+}
+
+#[test]
+fn any_partition_into_chunks_gives_the_whole() {
+    let mut h = 7u64;
+    let mut rnd = move || {
+        h = bluegrid::parts::splitmix64(h);
+        (h >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for (spacing, lo, size) in [
+        (6.0, [-1000.0, 250.0], [700.0, 460.0]),
+        (0.37, [3.3, -7.9], [31.7, 22.1]),
+        (1e-3, [1e5, -1e5], [0.4, 0.3]),
+        // Near the range limit: 2³⁰ steps of 1.3 m, less one chunk.
+        (1.0, [1.3 * 1073741824.0 * 0.76 - 500.0, -1.3 * 1073741824.0 * 0.76 + 10.0], [400.0, 300.0]),
+    ] {
+        let s = Scatter::with_spacing(&BALANCED, spacing, 99).unwrap();
+        let whole = WorldRect::new(lo, [lo[0] + size[0], lo[1] + size[1]]).unwrap();
+        let all = points(&s, &whole);
+        assert!(all.len() > 50, "{} points", all.len());
+        for _ in 0..3 {
+            // Random cuts, including ones far from any nice number.
+            let cuts = |a: f64, w: f64, r: &mut dyn FnMut() -> f64| {
+                let mut c: Vec<f64> = (0..4).map(|_| a + w * r()).collect();
+                c.push(a);
+                c.push(a + w);
+                c.sort_by(f64::total_cmp);
+                c
+            };
+            let xs = cuts(lo[0], size[0], &mut rnd);
+            let ys = cuts(lo[1], size[1], &mut rnd);
+            let mut parts = Vec::new();
+            for yw in ys.windows(2) {
+                for xw in xs.windows(2) {
+                    if let Ok(r) = WorldRect::new([xw[0], yw[0]], [xw[1], yw[1]]) {
+                        parts.extend(points(&s, &r));
+                    }
+                }
+            }
+            parts.sort_unstable();
+            assert_eq!(parts, all, "spacing {spacing}: chunks differ from the whole");
+        }
+    }
+}
+
+#[test]
+fn spacing_holds_across_chunk_borders_and_seeds_differ() {
+    for (l, spacing) in [(BALANCED, 6.0), (PUSHPULL, 2.5), (BALANCED64, 0.1)] {
+        let s = Scatter::with_spacing(&l, spacing, 5).unwrap();
+        assert!(s.spacing().unwrap() >= spacing);
+        // Chunks of 64 units (or 64 spacings) side by side, collected.
+        let c = 64.0 * spacing / 6.0 * 6.0;
+        let mut pts = Vec::new();
+        for cy in 0..4 {
+            for cx in 0..4 {
+                let r =
+                    WorldRect::new([cx as f64 * c, cy as f64 * c], [(cx + 1) as f64 * c, (cy + 1) as f64 * c]).unwrap();
+                s.for_each(&r, |p| pts.push(p)).unwrap();
+            }
+        }
+        let mut dmin = f64::INFINITY;
+        for (i, a) in pts.iter().enumerate() {
+            for b in &pts[i + 1..] {
+                dmin = dmin.min((a[0] - b[0]).hypot(a[1] - b[1]));
+            }
+        }
+        assert!(dmin >= spacing, "spacing {spacing}: two points {dmin} apart");
+        // Dense as promised: one point per stratum on average.
+        let expected = (4.0 * c) * (4.0 * c) * s.density();
+        assert!((pts.len() as f64 - expected).abs() < 0.02 * expected, "{} points, {expected} expected", pts.len());
+    }
+    let r = WorldRect::new([0.0, 0.0], [100.0, 100.0]).unwrap();
+    let a = points(&Scatter::with_spacing(&BALANCED, 3.0, 1).unwrap(), &r);
+    let b = points(&Scatter::with_spacing(&BALANCED, 3.0, 2).unwrap(), &r);
+    let shared = a.iter().filter(|p| b.binary_search(p).is_ok()).count();
+    assert_eq!(shared, 0, "seeds 1 and 2 share {shared} points");
+    assert_eq!(a, points(&Scatter::with_spacing(&BALANCED, 3.0, 1).unwrap(), &r), "deterministic");
+    // A density gives its count.
+    let d = Scatter::with_density(&BALANCED, 0.25, 3).unwrap();
+    let n = d.for_each(&WorldRect::new([0.0, 0.0], [400.0, 400.0]).unwrap(), |_| {}).unwrap() as f64;
+    assert!((n - 40_000.0).abs() < 400.0, "{n} points at density 0.25 over 400²");
+}
+
+#[test]
+fn bad_input_is_an_error() {
+    for v in [0.0, -1.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY, f64::MIN_POSITIVE / 1e10] {
+        let spacing = Scatter::with_spacing(&BALANCED, v, 0).err();
+        assert!(spacing.is_some() || v > 0.0, "spacing {v}");
+        if v <= 0.0 || !v.is_finite() {
+            assert_eq!(spacing, Some(ScatterError::BadSpacing));
+            assert_eq!(Scatter::with_density(&BALANCED, v, 0).err(), Some(ScatterError::BadSpacing));
+        }
+    }
+    assert_eq!(Scatter::with_density(&BALANCED, f64::MAX, 0).err(), None);
+    for (lo, hi) in [
+        ([0.0, 0.0], [0.0, 1.0]),
+        ([1.0, 0.0], [0.0, 1.0]),
+        ([0.0, f64::NAN], [1.0, 1.0]),
+        ([0.0, 0.0], [f64::INFINITY, 1.0]),
+        ([f64::NEG_INFINITY, 0.0], [1.0, 1.0]),
+    ] {
+        assert_eq!(WorldRect::new(lo, hi), Err(ScatterError::BadRect), "{lo:?} {hi:?}");
+    }
+    let s = Scatter::with_spacing(&BALANCED, 1.0, 0).unwrap();
+    let far = WorldRect::new([0.0, 0.0], [1e12, 1.0]).unwrap();
+    assert_eq!(s.for_each(&far, |_| {}), Err(ScatterError::OutOfRange));
+    let table = [0x00u8, 0x11, 0x11, 0x00];
+    let custom = Ldbn::new(Entries::Nibbles(&table), 2, 2).unwrap();
+    assert_eq!(Scatter::with_spacing(&custom, 1.0, 0).err(), Some(ScatterError::UnknownSpacing));
+    assert!(Scatter::with_density(&custom, 1.0, 0).is_ok());
+    let mut out = [[0.0f64; 2]; 3];
+    let (n, complete) = s.fill(&WorldRect::new([0.0, 0.0], [50.0, 50.0]).unwrap(), &mut out).unwrap();
+    assert_eq!((n, complete), (3, false));
+}
