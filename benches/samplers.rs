@@ -83,6 +83,24 @@ fn batched(c: &mut Criterion) {
             black_box(trees.fill(black_box(&rect), &mut world).unwrap());
         })
     });
+    // The same with AA Patterns (aa-fpo) at the same spacing.
+    let aa_trees = bluegrid::scatter::Scatter::with_spacing(&aa::FPO, 6.0, 1).unwrap();
+    let count = aa_trees.fill(&rect, &mut world).unwrap().0;
+    g.throughput(Throughput::Elements(count as u64));
+    g.bench_function(BenchmarkId::new("scatter_aa_fpo_world", count), |b| {
+        b.iter(|| {
+            black_box(aa_trees.fill(black_box(&rect), &mut world).unwrap());
+        })
+    });
+    // fast_poisson (Bridson's algorithm), what game developers pick today,
+    // on the same rectangle at the same 6 m spacing.
+    let side_m = side;
+    let bridson = fast_poisson::Poisson2D::new().with_dimensions([side_m, side_m], 6.0).with_seed(1);
+    let count = bridson.generate().len();
+    g.throughput(Throughput::Elements(count as u64));
+    g.bench_function(BenchmarkId::new("fast_poisson_world", count), |b| {
+        b.iter(|| black_box(black_box(&bridson).generate()))
+    });
     g.throughput(Throughput::Elements(BATCH as u64));
     let hashed = LdbnHashed::new(16, 7).unwrap();
     g.bench_function(BenchmarkId::new("ldbn_hashed_alg4_1", BATCH), |b| {

@@ -6,7 +6,8 @@
 use super::format::{ElemType, SamplerKind, Table};
 
 /// The guaranteed minimum distance of a table's infinite set in its own
-/// units (LDBN: strata), or `None` where it is not derived yet (AA, ART).
+/// units (LDBN: strata; AA: grid steps), or `None` where it is not derived
+/// yet (ART).
 pub fn min_distance(table: &Table) -> Option<f64> {
     match table.header.sampler {
         SamplerKind::Ldbn => {
@@ -21,8 +22,93 @@ pub fn min_distance(table: &Table) -> Option<f64> {
                 .collect();
             ldbn_min_distance(&entries, t, m)
         }
-        SamplerKind::Aa | SamplerKind::Art => None,
+        SamplerKind::Aa => {
+            let &[a] = table.array("alpha_half")?.values_u64().as_slice() else { return None };
+            let th = table.array("thresholds")?.values_u64();
+            let d: Vec<i16> = table.array("displacements")?.values_u64().iter().map(|&v| v as i16).collect();
+            aa_min_distance(a, &th, &d)
+        }
+        SamplerKind::Art => None,
     }
+}
+
+/// AA Patterns: grid point (x, y) is set when both indices dX = a·x +
+/// 2⁶³·y and dY = a·y + 2⁶³·x (wrapping u64) lie in [0, t), and its IDs are
+/// the threshold intervals holding them; it sits at (x, y) + D(ID)/2¹².
+/// A neighbour at grid offset δ has indices shifted by the constants
+/// c_X = a·δx + 2⁶³·δy and c_Y = a·δy + 2⁶³·δx, so the ID pairs that can
+/// meet at δ are, per axis, the intervals i whose shift by c meets
+/// interval j: exact interval arithmetic, and the two axes independent.
+/// Every δ within reach (|δ| − 2·max|D| below the best so far) is
+/// enumerated. Returns the minimum distance in grid steps.
+pub fn aa_min_distance(a: u64, thresholds: &[u64], displacements: &[i16]) -> Option<f64> {
+    let t = a.checked_sub(1 << 63)?;
+    let n = thresholds.len() + 1;
+    if displacements.len() != 2 * n * n || t == 0 {
+        return None;
+    }
+    // Interval of ID i: [edges[i], edges[i + 1]).
+    let mut edges = Vec::with_capacity(n + 1);
+    edges.push(0u64);
+    edges.extend_from_slice(thresholds);
+    edges.push(t);
+    let one = 4096.0;
+    let disp = |ix: usize, iy: usize| {
+        let k = 2 * (iy * n + ix);
+        [displacements[k] as f64 / one, displacements[k + 1] as f64 / one]
+    };
+    let dmax = displacements.iter().map(|&v| (v as f64 / one).abs()).fold(0.0, f64::max) * 2f64.sqrt();
+    // Pairs (i, j): some index of interval i, shifted by c, lies in j.
+    let pairs = |c: u64| -> Vec<(usize, usize)> {
+        let mut out = Vec::new();
+        for i in 0..n {
+            // The shifted interval, in u128 so it cannot wrap; the targets
+            // repeat every 2⁶⁴.
+            let (lo, hi) = (edges[i] as u128 + c as u128, edges[i + 1] as u128 + c as u128);
+            for base in [0u128, 1 << 64] {
+                let (tlo, thi) = (base, base + t as u128);
+                if hi <= tlo || lo >= thi {
+                    continue;
+                }
+                let (from, to) = ((lo.max(tlo) - base) as u64, (hi.min(thi) - base) as u64);
+                // IDs j whose interval meets [from, to).
+                let first = edges.partition_point(|&e| e <= from) - 1;
+                let mut j = first;
+                while j < n && edges[j] < to {
+                    out.push((i, j));
+                    j += 1;
+                }
+            }
+        }
+        out
+    };
+    // Offsets by increasing length, half plane (δ and −δ are the same pairs).
+    let reach = 64i64;
+    let mut offsets: Vec<(i64, i64)> = (-reach..=reach)
+        .flat_map(|dy| (-reach..=reach).map(move |dx| (dx, dy)))
+        .filter(|&(dx, dy)| dy > 0 || (dy == 0 && dx > 0))
+        .collect();
+    offsets.sort_by_key(|&(dx, dy)| dx * dx + dy * dy);
+    let mut best = f64::INFINITY;
+    for (dx, dy) in offsets {
+        let len = ((dx * dx + dy * dy) as f64).sqrt();
+        if len - 2.0 * dmax >= best {
+            break;
+        }
+        let half = 1u64 << 63;
+        let cx = a.wrapping_mul(dx as u64).wrapping_add(half.wrapping_mul(dy as u64));
+        let cy = a.wrapping_mul(dy as u64).wrapping_add(half.wrapping_mul(dx as u64));
+        let (px, py) = (pairs(cx), pairs(cy));
+        for &(ix, jx) in &px {
+            for &(iy, jy) in &py {
+                let (p, q) = (disp(ix, iy), disp(jx, jy));
+                best = best.min((dx as f64 + q[0] - p[0]).hypot(dy as f64 + q[1] - p[1]));
+            }
+        }
+    }
+    // The search must have been able to close: every farther δ is longer
+    // than the best by more than the displacements can make up.
+    ((reach as f64) - 2.0 * dmax > best).then_some(best)
 }
 
 /// LDBN: the point of stratum (X, Y) is (X + o_x, Y + o_y) with

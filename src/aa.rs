@@ -135,6 +135,9 @@ pub struct Aa<'a> {
     /// The three index advances between consecutive set points of a row
     /// (Slater's theorem), ascending: `(advance, strides of 2 grid steps)`.
     steps: [(u64, u64); 3],
+    /// Guaranteed minimum distance of the infinite pattern in grid steps,
+    /// where known (baked tables).
+    min_distance: Option<f64>,
 }
 
 /// α as a fixed-point `a = α/2 · 2⁶⁴`, from an `f64` (exactly: the scaling
@@ -253,7 +256,7 @@ impl<'a> Aa<'a> {
             Some(s) => s,
             None => return Err(AaError::NearlyRational { q: 0 }),
         };
-        Ok(Aa { a, t, ids: ids as u16, tables, shift, margin, steps })
+        Ok(Aa { a, t, ids: ids as u16, tables, shift, margin, steps, min_distance: None })
     }
 
     /// The plain pattern AA(2a/2⁶⁴): set points, undisplaced, all of ID 0.
@@ -268,6 +271,33 @@ impl<'a> Aa<'a> {
     /// ```
     pub const fn vanilla(a: u64) -> Result<Aa<'static>, AaError> {
         Aa::new(a, VANILLA)
+    }
+
+    /// The guaranteed minimum distance between any two samples of the
+    /// infinite pattern, in grid steps: exact over every pair of IDs that
+    /// can meet at every grid offset (`build/spacing.rs` derives it from the
+    /// thresholds and displacements when the table is baked). `None` for a
+    /// pattern made at run time.
+    ///
+    /// ```
+    /// # #[cfg(feature = "aa-fpo")] {
+    /// use bluegrid::aa::FPO;
+    /// let d = FPO.min_distance().unwrap();
+    /// assert!(d > 2.9 && d < 3.0); // 0.88 of the densest packing's spacing at density t²
+    /// # }
+    /// ```
+    #[must_use]
+    pub const fn min_distance(&self) -> Option<f64> {
+        self.min_distance
+    }
+
+    /// The pattern with its minimum distance declared: for patterns made at
+    /// run time from a table file (table-gen derives the value with the
+    /// same `build/spacing.rs` that bakes the shipped ones). A wrong value
+    /// voids the spacing [`crate::scatter::Scatter`] guarantees.
+    #[must_use]
+    pub const fn with_min_distance(self, d: f64) -> Aa<'a> {
+        Aa { min_distance: Some(d), ..self }
     }
 
     /// α/2 in 2⁻⁶⁴ units.
@@ -721,7 +751,7 @@ impl AaPoint {
 #[allow(unused_macros)]
 macro_rules! aa_from_tables {
     ($t:ident) => {
-        Aa::new(
+        match Aa::new(
             $t::ALPHA_HALF[0],
             AaTables {
                 thresholds: &$t::THRESHOLDS,
@@ -730,7 +760,10 @@ macro_rules! aa_from_tables {
                 bucket_thr: &$t::BUCKET_THR,
                 displacements: &$t::DISPLACEMENTS,
             },
-        )
+        ) {
+            Ok(p) => Ok(Aa { min_distance: Some($t::MIN_DISTANCE), ..p }),
+            Err(e) => Err(e),
+        }
     };
 }
 

@@ -12,7 +12,7 @@
 //! | job | sampler | why |
 //! |---|---|---|
 //! | Monte Carlo integration, pixel sampling | [`ldbn`] | stratified, Latin and low discrepancy (D* within 1.3× of Owen-scrambled Sobol) with a blue-noise spectrum; any stratum in O(1) |
-//! | scattering objects over a world in its own units, at a guaranteed spacing, in seamless chunks | [`scatter::Scatter`] | one LDBN set laid at a step derived from the table's exact minimum distance |
+//! | scattering objects over a world in its own units, at a guaranteed spacing, in seamless chunks | [`scatter::Scatter`] | an AA pattern or LDBN set laid at a step derived from the table's exact minimum distance |
 //! | scattering objects over an unbounded world (trees, rocks, stars) | [`aa`] | non-periodic blue noise at any `i64` coordinate, exact; adjacent windows tile without seams |
 //! | stippling, importance sampling, progressive refinement | [`art`] | one sample per tile at any depth, ordered for progressive use; adaptive to a density |
 //! | no table at all | [`ldbn::LdbnHashed`], [`ldbn::PVDC`] | low discrepancy from a hash or the plain van der Corput template |

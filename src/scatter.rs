@@ -1,10 +1,10 @@
 //! Scatter in world units: state the scene (a rectangle in metres, a
 //! spacing or a density, a seed) and get the points of one infinite LDBN
-//! set, in any chunks, without seams.
+//! set or AA pattern, in any chunks, without seams.
 //!
 //! * **The spacing is guaranteed.** The grid step is derived from the
 //!   spacing and the table's exact minimum distance
-//!   ([`Ldbn::min_distance`]), so no two points of the infinite set are
+//!   ([`Ldbn::min_distance`], [`Aa::min_distance`]), so no two points of the infinite set are
 //!   closer than the spacing asked for: across chunk borders too, since a
 //!   chunk is only a view. Any step is allowed, not just integer ones.
 //! * **Chunks are exact.** A point belongs to a rectangle `[x0, x1) ×
@@ -12,8 +12,8 @@
 //!   so any partition of a rectangle into rectangles (a streaming world's
 //!   chunks) gives exactly the points of the whole, bit for bit, each once.
 //! * **Seeds pick other sets.** A seed translates the infinite set by a
-//!   whole number of strata (at most 2³² each way), which keeps every
-//!   property; different seeds give different points.
+//!   whole number of strata or grid steps, which keeps every property;
+//!   different seeds give different points.
 //!
 //! World coordinates must stay within 2³⁰ grid steps of the world origin
 //! (the LDBN set repeats every 2³² strata, and f64 then still resolves
@@ -36,8 +36,51 @@
 //! # }
 //! ```
 
+use crate::aa::{Aa, AaWindow};
 use crate::ldbn::Ldbn;
 use crate::parts::splitmix64;
+
+/// What a [`Scatter`] lays over the world: an LDBN table (one point per
+/// stratum) or an AA pattern (density t² per grid step). `From` either.
+#[derive(Clone, Copy, Debug)]
+pub enum Pattern<'a> {
+    /// Low-discrepancy blue noise, one point per stratum.
+    Ldbn(Ldbn<'a>),
+    /// AA Patterns: non-periodic, the densest at a given spacing.
+    Aa(Aa<'a>),
+}
+
+impl<'a> From<&Ldbn<'a>> for Pattern<'a> {
+    fn from(l: &Ldbn<'a>) -> Pattern<'a> {
+        Pattern::Ldbn(*l)
+    }
+}
+
+impl<'a> From<&Aa<'a>> for Pattern<'a> {
+    fn from(a: &Aa<'a>) -> Pattern<'a> {
+        Pattern::Aa(*a)
+    }
+}
+
+impl Pattern<'_> {
+    /// Guaranteed minimum distance in grid steps, where known.
+    #[must_use]
+    pub fn min_distance(&self) -> Option<f64> {
+        match self {
+            Pattern::Ldbn(l) => l.min_distance(),
+            Pattern::Aa(a) => a.min_distance(),
+        }
+    }
+
+    /// Mean points per grid step².
+    #[must_use]
+    pub fn density(&self) -> f64 {
+        match self {
+            Pattern::Ldbn(_) => 1.0,
+            Pattern::Aa(a) => a.density(),
+        }
+    }
+}
 
 /// Why a scatter could not be made or run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -114,13 +157,15 @@ fn sqrt(v: f64) -> f64 {
 /// Largest distance from the world origin, in grid steps.
 const RANGE: f64 = (1u64 << 30) as f64;
 
-/// One infinite LDBN set laid over the world at a grid step, translated by
-/// a seed. `Copy`.
+/// One infinite point set laid over the world at a grid step, translated
+/// by a seed. `Copy`.
 #[derive(Clone, Copy, Debug)]
 pub struct Scatter<'a> {
-    ldbn: Ldbn<'a>,
+    pattern: Pattern<'a>,
     step: f64,
+    /// The seed's translation, in strata (LDBN, wrapping) or grid steps (AA).
     origin: [u32; 2],
+    shift: [i64; 2],
 }
 
 impl<'a> Scatter<'a> {
@@ -128,29 +173,35 @@ impl<'a> Scatter<'a> {
     /// table allows: the step is `spacing / min_distance`, inflated by one
     /// part in 2²⁰ so that f64 rounding of world positions cannot eat into
     /// the spacing.
-    pub fn with_spacing(ldbn: &Ldbn<'a>, spacing: f64, seed: u64) -> Result<Scatter<'a>, ScatterError> {
+    pub fn with_spacing(pattern: impl Into<Pattern<'a>>, spacing: f64, seed: u64) -> Result<Scatter<'a>, ScatterError> {
+        let pattern = pattern.into();
         if !(spacing > 0.0 && spacing.is_finite()) {
             return Err(ScatterError::BadSpacing);
         }
-        let d = ldbn.min_distance().ok_or(ScatterError::UnknownSpacing)?;
-        Scatter::with_step(ldbn, spacing / d * (1.0 + 1.0 / (1u64 << 20) as f64), seed)
+        let d = pattern.min_distance().ok_or(ScatterError::UnknownSpacing)?;
+        Scatter::with_step(pattern, spacing / d * (1.0 + 1.0 / (1u64 << 20) as f64), seed)
     }
 
-    /// `density` points per unit area on average (one per stratum, so the
-    /// step is 1/√density); the spacing is then [`Scatter::spacing`].
-    pub fn with_density(ldbn: &Ldbn<'a>, density: f64, seed: u64) -> Result<Scatter<'a>, ScatterError> {
+    /// `density` points per unit area on average (the step is
+    /// √(pattern density / density)); the spacing is then
+    /// [`Scatter::spacing`].
+    pub fn with_density(pattern: impl Into<Pattern<'a>>, density: f64, seed: u64) -> Result<Scatter<'a>, ScatterError> {
+        let pattern = pattern.into();
         if !(density > 0.0 && density.is_finite()) {
             return Err(ScatterError::BadSpacing);
         }
-        Scatter::with_step(ldbn, 1.0 / sqrt(density), seed)
+        Scatter::with_step(pattern, sqrt(pattern.density() / density), seed)
     }
 
-    fn with_step(ldbn: &Ldbn<'a>, step: f64, seed: u64) -> Result<Scatter<'a>, ScatterError> {
+    fn with_step(pattern: Pattern<'a>, step: f64, seed: u64) -> Result<Scatter<'a>, ScatterError> {
         if !(step > 0.0 && step.is_finite()) {
             return Err(ScatterError::BadSpacing);
         }
         let h = splitmix64(seed ^ 0x2545_f491_4f6c_dd1d);
-        Ok(Scatter { ldbn: *ldbn, step, origin: [h as u32, (h >> 32) as u32] })
+        let g = splitmix64(h);
+        // AA: a translation within ±2³⁹ grid steps, far from the i64 limits.
+        let shift = [(h as i64) >> 24, (g as i64) >> 24];
+        Ok(Scatter { pattern, step, origin: [h as u32, (h >> 32) as u32], shift })
     }
 
     /// The grid step (side of one stratum) in world units.
@@ -163,19 +214,19 @@ impl<'a> Scatter<'a> {
     /// (`None` for a table without a known one).
     #[must_use]
     pub fn spacing(&self) -> Option<f64> {
-        self.ldbn.min_distance().map(|d| d * self.step)
+        self.pattern.min_distance().map(|d| d * self.step)
     }
 
-    /// Mean points per unit area: one per stratum.
+    /// Mean points per unit area.
     #[must_use]
     pub fn density(&self) -> f64 {
-        1.0 / (self.step * self.step)
+        self.pattern.density() / (self.step * self.step)
     }
 
-    /// World position of the point of world stratum (sx, sy).
+    /// World position of the point of world stratum (sx, sy) of an LDBN set.
     #[inline]
-    fn position(&self, sx: i64, sy: i64) -> [f64; 2] {
-        let o = self.ldbn.offsets((sx as u32).wrapping_add(self.origin[0]), (sy as u32).wrapping_add(self.origin[1]));
+    fn position(&self, l: &Ldbn<'_>, sx: i64, sy: i64) -> [f64; 2] {
+        let o = l.offsets((sx as u32).wrapping_add(self.origin[0]), (sy as u32).wrapping_add(self.origin[1]));
         let frac = 1.0 / 4_294_967_296.0;
         [(sx as f64 + o[0] as f64 * frac) * self.step, (sy as f64 + o[1] as f64 * frac) * self.step]
     }
@@ -202,13 +253,39 @@ impl<'a> Scatter<'a> {
         }
         // A stratum's point lies in [s, s + 1) steps up to rounding: one
         // stratum of slack each side, and the exact test decides.
-        let range = |a: f64, b: f64| (floor(s(a)) - 1)..=(floor(s(b)) + 1);
-        for sy in range(lo[1], hi[1]) {
-            for sx in range(lo[0], hi[0]) {
-                let p = self.position(sx, sy);
-                if p[0] >= lo[0] && p[0] < hi[0] && p[1] >= lo[1] && p[1] < hi[1] && !f(p) {
-                    return Ok(());
+        let inside = |p: [f64; 2]| p[0] >= lo[0] && p[0] < hi[0] && p[1] >= lo[1] && p[1] < hi[1];
+        let (x0, y0, x1, y1) = (floor(s(lo[0])), floor(s(lo[1])), floor(s(hi[0])), floor(s(hi[1])));
+        match &self.pattern {
+            Pattern::Ldbn(l) => {
+                for sy in y0 - 1..=y1 + 1 {
+                    for sx in x0 - 1..=x1 + 1 {
+                        let p = self.position(l, sx, sy);
+                        if inside(p) && !f(p) {
+                            return Ok(());
+                        }
+                    }
                 }
+            }
+            Pattern::Aa(a) => {
+                // The grid points whose displaced samples can land inside,
+                // found through an AA window with the displacement margin.
+                let m = a.margin() + 1;
+                let [tx, ty] = self.shift;
+                let origin = [x0 - m + tx, y0 - m + ty];
+                let size = [(x1 - x0 + 2 * m + 1) as u64, (y1 - y0 + 2 * m + 1) as u64];
+                let w = AaWindow::new(origin, size).map_err(|_| ScatterError::OutOfRange)?;
+                let one = 1.0 / (1u64 << crate::aa::FRAC_BITS) as f64;
+                let mut go = true;
+                a.for_each_while(&w, |q| {
+                    let p = [
+                        ((q.grid[0] - tx) as f64 + q.offset[0] as f64 * one) * self.step,
+                        ((q.grid[1] - ty) as f64 + q.offset[1] as f64 * one) * self.step,
+                    ];
+                    if inside(p) {
+                        go = f(p);
+                    }
+                    go
+                });
             }
         }
         Ok(())

@@ -3,13 +3,17 @@
     feature = "ldbn-balanced64",
     feature = "ldbn-pushpull",
     feature = "ldbn-lloydfpo",
-    feature = "ldbn-step"
+    feature = "ldbn-step",
+    feature = "aa-fpo",
+    feature = "aa-pushpull",
+    feature = "aa-step"
 ))]
 //! Scatter in world units: the baked minimum distances hold (and are
 //! attained) on large windows at extreme origins, any partition into chunks
 //! gives the whole bit for bit, the spacing holds across chunk borders,
 //! seeds differ, and bad input is an error.
 
+use bluegrid::aa::{self, AaWindow, FRAC_BITS, HEADROOM};
 use bluegrid::ldbn::{Entries, Ldbn, BALANCED, BALANCED64, LLOYDFPO, PUSHPULL, STEP};
 use bluegrid::scatter::{Scatter, ScatterError, WorldRect};
 
@@ -185,4 +189,81 @@ fn bad_input_is_an_error() {
     let mut out = [[0.0f64; 2]; 3];
     let (n, complete) = s.fill(&WorldRect::new([0.0, 0.0], [50.0, 50.0]).unwrap(), &mut out).unwrap();
     assert_eq!((n, complete), (3, false));
+}
+
+/// Smallest distance between the samples of an AA window, in grid steps
+/// (exact fixed point relative to the window), by a grid of buckets.
+fn aa_window_dmin(p: &aa::Aa<'_>, origin: [i64; 2], side: u64) -> f64 {
+    let w = AaWindow::new(origin, [side, side]).unwrap();
+    let one = (1u64 << FRAC_BITS) as f64;
+    let mut pts = Vec::new();
+    p.for_each(&w, |q| pts.push([q.rel[0] as f64 / one, q.rel[1] as f64 / one]));
+    let cell = 4.0;
+    let n = (side as f64 / cell).ceil() as usize + 1;
+    let mut grid: Vec<Vec<usize>> = vec![Vec::new(); n * n];
+    for (i, q) in pts.iter().enumerate() {
+        grid[(q[1] / cell) as usize * n + (q[0] / cell) as usize].push(i);
+    }
+    let mut best = f64::INFINITY;
+    for (i, q) in pts.iter().enumerate() {
+        let (cx, cy) = ((q[0] / cell) as usize, (q[1] / cell) as usize);
+        for gy in cy.saturating_sub(1)..(cy + 2).min(n) {
+            for gx in cx.saturating_sub(1)..(cx + 2).min(n) {
+                for &j in &grid[gy * n + gx] {
+                    if j > i {
+                        best = best.min((q[0] - pts[j][0]).hypot(q[1] - pts[j][1]));
+                    }
+                }
+            }
+        }
+    }
+    best
+}
+
+#[test]
+fn aa_minimum_distances_hold_and_are_attained() {
+    for (name, p) in [("fpo", aa::FPO), ("pushpull", aa::PUSHPULL), ("step", aa::STEP)] {
+        let d = p.min_distance().expect("baked tables know their spacing");
+        let side = 1200u64;
+        let edge = i64::MAX - HEADROOM - side as i64;
+        let mut seen = f64::INFINITY;
+        for o in
+            [[0i64, 0i64], [edge, -edge], [-edge, 1 << 40], [12_345_678_901, -98_765_432_109], [-(1 << 52), 1 << 53]]
+        {
+            let m = aa_window_dmin(&p, o, side);
+            assert!(m >= d - 1e-9, "aa-{name}: {m} < the guaranteed {d} at {o:?}");
+            seen = seen.min(m);
+        }
+        println!("aa-{name}: guaranteed {d:.6}, smallest seen {seen:.6}");
+        assert!(seen <= d * 1.01, "aa-{name}: the bound {d} is never approached (smallest {seen})");
+    }
+}
+
+#[test]
+fn aa_scatter_chunks_exactly_and_keeps_its_spacing() {
+    let s = Scatter::with_spacing(&aa::FPO, 6.0, 11).unwrap();
+    let whole = WorldRect::new([-200.0, 300.0], [200.0, 620.0]).unwrap();
+    let all = points(&s, &whole);
+    let mut parts = Vec::new();
+    for (x0, x1) in [(-200.0, -13.7), (-13.7, 64.0), (64.0, 200.0)] {
+        for (y0, y1) in [(300.0, 333.3), (333.3, 620.0)] {
+            parts.extend(points(&s, &WorldRect::new([x0, y0], [x1, y1]).unwrap()));
+        }
+    }
+    parts.sort_unstable();
+    assert_eq!(parts, all);
+    let pts: Vec<[f64; 2]> = all.iter().map(|b| b.map(f64::from_bits)).collect();
+    let mut dmin = f64::INFINITY;
+    for (i, a) in pts.iter().enumerate() {
+        for b in &pts[i + 1..] {
+            dmin = dmin.min((a[0] - b[0]).hypot(a[1] - b[1]));
+        }
+    }
+    assert!(dmin >= 6.0, "aa-fpo scatter: two points {dmin} apart");
+    // The bar for aa-fpo: at least 0.80·W·H/D² points.
+    let area = 400.0 * 320.0;
+    assert!(pts.len() as f64 >= 0.80 * area / 36.0, "{} points", pts.len());
+    println!("aa-fpo at 6 m: {} points over {area} m², {:.3}·W·H/D²", pts.len(), pts.len() as f64 * 36.0 / area);
+    let other = points(&Scatter::with_spacing(&aa::FPO, 6.0, 12).unwrap(), &whole);
+    assert_eq!(other.iter().filter(|p| all.binary_search(p).is_ok()).count(), 0, "seeds must differ");
 }

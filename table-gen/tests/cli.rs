@@ -238,15 +238,20 @@ fn scatter_refuses_absurd_input_and_is_the_same_set_in_any_chunks() {
         v.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
         v
     };
-    let base = ["scatter", "ldbn-step", "--rect", "-40.5", "17.25", "90", "60", "--spacing", "2.5", "--seed", "9"];
-    let whole = parse(&run(&base, Duration::from_secs(10)).stdout);
-    let chunked = parse(&run(&[&base[..], &["--chunk", "6.4"]].concat(), Duration::from_secs(10)).stdout);
-    assert_eq!(whole, chunked);
-    assert!(whole.len() > 400);
-    for (i, a) in whole.iter().enumerate() {
-        assert!((-40.5..49.5).contains(&a[0]) && (17.25..77.25).contains(&a[1]), "{a:?} outside");
-        for b in &whole[i + 1..] {
-            assert!((a[0] - b[0]).hypot(a[1] - b[1]) >= 2.5, "{a:?} and {b:?} closer than 2.5");
+    for sampler in ["ldbn-step", "aa-fpo"] {
+        let base = ["scatter", sampler, "--rect", "-40.5", "17.25", "90", "60", "--spacing", "2.5", "--seed", "9"];
+        let whole = parse(&run(&base, Duration::from_secs(10)).stdout);
+        let chunked = parse(&run(&[&base[..], &["--chunk", "6.4"]].concat(), Duration::from_secs(10)).stdout);
+        assert_eq!(whole, chunked, "{sampler}");
+        // LDBN at one point per stratum, AA denser: aa-fpo holds at least
+        // 0.80·W·H/D² points.
+        let floor = if sampler == "aa-fpo" { 0.80 } else { 0.55 } * 90.0 * 60.0 / 6.25;
+        assert!(whole.len() as f64 >= floor, "{sampler}: {} points", whole.len());
+        for (i, a) in whole.iter().enumerate() {
+            assert!((-40.5..49.5).contains(&a[0]) && (17.25..77.25).contains(&a[1]), "{a:?} outside");
+            for b in &whole[i + 1..] {
+                assert!((a[0] - b[0]).hypot(a[1] - b[1]) >= 2.5, "{sampler}: {a:?} and {b:?} closer than 2.5");
+            }
         }
     }
 }

@@ -1,28 +1,41 @@
 //! `table-gen scatter SAMPLER --rect X0 Y0 W H --spacing D [--seed S]
-//! [--chunk C]`: points of one infinite LDBN set at least D apart over a
+//! [--chunk C]`: points of one infinite LDBN set or AA pattern at least D
+//! apart over a
 //! world rectangle, `x y` per line in world units, computed chunk by chunk
 //! (C × C) as a streaming world would: the same set for any C.
 
 use super::in_range;
 use bluegrid::ldbn::{Ldbn, BALANCED, BALANCED64, LLOYDFPO, PUSHPULL, STEP};
-use bluegrid::scatter::{Scatter, WorldRect};
+use bluegrid::scatter::{Pattern, Scatter, WorldRect};
 use std::io::Write as _;
 
 /// At most this many points.
 pub const MAX_POINTS: f64 = (1u64 << 24) as f64;
 
 /// The samplers `scatter` knows, by the names `points` uses.
-pub const SAMPLERS: &[&str] =
-    &["ldbn", "ldbn-balanced", "ldbn-balanced64", "ldbn-step", "ldbn-pushpull", "ldbn-lloydfpo"];
+pub const SAMPLERS: &[&str] = &[
+    "ldbn",
+    "ldbn-balanced",
+    "ldbn-balanced64",
+    "ldbn-step",
+    "ldbn-pushpull",
+    "ldbn-lloydfpo",
+    "aa-fpo",
+    "aa-pushpull",
+    "aa-step",
+    "aa-fpo16",
+    "aa-fpo32",
+    "aa-fpo128",
+];
 
-fn sampler(name: &str) -> Result<Ldbn<'static>, String> {
-    Ok(match name {
+fn ldbn(name: &str) -> Option<Ldbn<'static>> {
+    Some(match name {
         "ldbn" | "ldbn-balanced" => BALANCED,
         "ldbn-balanced64" => BALANCED64,
         "ldbn-step" => STEP,
         "ldbn-pushpull" => PUSHPULL,
         "ldbn-lloydfpo" => LLOYDFPO,
-        _ => return Err(format!("scatter knows {}; got {name:?} (AA and ART are not wired yet)", SAMPLERS.join(", "))),
+        _ => return None,
     })
 }
 
@@ -47,13 +60,31 @@ pub struct ScatterArgs {
 
 /// Prints the points.
 pub fn run(a: ScatterArgs) -> Result<(), String> {
-    let l = sampler(&a.sampler)?;
+    if !SAMPLERS.contains(&a.sampler.as_str()) {
+        return Err(format!("scatter knows {}; got {:?}", SAMPLERS.join(", "), a.sampler));
+    }
+    match ldbn(&a.sampler) {
+        Some(l) => scatter(&a, Pattern::from(&l)),
+        None => {
+            // AA tables are read from tables/ at run time (table-gen does not
+            // bake them), with the spacing build.rs would bake.
+            let id = a.sampler.as_str();
+            let table = crate::table::shipped_table(id)?;
+            let d = crate::table::spacing::min_distance(&table).ok_or(format!("{id}: no minimum distance"))?;
+            let loaded = crate::samplers::aa::Loaded::from_table(&table)?;
+            let p = loaded.pattern()?.with_min_distance(d);
+            scatter(&a, Pattern::from(&p))
+        }
+    }
+}
+
+fn scatter(a: &ScatterArgs, pattern: Pattern<'_>) -> Result<(), String> {
     let &[x0, y0, w, h] = a.rect.as_slice() else { return Err("--rect takes X0 Y0 W H".into()) };
     if !(w > 0.0 && h > 0.0) {
         return Err(format!("--rect needs a positive width and height, got {w} × {h}"));
     }
     let whole = WorldRect::new([x0, y0], [x0 + w, y0 + h]).map_err(|e| format!("--rect: {e}"))?;
-    let s = Scatter::with_spacing(&l, a.spacing, a.seed).map_err(|e| format!("--spacing: {e}"))?;
+    let s = Scatter::with_spacing(pattern, a.spacing, a.seed).map_err(|e| format!("--spacing: {e}"))?;
     let expected = w * h * s.density();
     if expected.is_nan() || expected > MAX_POINTS {
         return Err(format!("about {expected:.3e} points requested; at most {MAX_POINTS}"));

@@ -14,7 +14,16 @@ use bluegrid::ldbn::{LdbnHashed, Window, BALANCED, BALANCED64, LLOYDFPO, PUSHPUL
 /// Names accepted by `table-gen points` and listed in the report.
 pub fn names() -> Vec<&'static str> {
     let mut v = peers::PEERS.to_vec();
-    v.extend(["pushpull", "ldbn", "ldbn-balanced", "ldbn-balanced64", "ldbn-pushpull", "ldbn-lloydfpo", "ldbn-hashed"]);
+    v.extend([
+        "fast-poisson",
+        "pushpull",
+        "ldbn",
+        "ldbn-balanced",
+        "ldbn-balanced64",
+        "ldbn-pushpull",
+        "ldbn-lloydfpo",
+        "ldbn-hashed",
+    ]);
     v.extend(AA_SAMPLERS);
     v.extend(["art", "art-progressive", "art-adaptive"]);
     v
@@ -104,6 +113,29 @@ pub fn pushpull(n: usize, seed: u64) -> Result<Vec<Point>, String> {
     Ok(o.positions().to_vec())
 }
 
+/// `fast_poisson` (Bridson's algorithm, what game developers pick today)
+/// over the unit square, at the radius whose output count is nearest `n`
+/// (Bridson's count follows from the radius, not the other way round, so
+/// this returns about `n` points: bisection on the radius, 24 steps).
+fn fast_poisson_points(n: usize, seed: u64) -> Result<Vec<Point>, String> {
+    let run = |r: f64| fast_poisson::Poisson2D::new().with_dimensions([1.0, 1.0], r).with_seed(seed).generate();
+    let (mut lo, mut hi) = ((0.3 / n as f64).sqrt(), (1.2 / n as f64).sqrt());
+    let mut best = run(lo);
+    for _ in 0..24 {
+        let mid = 0.5 * (lo + hi);
+        let p = run(mid);
+        if p.len().abs_diff(n) < best.len().abs_diff(n) {
+            best = p.clone();
+        }
+        if p.len() > n {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Ok(best.into_iter().map(|p| [p[0], p[1]]).collect())
+}
+
 /// Whether a sampler's `n` points tile the torus (optimised or drawn on it),
 /// so spatial measures may wrap around. Crops of unbounded or sequence-based
 /// sets (LDBN windows, Hammersley, Halton, Sobol) are measured in the plane.
@@ -124,7 +156,7 @@ pub fn is_deterministic(name: &str) -> bool {
 pub fn max_points(name: &str) -> usize {
     match name {
         "pushpull" => 1 << 17,
-        "poisson" => 1 << 18,
+        "poisson" | "fast-poisson" => 1 << 18,
         _ => 1 << 24,
     }
 }
@@ -145,6 +177,7 @@ pub fn generate_with(name: &str, n: usize, seed: u64, density: &str) -> Result<V
     }
     match name {
         "pushpull" => pushpull(n, seed),
+        "fast-poisson" => fast_poisson_points(n, seed),
         _ if name == "ldbn" || name.starts_with("ldbn-") => ldbn_points(name, n, seed),
         _ if name == "aa" || name.starts_with("aa-") => aa_points(name, n, seed),
         "art" | "art-progressive" | "art-adaptive" => art_points(name, n, seed, density),
