@@ -6,8 +6,8 @@
 use super::format::{ElemType, SamplerKind, Table};
 
 /// The guaranteed minimum distance of a table's infinite set in its own
-/// units (LDBN: strata; AA: grid steps), or `None` where it is not derived
-/// yet (ART).
+/// units (LDBN: strata; AA: grid steps; ART: top-level tiles, uniform
+/// sampling), or `None` for a malformed table.
 pub fn min_distance(table: &Table) -> Option<f64> {
     match table.header.sampler {
         SamplerKind::Ldbn => {
@@ -28,8 +28,68 @@ pub fn min_distance(table: &Table) -> Option<f64> {
             let d: Vec<i16> = table.array("displacements")?.values_u64().iter().map(|&v| v as i16).collect();
             aa_min_distance(a, &th, &d)
         }
-        SamplerKind::Art => None,
+        SamplerKind::Art => {
+            let n = table.param("ids")? as usize;
+            let col: Vec<usize> = table.array("column_ids")?.values_u64().iter().map(|&v| v as usize).collect();
+            let pts: Vec<u64> = table.array("points")?.values_u64();
+            art_min_distance(n, &col, &pts)
+        }
     }
+}
+
+/// ART, uniform (one point per tile): tile (x, y) holds the point of ID
+/// pair (column ID of y, column ID of x). The column ID of x is
+/// `ids[4·(x mod 32) + 2·T(q − 1) + T(q)]`, q = x / 32, with T Thue–Morse.
+/// Inside a block of 32 the parity pair is common to x and x + 1 and takes
+/// all four values; from x ≡ 31 to the next block the triple
+/// (T(q − 1), T(q), T(q + 1)) takes the six Thue–Morse factors of length 3
+/// (000 and 111 never occur, and the 2³² wrap gives 010). Rows and
+/// columns are independent, so the configurations of two adjacent tiles
+/// are the products of these pairs: all enumerated. Returns the minimum
+/// distance in tiles (checked < 1, so farther tiles cannot come closer).
+pub fn art_min_distance(n: usize, column_ids: &[usize], points: &[u64]) -> Option<f64> {
+    if column_ids.len() != 128 || points.len() != 2 * n * n || column_ids.iter().any(|&c| c >= n) {
+        return None;
+    }
+    let id = |k: usize, p: usize| column_ids[4 * k + p];
+    let mut adjacent: Vec<(usize, usize)> = Vec::new();
+    for k in 0..31 {
+        for p in 0..4 {
+            adjacent.push((id(k, p), id(k + 1, p)));
+        }
+    }
+    for (a, b, c) in [(0, 0, 1), (0, 1, 0), (0, 1, 1), (1, 0, 0), (1, 0, 1), (1, 1, 0)] {
+        adjacent.push((id(31, 2 * a + b), id(0, 2 * b + c)));
+    }
+    adjacent.sort_unstable();
+    adjacent.dedup();
+    let mut single: Vec<usize> = column_ids.to_vec();
+    single.sort_unstable();
+    single.dedup();
+    let same: Vec<(usize, usize)> = single.iter().map(|&c| (c, c)).collect();
+    let frac = 1.0 / 4_294_967_296.0;
+    let at = |row: usize, col: usize| {
+        let k = 2 * (row * n + col);
+        [points[k] as f64 * frac, points[k + 1] as f64 * frac]
+    };
+    let mut best = f64::INFINITY;
+    // (dx, dy, column pairs, row pairs): the second tile at (dx, dy); for
+    // dy = −1 its row precedes, so the row pair is read backwards.
+    for (dx, dy, cols, rows, flip) in [
+        (1.0, 0.0, &adjacent, &same, false),
+        (0.0, 1.0, &same, &adjacent, false),
+        (1.0, 1.0, &adjacent, &adjacent, false),
+        (1.0, -1.0, &adjacent, &adjacent, true),
+    ] {
+        for &(c1, c2) in cols.iter() {
+            for &(ra, rb) in rows.iter() {
+                let (r1, r2) = if flip { (rb, ra) } else { (ra, rb) };
+                let (p, q) = (at(r1, c1), at(r2, c2));
+                best = best.min((dx + q[0] - p[0]).hypot(dy + q[1] - p[1]));
+            }
+        }
+    }
+    (best < 1.0).then_some(best)
 }
 
 /// AA Patterns: grid point (x, y) is set when both indices dX = a·x +

@@ -95,6 +95,8 @@ pub struct ArtTables<'a> {
 pub struct Art<'a> {
     t: ArtTables<'a>,
     n: usize,
+    /// Guaranteed minimum distance of uniform sampling in tiles, where known.
+    min_distance: Option<f64>,
 }
 
 impl<'a> Art<'a> {
@@ -146,7 +148,7 @@ impl<'a> Art<'a> {
             }
             p += 1;
         }
-        Ok(Art { t, n })
+        Ok(Art { t, n, min_distance: None })
     }
 
     /// IDs per axis.
@@ -157,6 +159,32 @@ impl<'a> Art<'a> {
     /// Bytes of tables read.
     pub const fn table_bytes(&self) -> usize {
         self.t.column_ids.len() + self.t.kids.len() + 4 * self.t.points.len() + 8 * self.t.order.len()
+    }
+
+    /// The guaranteed minimum distance between the points of uniform
+    /// sampling (one per tile) over the infinite tiling, in tiles: exact over
+    /// every pair of adjacent column and row IDs the Thue–Morse tiling can
+    /// produce (`build/spacing.rs` derives it when the table is baked).
+    /// `None` for a tile set made at run time.
+    ///
+    /// ```
+    /// # #[cfg(feature = "art-lloydfpo")] {
+    /// let d = bluegrid::art::LLOYDFPO.min_distance().unwrap();
+    /// assert!(d > 0.75 && d < 0.77);
+    /// # }
+    /// ```
+    #[must_use]
+    pub const fn min_distance(&self) -> Option<f64> {
+        self.min_distance
+    }
+
+    /// The tile set with its minimum distance declared, for tile sets made
+    /// at run time from a table file (table-gen derives the value with the
+    /// same `build/spacing.rs`). A wrong value voids the spacing
+    /// [`crate::scatter::Scatter`] guarantees.
+    #[must_use]
+    pub const fn with_min_distance(self, d: f64) -> Art<'a> {
+        Art { min_distance: Some(d), ..self }
     }
 
     /// The ID of column (or row) `x` of the infinite tiling, O(1): two
@@ -760,13 +788,16 @@ impl Density for ImageDensity<'_> {
 #[allow(unused_macros)]
 macro_rules! art_from_tables {
     ($t:ident) => {
-        Art::new(ArtTables {
+        match Art::new(ArtTables {
             column_ids: &$t::COLUMN_IDS,
             torus_ids: &$t::TORUS_IDS,
             kids: &$t::KIDS,
             points: &$t::POINTS,
             order: &$t::ORDER,
-        })
+        }) {
+            Ok(a) => Ok(Art { min_distance: Some($t::MIN_DISTANCE), ..a }),
+            Err(e) => Err(e),
+        }
     };
 }
 

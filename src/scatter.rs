@@ -1,10 +1,10 @@
 //! Scatter in world units: state the scene (a rectangle in metres, a
 //! spacing or a density, a seed) and get the points of one infinite LDBN
-//! set or AA pattern, in any chunks, without seams.
+//! set, AA pattern or ART tiling (uniform), in any chunks, without seams.
 //!
 //! * **The spacing is guaranteed.** The grid step is derived from the
 //!   spacing and the table's exact minimum distance
-//!   ([`Ldbn::min_distance`], [`Aa::min_distance`]), so no two points of the infinite set are
+//!   ([`Ldbn::min_distance`], [`Aa::min_distance`], [`Art::min_distance`]), so no two points of the infinite set are
 //!   closer than the spacing asked for: across chunk borders too, since a
 //!   chunk is only a view. Any step is allowed, not just integer ones.
 //! * **Chunks are exact.** A point belongs to a rectangle `[x0, x1) ×
@@ -37,17 +37,27 @@
 //! ```
 
 use crate::aa::{Aa, AaWindow};
+use crate::art::Art;
 use crate::ldbn::Ldbn;
 use crate::parts::splitmix64;
 
 /// What a [`Scatter`] lays over the world: an LDBN table (one point per
-/// stratum) or an AA pattern (density t² per grid step). `From` either.
+/// stratum), an AA pattern (density t² per grid step) or an ART tile set
+/// (uniform: one point per tile). `From` each.
 #[derive(Clone, Copy, Debug)]
 pub enum Pattern<'a> {
     /// Low-discrepancy blue noise, one point per stratum.
     Ldbn(Ldbn<'a>),
     /// AA Patterns: non-periodic, the densest at a given spacing.
     Aa(Aa<'a>),
+    /// ART, uniform: one point per tile.
+    Art(Art<'a>),
+}
+
+impl<'a> From<&Art<'a>> for Pattern<'a> {
+    fn from(a: &Art<'a>) -> Pattern<'a> {
+        Pattern::Art(*a)
+    }
 }
 
 impl<'a> From<&Ldbn<'a>> for Pattern<'a> {
@@ -69,6 +79,7 @@ impl Pattern<'_> {
         match self {
             Pattern::Ldbn(l) => l.min_distance(),
             Pattern::Aa(a) => a.min_distance(),
+            Pattern::Art(a) => a.min_distance(),
         }
     }
 
@@ -76,7 +87,7 @@ impl Pattern<'_> {
     #[must_use]
     pub fn density(&self) -> f64 {
         match self {
-            Pattern::Ldbn(_) => 1.0,
+            Pattern::Ldbn(_) | Pattern::Art(_) => 1.0,
             Pattern::Aa(a) => a.density(),
         }
     }
@@ -223,12 +234,18 @@ impl<'a> Scatter<'a> {
         self.pattern.density() / (self.step * self.step)
     }
 
-    /// World position of the point of world stratum (sx, sy) of an LDBN set.
+    /// World position of the point of world stratum (tile) (sx, sy) whose
+    /// offsets inside it are `o` (32-bit fixed point).
     #[inline]
-    fn position(&self, l: &Ldbn<'_>, sx: i64, sy: i64) -> [f64; 2] {
-        let o = l.offsets((sx as u32).wrapping_add(self.origin[0]), (sy as u32).wrapping_add(self.origin[1]));
+    fn position(&self, sx: i64, sy: i64, o: [u32; 2]) -> [f64; 2] {
         let frac = 1.0 / 4_294_967_296.0;
         [(sx as f64 + o[0] as f64 * frac) * self.step, (sy as f64 + o[1] as f64 * frac) * self.step]
+    }
+
+    /// The seeded stratum (tile) of world stratum (sx, sy), wrapping at 2³².
+    #[inline]
+    fn cell(&self, sx: i64, sy: i64) -> [u32; 2] {
+        [(sx as u32).wrapping_add(self.origin[0]), (sy as u32).wrapping_add(self.origin[1])]
     }
 
     /// Calls `f` with every point in `rect`, row by row of strata; returns
@@ -259,7 +276,19 @@ impl<'a> Scatter<'a> {
             Pattern::Ldbn(l) => {
                 for sy in y0 - 1..=y1 + 1 {
                     for sx in x0 - 1..=x1 + 1 {
-                        let p = self.position(l, sx, sy);
+                        let [cx, cy] = self.cell(sx, sy);
+                        let p = self.position(sx, sy, l.offsets(cx, cy));
+                        if inside(p) && !f(p) {
+                            return Ok(());
+                        }
+                    }
+                }
+            }
+            Pattern::Art(a) => {
+                for sy in y0 - 1..=y1 + 1 {
+                    let row = self.cell(0, sy)[1];
+                    for sx in x0 - 1..=x1 + 1 {
+                        let p = self.position(sx, sy, a.point(a.pair(self.cell(sx, 0)[0], row)));
                         if inside(p) && !f(p) {
                             return Ok(());
                         }

@@ -6,7 +6,8 @@
     feature = "ldbn-step",
     feature = "aa-fpo",
     feature = "aa-pushpull",
-    feature = "aa-step"
+    feature = "aa-step",
+    feature = "art-lloydfpo"
 ))]
 //! Scatter in world units: the baked minimum distances hold (and are
 //! attained) on large windows at extreme origins, any partition into chunks
@@ -14,6 +15,7 @@
 //! seeds differ, and bad input is an error.
 
 use bluegrid::aa::{self, AaWindow, FRAC_BITS, HEADROOM};
+use bluegrid::art;
 use bluegrid::ldbn::{Entries, Ldbn, BALANCED, BALANCED64, LLOYDFPO, PUSHPULL, STEP};
 use bluegrid::scatter::{Scatter, ScatterError, WorldRect};
 
@@ -266,4 +268,51 @@ fn aa_scatter_chunks_exactly_and_keeps_its_spacing() {
     println!("aa-fpo at 6 m: {} points over {area} m², {:.3}·W·H/D²", pts.len(), pts.len() as f64 * 36.0 / area);
     let other = points(&Scatter::with_spacing(&aa::FPO, 6.0, 12).unwrap(), &whole);
     assert_eq!(other.iter().filter(|p| all.binary_search(p).is_ok()).count(), 0, "seeds must differ");
+}
+
+#[test]
+fn art_uniform_minimum_distance_holds_and_is_attained_and_scatters() {
+    let a = art::LLOYDFPO;
+    let d = a.min_distance().expect("baked");
+    let frac = 1.0 / 4_294_967_296.0;
+    let k = 400u32;
+    let mut seen = f64::INFINITY;
+    for o in [[0u32, 0u32], [u32::MAX - 200, u32::MAX - 200], [(1 << 31) - 7, 31], [123_456_789, 987_654_321]] {
+        let p = |i: u32, j: u32| {
+            let q = a.point(a.pair(o[0].wrapping_add(i), o[1].wrapping_add(j)));
+            [i as f64 + q[0] as f64 * frac, j as f64 + q[1] as f64 * frac]
+        };
+        for j in 0..k - 1 {
+            for i in 1..k - 1 {
+                let c = p(i, j);
+                for (di, dj) in [(1i32, 0i32), (0, 1), (1, 1), (-1, 1)] {
+                    let e = p((i as i32 + di) as u32, j + dj as u32);
+                    let m = (c[0] - e[0]).hypot(c[1] - e[1]);
+                    assert!(m >= d - 1e-12, "art: {m} < {d} at {o:?} + ({i}, {j})");
+                    seen = seen.min(m);
+                }
+            }
+        }
+    }
+    println!("art-lloydfpo uniform: guaranteed {d:.6}, smallest seen {seen:.6}");
+    assert!(seen <= d * 1.01, "the bound {d} is never approached ({seen})");
+    let s = Scatter::with_spacing(&a, 4.0, 3).unwrap();
+    let whole = WorldRect::new([-90.0, -60.0], [150.0, 100.0]).unwrap();
+    let all = points(&s, &whole);
+    let mut parts = Vec::new();
+    for (x0, x1) in [(-90.0, 0.1), (0.1, 150.0)] {
+        for (y0, y1) in [(-60.0, 33.0), (33.0, 100.0)] {
+            parts.extend(points(&s, &WorldRect::new([x0, y0], [x1, y1]).unwrap()));
+        }
+    }
+    parts.sort_unstable();
+    assert_eq!(parts, all);
+    let pts: Vec<[f64; 2]> = all.iter().map(|b| b.map(f64::from_bits)).collect();
+    let mut dmin = f64::INFINITY;
+    for (i, p) in pts.iter().enumerate() {
+        for q in &pts[i + 1..] {
+            dmin = dmin.min((p[0] - q[0]).hypot(p[1] - q[1]));
+        }
+    }
+    assert!(dmin >= 4.0, "art scatter: {dmin}");
 }

@@ -238,7 +238,7 @@ fn scatter_refuses_absurd_input_and_is_the_same_set_in_any_chunks() {
         v.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
         v
     };
-    for sampler in ["ldbn-step", "aa-fpo"] {
+    for sampler in ["ldbn-step", "aa-fpo", "art"] {
         let base = ["scatter", sampler, "--rect", "-40.5", "17.25", "90", "60", "--spacing", "2.5", "--seed", "9"];
         let whole = parse(&run(&base, Duration::from_secs(10)).stdout);
         let chunked = parse(&run(&[&base[..], &["--chunk", "6.4"]].concat(), Duration::from_secs(10)).stdout);

@@ -1,6 +1,6 @@
 //! `table-gen scatter SAMPLER --rect X0 Y0 W H --spacing D [--seed S]
-//! [--chunk C]`: points of one infinite LDBN set or AA pattern at least D
-//! apart over a
+//! [--chunk C]`: points of one infinite LDBN set, AA pattern or ART tiling
+//! (uniform) at least D apart over a
 //! world rectangle, `x y` per line in world units, computed chunk by chunk
 //! (C × C) as a streaming world would: the same set for any C.
 
@@ -26,6 +26,7 @@ pub const SAMPLERS: &[&str] = &[
     "aa-fpo16",
     "aa-fpo32",
     "aa-fpo128",
+    "art",
 ];
 
 fn ldbn(name: &str) -> Option<Ldbn<'static>> {
@@ -65,9 +66,16 @@ pub fn run(a: ScatterArgs) -> Result<(), String> {
     }
     match ldbn(&a.sampler) {
         Some(l) => scatter(&a, Pattern::from(&l)),
+        None if a.sampler == "art" => {
+            // ART and AA tables are read from tables/ at run time (table-gen
+            // does not bake them), with the spacing build.rs would bake.
+            let table = crate::table::shipped_table("art-lloydfpo")?;
+            let d = crate::table::spacing::min_distance(&table).ok_or("art-lloydfpo: no minimum distance")?;
+            let loaded = crate::samplers::art::Loaded::from_profile("lloydfpo")?;
+            let tiles = loaded.tiles()?.with_min_distance(d);
+            scatter(&a, Pattern::from(&tiles))
+        }
         None => {
-            // AA tables are read from tables/ at run time (table-gen does not
-            // bake them), with the spacing build.rs would bake.
             let id = a.sampler.as_str();
             let table = crate::table::shipped_table(id)?;
             let d = crate::table::spacing::min_distance(&table).ok_or(format!("{id}: no minimum distance"))?;
