@@ -156,7 +156,8 @@ const fn reverse_pair(x: u32, y: u32) -> [u32; 2] {
     [(r >> 32) as u32, r as u32]
 }
 
-/// An LDBN sampler: a table and its parameters. `Copy`, 48 bytes.
+/// An LDBN sampler: a table, its parameters and its guaranteed spacing;
+/// `Copy`, a few words.
 #[derive(Clone, Copy, Debug)]
 pub struct Ldbn<'a> {
     entries: Entries<'a>,

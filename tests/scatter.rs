@@ -266,6 +266,11 @@ fn aa_scatter_chunks_exactly_and_keeps_its_spacing() {
     let area = 400.0 * 320.0;
     assert!(pts.len() as f64 >= 0.80 * area / 36.0, "{} points", pts.len());
     println!("aa-fpo at 6 m: {} points over {area} m², {:.3}·W·H/D²", pts.len(), pts.len() as f64 * 36.0 / area);
+    // A density gives its count for AA too (density t² per grid step²).
+    let dense = Scatter::with_density(&aa::FPO, 0.04, 4).unwrap();
+    let n = dense.for_each(&WorldRect::new([0.0, 0.0], [500.0, 500.0]).unwrap(), |_| {}).unwrap() as f64;
+    assert!((n - 10_000.0).abs() < 200.0, "{n} AA points at density 0.04 over 500²");
+    assert!((dense.density() - 0.04).abs() < 1e-12);
     let other = points(&Scatter::with_spacing(&aa::FPO, 6.0, 12).unwrap(), &whole);
     assert_eq!(other.iter().filter(|p| all.binary_search(p).is_ok()).count(), 0, "seeds must differ");
 }
