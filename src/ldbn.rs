@@ -668,6 +668,49 @@ impl<'a> Ldbn<'a> {
         }
     }
 
+    /// [`Ldbn::offsets`] of the 16 strata (x, y) … (x + 15, y) of a row
+    /// (wrapping at 2³²), computed together: for the baked tables that is
+    /// one table read and a few vector operations.
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-balanced")] {
+    /// use bluegrid::ldbn::BALANCED;
+    /// let row = BALANCED.offsets16(u32::MAX - 4, 77);
+    /// for (q, o) in row.iter().enumerate() {
+    ///     assert_eq!(*o, BALANCED.offsets((u32::MAX - 4).wrapping_add(q as u32), 77));
+    /// }
+    /// # }
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn offsets16(&self, x: u32, y: u32) -> [[u32; 2]; 16] {
+        match self.entries {
+            Entries::Reversed(e) if self.t_log2 >= 4 => {
+                let t = 1usize << self.t_log2;
+                let t_mask = t as u32 - 1;
+                let m_mask = (1u32 << self.m_log2) - 1;
+                let hi = !m_mask & 15;
+                let start = ((y & t_mask) as usize) << self.t_log2;
+                let row = e.get(start..start + t).unwrap_or(&[]);
+                let ry = (y & !m_mask).reverse_bits();
+                let (low, at) = ((x & 15) as usize, (x & t_mask) as usize);
+                let ent: [u8; 16] = match row.get(at..at + 16).and_then(|b| <[u8; 16]>::try_from(b).ok()) {
+                    Some(b) => b,
+                    None => core::array::from_fn(|q| row.get((at + q) & (t - 1)).copied().unwrap_or(0)),
+                };
+                let ra = (x & !15).reverse_bits();
+                let rb = (x & !15).wrapping_add(16).reverse_bits();
+                core::array::from_fn(|q| {
+                    let b = ent[q] as u32;
+                    let group = if low + q < 16 { ra } else { rb };
+                    let col = group | (((low + q) & 15) as u32 & hi).reverse_bits();
+                    [ry | (b >> 4) << 28, col | b << 28]
+                })
+            }
+            _ => core::array::from_fn(|q| self.offsets(x.wrapping_add(q as u32), y)),
+        }
+    }
+
     /// Point `(i, j)` of `window` (column i, row j, taken modulo the window)
     /// in unit-square fixed point (value / 2³²).
     ///

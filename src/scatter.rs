@@ -274,13 +274,20 @@ impl<'a> Scatter<'a> {
         let (x0, y0, x1, y1) = (floor(s(lo[0])), floor(s(lo[1])), floor(s(hi[0])), floor(s(hi[1])));
         match &self.pattern {
             Pattern::Ldbn(l) => {
+                // 16 strata of a row at a time (one table read).
                 for sy in y0 - 1..=y1 + 1 {
-                    for sx in x0 - 1..=x1 + 1 {
+                    let mut sx = x0 - 1;
+                    while sx <= x1 + 1 {
                         let [cx, cy] = self.cell(sx, sy);
-                        let p = self.position(sx, sy, l.offsets(cx, cy));
-                        if inside(p) && !f(p) {
-                            return Ok(());
+                        let offs = l.offsets16(cx, cy);
+                        let lanes = (x1 + 2 - sx).min(16) as usize;
+                        for (q, o) in offs.iter().take(lanes).enumerate() {
+                            let p = self.position(sx + q as i64, sy, *o);
+                            if inside(p) && !f(p) {
+                                return Ok(());
+                            }
                         }
+                        sx += 16;
                     }
                 }
             }

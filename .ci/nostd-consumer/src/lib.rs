@@ -55,6 +55,20 @@ mod ldbn {
         Some(if shift != 0 { w.with_shift(shift) } else { w })
     }
 
+    /// Points of a world rectangle at a guaranteed spacing, as a game
+    /// streaming chunks would ask for them.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_scatter_ldbn(rect: &[f64; 4], spacing: f64, seed: u64, out: *mut [f64; 2], len: usize) -> i64 {
+        use bluegrid::scatter::{Scatter, WorldRect};
+        let (Ok(s), Ok(r)) = (Scatter::with_spacing(&L, spacing, seed), WorldRect::new([rect[0], rect[1]], [rect[2], rect[3]])) else {
+            return -1;
+        };
+        match s.fill(&r, buffer(out, len)) {
+            Ok((n, _)) => n as i64,
+            Err(_) => -1,
+        }
+    }
+
     /// A renderer's pixel sample (2D and 1D), as a shader would call it.
     #[no_mangle]
     pub extern "C" fn bluegrid_pixel_sample(size: &[u32; 2], spp: u32, px: &[u32; 2], i: u32, pair: u32, out: &mut [f32; 3]) -> bool {
@@ -159,6 +173,19 @@ mod aa {
     }
 
     /// The plain pattern for any α: the constructor's checks at run time.
+    /// AA Patterns scattered over a world rectangle at a guaranteed spacing.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_scatter_aa(rect: &[f64; 4], spacing: f64, seed: u64, out: *mut [f64; 2], len: usize) -> i64 {
+        use bluegrid::scatter::{Scatter, WorldRect};
+        let (Ok(s), Ok(r)) = (Scatter::with_spacing(&A, spacing, seed), WorldRect::new([rect[0], rect[1]], [rect[2], rect[3]])) else {
+            return -1;
+        };
+        match s.fill(&r, buffer(out, len)) {
+            Ok((n, _)) => n as i64,
+            Err(_) => -1,
+        }
+    }
+
     #[no_mangle]
     pub extern "C" fn bluegrid_aa_vanilla(a: u64, x: i64, y: i64) -> i32 {
         match Aa::vanilla(a) {
