@@ -277,33 +277,55 @@ fn large_window(c: &mut Criterion) {
     g.finish();
 }
 
+/// One call per point, 1,024 calls per iteration (so criterion's own
+/// per-iteration cost does not swamp a few-nanosecond call), each at an
+/// index from an LCG: random access, no batching API.
 fn per_point(c: &mut Criterion) {
+    const CALLS: usize = 1024;
     let mut g = c.benchmark_group("2d_f32_per_point");
-    g.throughput(Throughput::Elements(1));
-    let mut i = 0u32;
+    g.throughput(Throughput::Elements(CALLS as u64));
+    let mut out = vec![[0.0f32; 2]; CALLS];
+    let lcg = |k: &mut u32| {
+        *k = k.wrapping_mul(747_796_405).wrapping_add(2_891_336_453);
+        *k
+    };
+    let mut k = 0u32;
     g.bench_function("sobol_burley", |b| {
         b.iter(|| {
-            i = i.wrapping_add(1);
-            black_box([sobol_burley::sample(i & 0xffff, 0, 7), sobol_burley::sample(i & 0xffff, 1, 7)])
+            for p in out.iter_mut() {
+                let i = lcg(&mut k) & 0xffff;
+                *p = [sobol_burley::sample(i, 0, 7), sobol_burley::sample(i, 1, 7)];
+            }
+            black_box(&out);
         })
     });
     let mut rng = SmallRng::seed_from_u64(1);
-    g.bench_function("white_smallrng", |b| b.iter(|| black_box([rng.random::<f32>(), rng.random::<f32>()])));
-    // ART progressive: sample i of a tile for random i (Algorithm 5.2).
-    let mut q = 1u32;
-    g.bench_function("art_progressive_random_index", |b| {
+    g.bench_function("white_smallrng", |b| {
         b.iter(|| {
-            q = q.wrapping_mul(747_796_405).wrapping_add(2_891_336_453);
-            black_box(art::LLOYDFPO.progressive([5, 9], q))
+            for p in out.iter_mut() {
+                *p = [rng.random::<f32>(), rng.random::<f32>()];
+            }
+            black_box(&out);
         })
     });
-    // Random access: a fresh stratum anywhere in the infinite set per call.
+    // ART progressive: sample i of a tile for random i (Algorithm 5.2).
+    g.bench_function("art_progressive_random_index", |b| {
+        b.iter(|| {
+            for p in out.iter_mut() {
+                *p = art::LLOYDFPO.progressive([5, 9], lcg(&mut k));
+            }
+            black_box(&out);
+        })
+    });
+    // Random access: a fresh stratum anywhere in a 2¹⁶×2¹⁶ window per call.
     let w = Window::square([0, 0], 1 << 16).unwrap();
-    let mut k = 0u32;
     g.bench_function("ldbn_balanced_random_access", |b| {
         b.iter(|| {
-            k = k.wrapping_mul(747_796_405).wrapping_add(2_891_336_453);
-            black_box(BALANCED.point_f32(&w, k & 0xffff, k >> 16))
+            for p in out.iter_mut() {
+                let q = lcg(&mut k);
+                *p = BALANCED.point_f32(black_box(&w), q & 0xffff, q >> 16);
+            }
+            black_box(&out);
         })
     });
     // The pixel sampler: a 1920×1080 frame at 16 spp, sample 0 (one LDBN
@@ -312,8 +334,11 @@ fn per_point(c: &mut Criterion) {
     for index in [0u32, 5] {
         g.bench_function(format!("pixel_sampler_1920x1080_16spp_index{index}"), |b| {
             b.iter(|| {
-                k = k.wrapping_mul(747_796_405).wrapping_add(2_891_336_453);
-                black_box(pixels.sample_2d([k % 1920, (k >> 16) % 1080], index, 0))
+                for p in out.iter_mut() {
+                    let q = lcg(&mut k);
+                    *p = pixels.sample_2d([q % 1920, (q >> 16) % 1080], index, 0).unwrap_or_default();
+                }
+                black_box(&out);
             })
         });
     }
@@ -321,8 +346,11 @@ fn per_point(c: &mut Criterion) {
     let frame = Window::new([0, 0], [1920, 1080]).unwrap();
     g.bench_function("ldbn_balanced_random_access_1920x1080", |b| {
         b.iter(|| {
-            k = k.wrapping_mul(747_796_405).wrapping_add(2_891_336_453);
-            black_box(BALANCED.point_f32(&frame, k % 1920, (k >> 16) % 1080))
+            for p in out.iter_mut() {
+                let q = lcg(&mut k);
+                *p = BALANCED.point_f32(black_box(&frame), q % 1920, (q >> 16) % 1080);
+            }
+            black_box(&out);
         })
     });
     g.finish();

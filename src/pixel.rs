@@ -200,7 +200,9 @@ impl<'a> PixelSampler<'a> {
         let l = self.levels;
         let [a, b] = digits(index, l);
         let (cx, cy) = ((o[0] >> (32 - l)) ^ a, (o[1] >> (32 - l)) ^ b);
-        let f = splitmix64(h ^ FINE);
+        // A second origin from the first, without a second full mix: h is
+        // already mixed, and the fine window is another scale.
+        let f = h.rotate_left(29) ^ FINE;
         let fo =
             self.ldbn.offsets((f as u32).wrapping_add((x << l) | cx), ((f >> 32) as u32).wrapping_add((y << l) | cy));
         [(cx << (32 - l)) | (fo[0] >> l), (cy << (32 - l)) | (fo[1] >> l)]
