@@ -83,6 +83,25 @@ fn batched(c: &mut Criterion) {
             black_box(trees.fill(black_box(&rect), &mut world).unwrap());
         })
     });
+    // What a user would write by hand with the raw sampler: fill the
+    // window of strata, map each point to world units, keep those inside.
+    g.throughput(Throughput::Elements(count as u64));
+    let window = Window::square([17, 99], 64).unwrap();
+    let [rlo, rhi] = rect.corners();
+    g.bench_function(BenchmarkId::new("ldbn_fill_then_world_by_hand", count), |b| {
+        b.iter(|| {
+            BALANCED.fill(black_box(&window), &mut buf);
+            let mut n = 0;
+            for p in &buf {
+                let q = [rlo[0] + p[0] as f64 * side, rlo[1] + p[1] as f64 * side];
+                if q[0] >= rlo[0] && q[0] < rhi[0] && q[1] >= rlo[1] && q[1] < rhi[1] {
+                    world[n] = q;
+                    n += 1;
+                }
+            }
+            black_box(n)
+        })
+    });
     // The same with AA Patterns (aa-fpo) at the same spacing.
     let aa_trees = bluegrid::scatter::Scatter::with_spacing(&aa::FPO, 6.0, 1).unwrap();
     let count = aa_trees.fill(&rect, &mut world).unwrap().0;
