@@ -72,6 +72,17 @@ fn baked_minimum_distances_hold_and_are_attained() {
     }
 }
 
+/// Smallest distance between any two of `pts`, by brute force.
+fn brute_dmin(pts: &[[f64; 2]]) -> f64 {
+    let mut dmin = f64::INFINITY;
+    for (i, a) in pts.iter().enumerate() {
+        for b in &pts[i + 1..] {
+            dmin = dmin.min((a[0] - b[0]).hypot(a[1] - b[1]));
+        }
+    }
+    dmin
+}
+
 /// All points of `rect`, as exact bit patterns, sorted.
 fn points(s: &Scatter<'_>, rect: &WorldRect) -> Vec<[u64; 2]> {
     let mut v = Vec::new();
@@ -138,12 +149,7 @@ fn spacing_holds_across_chunk_borders_and_seeds_differ() {
                 s.for_each(&r, |p| pts.push(p)).unwrap();
             }
         }
-        let mut dmin = f64::INFINITY;
-        for (i, a) in pts.iter().enumerate() {
-            for b in &pts[i + 1..] {
-                dmin = dmin.min((a[0] - b[0]).hypot(a[1] - b[1]));
-            }
-        }
+        let dmin = brute_dmin(&pts);
         assert!(dmin >= spacing, "spacing {spacing}: two points {dmin} apart");
         // Dense as promised: one point per stratum on average.
         let expected = (4.0 * c) * (4.0 * c) * s.density();
@@ -255,12 +261,7 @@ fn aa_scatter_chunks_exactly_and_keeps_its_spacing() {
     parts.sort_unstable();
     assert_eq!(parts, all);
     let pts: Vec<[f64; 2]> = all.iter().map(|b| b.map(f64::from_bits)).collect();
-    let mut dmin = f64::INFINITY;
-    for (i, a) in pts.iter().enumerate() {
-        for b in &pts[i + 1..] {
-            dmin = dmin.min((a[0] - b[0]).hypot(a[1] - b[1]));
-        }
-    }
+    let dmin = brute_dmin(&pts);
     assert!(dmin >= 6.0, "aa-fpo scatter: two points {dmin} apart");
     // The bar for aa-fpo: at least 0.80·W·H/D² points.
     let area = 400.0 * 320.0;
@@ -313,11 +314,6 @@ fn art_uniform_minimum_distance_holds_and_is_attained_and_scatters() {
     parts.sort_unstable();
     assert_eq!(parts, all);
     let pts: Vec<[f64; 2]> = all.iter().map(|b| b.map(f64::from_bits)).collect();
-    let mut dmin = f64::INFINITY;
-    for (i, p) in pts.iter().enumerate() {
-        for q in &pts[i + 1..] {
-            dmin = dmin.min((p[0] - q[0]).hypot(p[1] - q[1]));
-        }
-    }
+    let dmin = brute_dmin(&pts);
     assert!(dmin >= 4.0, "art scatter: {dmin}");
 }
