@@ -452,7 +452,7 @@ impl Window {
 macro_rules! with_maps {
     ($window:expr, |$mx:ident, $my:ident| $body:expr) => {{
         let w = &$window;
-        match [AxisKind::of(w, 0), AxisKind::of(w, 1)] {
+        match AxisKind::of(w) {
             [AxisKind::Shift(a), AxisKind::Shift(b)] => {
                 let ($mx, $my) = (Shift(a), Shift(b));
                 $body
@@ -503,16 +503,21 @@ enum AxisKind {
 
 impl AxisKind {
     #[inline(always)]
-    fn of(w: &Window, axis: usize) -> AxisKind {
-        let span = w.span[axis & 1];
-        if let Some(k) = span.log2 {
-            return AxisKind::Shift(k);
-        }
+    fn of(w: &Window) -> [AxisKind; 2] {
+        // Scaled applies to both non-power-of-two axes or to neither.
         #[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
-        if let Some(s) = Scaled::new(w) {
-            return AxisKind::Scaled(s[axis & 1]);
-        }
-        AxisKind::Span(span)
+        let scaled = Scaled::new(w);
+        core::array::from_fn(|axis| {
+            let span = w.span[axis];
+            if let Some(k) = span.log2 {
+                return AxisKind::Shift(k);
+            }
+            #[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+            if let Some(s) = scaled {
+                return AxisKind::Scaled(s[axis]);
+            }
+            AxisKind::Span(span)
+        })
     }
 }
 

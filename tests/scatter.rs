@@ -83,6 +83,21 @@ fn brute_dmin(pts: &[[f64; 2]]) -> f64 {
     dmin
 }
 
+/// The points of the chunks between consecutive cuts `xs` × `ys`, as exact
+/// bit patterns, sorted (empty chunks skipped).
+fn chunked(s: &Scatter<'_>, xs: &[f64], ys: &[f64]) -> Vec<[u64; 2]> {
+    let mut parts = Vec::new();
+    for yw in ys.windows(2) {
+        for xw in xs.windows(2) {
+            if let Ok(r) = WorldRect::new([xw[0], yw[0]], [xw[1], yw[1]]) {
+                parts.extend(points(s, &r));
+            }
+        }
+    }
+    parts.sort_unstable();
+    parts
+}
+
 /// All points of `rect`, as exact bit patterns, sorted.
 fn points(s: &Scatter<'_>, rect: &WorldRect) -> Vec<[u64; 2]> {
     let mut v = Vec::new();
@@ -120,16 +135,7 @@ fn any_partition_into_chunks_gives_the_whole() {
             };
             let xs = cuts(lo[0], size[0], &mut rnd);
             let ys = cuts(lo[1], size[1], &mut rnd);
-            let mut parts = Vec::new();
-            for yw in ys.windows(2) {
-                for xw in xs.windows(2) {
-                    if let Ok(r) = WorldRect::new([xw[0], yw[0]], [xw[1], yw[1]]) {
-                        parts.extend(points(&s, &r));
-                    }
-                }
-            }
-            parts.sort_unstable();
-            assert_eq!(parts, all, "spacing {spacing}: chunks differ from the whole");
+            assert_eq!(chunked(&s, &xs, &ys), all, "spacing {spacing}: chunks differ from the whole");
         }
     }
 }
@@ -252,14 +258,7 @@ fn aa_scatter_chunks_exactly_and_keeps_its_spacing() {
     let s = Scatter::with_spacing(&aa::FPO, 6.0, 11).unwrap();
     let whole = WorldRect::new([-200.0, 300.0], [200.0, 620.0]).unwrap();
     let all = points(&s, &whole);
-    let mut parts = Vec::new();
-    for (x0, x1) in [(-200.0, -13.7), (-13.7, 64.0), (64.0, 200.0)] {
-        for (y0, y1) in [(300.0, 333.3), (333.3, 620.0)] {
-            parts.extend(points(&s, &WorldRect::new([x0, y0], [x1, y1]).unwrap()));
-        }
-    }
-    parts.sort_unstable();
-    assert_eq!(parts, all);
+    assert_eq!(chunked(&s, &[-200.0, -13.7, 64.0, 200.0], &[300.0, 333.3, 620.0]), all);
     let pts: Vec<[f64; 2]> = all.iter().map(|b| b.map(f64::from_bits)).collect();
     let dmin = brute_dmin(&pts);
     assert!(dmin >= 6.0, "aa-fpo scatter: two points {dmin} apart");
@@ -305,14 +304,7 @@ fn art_uniform_minimum_distance_holds_and_is_attained_and_scatters() {
     let s = Scatter::with_spacing(&a, 4.0, 3).unwrap();
     let whole = WorldRect::new([-90.0, -60.0], [150.0, 100.0]).unwrap();
     let all = points(&s, &whole);
-    let mut parts = Vec::new();
-    for (x0, x1) in [(-90.0, 0.1), (0.1, 150.0)] {
-        for (y0, y1) in [(-60.0, 33.0), (33.0, 100.0)] {
-            parts.extend(points(&s, &WorldRect::new([x0, y0], [x1, y1]).unwrap()));
-        }
-    }
-    parts.sort_unstable();
-    assert_eq!(parts, all);
+    assert_eq!(chunked(&s, &[-90.0, 0.1, 150.0], &[-60.0, 33.0, 100.0]), all);
     let pts: Vec<[f64; 2]> = all.iter().map(|b| b.map(f64::from_bits)).collect();
     let dmin = brute_dmin(&pts);
     assert!(dmin >= 4.0, "art scatter: {dmin}");
