@@ -14,9 +14,9 @@
 //!   4^m samples hold one point in each cell of the 2^m × 2^m grid, and the
 //!   first 2·4^m one in each cell of the 2^(m+1) × 2^m and the 2^m × 2^(m+1)
 //!   grids; a renderer that stops early keeps a stratified prefix. Inside
-//!   its sub-cell sample i takes the LDBN point of a second, finer window
-//!   (W·2^L × H·2^L strata), so the samples of all pixels at one level are
-//!   blue noise too.
+//!   its sub-cell sample i takes the offsets of the LDBN point of a second,
+//!   finer window (W·2^L × H·2^L strata). Only sample 0's blue noise
+//!   between pixels is tested.
 //! * **Pairs are decorrelated** (pbrt's padding): each dimension pair seeds
 //!   its own window origins. [`PixelSampler::with_frame`] reseeds everything
 //!   for the next frame.
