@@ -195,6 +195,9 @@ struct Span {
     magic: [u64; 2],
     /// ⌊2³² / n⌋ and 2³² mod n: how a column's base advances.
     step: [u32; 2],
+    /// The bits of fl₃₂(1/n), for the f32 map of [`Window::scaled`]
+    /// windows (bits, so that `Span` stays `Eq`).
+    inv: u32,
 }
 
 impl Span {
@@ -210,6 +213,7 @@ impl Span {
             recip,
             magic: [m >> 32, m & 0xffff_ffff],
             step: [(wide / n as u64) as u32, (wide % n as u64) as u32],
+            inv: (1.0 / n as f32).to_bits(),
         })
     }
 
@@ -244,6 +248,16 @@ impl Span {
                 }
                 (if u * n < (d as u64) << 32 { u + 1 } else { u }) as u32
             }
+        }
+    }
+
+    /// Column d's f32 with offset `o` on a [`Window::scaled`] window: the
+    /// truncated exact point on a power-of-two side, else [`scaled_f32`].
+    #[inline(always)]
+    const fn scaled_f32(&self, d: u32, o: u32) -> f32 {
+        match self.log2 {
+            Some(_) => to_f32(self.unit(d, o)),
+            None => scaled_f32(d, offset_f32(o), f32::from_bits(self.inv)),
         }
     }
 
@@ -436,6 +450,14 @@ impl Window {
         [self.span[0].wrap(i), self.span[1].wrap(j)]
     }
 
+    /// Whether [`Ldbn::point_f32`] and [`Ldbn::fill`] map the sides that are
+    /// not powers of two by f32 arithmetic ([`scaled_f32`]) rather than by
+    /// truncating the exact point: both sides below 2²⁴ and no shift.
+    const fn scaled(&self) -> bool {
+        let max = 1 << 24;
+        self.shift[0] == 0 && self.shift[1] == 0 && self.span[0].n.get() < max && self.span[1].n.get() < max
+    }
+
     /// Both axes a power of two: `Some([k_x, k_y])`.
     const fn log2(&self) -> Option<[u32; 2]> {
         match (self.span[0].log2, self.span[1].log2) {
@@ -446,8 +468,8 @@ impl Window {
 }
 
 /// Runs `$body` with the two axis maps of `$window` bound to `$mx`, `$my`:
-/// a shift for power-of-two sides, otherwise [`Scaled`] where it applies
-/// and the reciprocal [`Span`] elsewhere, so each combination is its own
+/// a shift for power-of-two sides, otherwise [`Scaled`] on a
+/// [`Window::scaled`] window and the reciprocal [`Span`] elsewhere, so each combination is its own
 /// monomorphic loop.
 macro_rules! with_maps {
     ($window:expr, |$mx:ident, $my:ident| $body:expr) => {{
@@ -469,24 +491,20 @@ macro_rules! with_maps {
                 let ($mx, $my) = (a, b);
                 $body
             }
-            #[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
             [AxisKind::Scaled(a), AxisKind::Scaled(b)] => {
                 let ($mx, $my) = (a, b);
                 $body
             }
-            #[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
             [AxisKind::Scaled(a), AxisKind::Shift(b)] => {
                 let ($mx, $my) = (a, Shift(b));
                 $body
             }
-            #[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
             [AxisKind::Shift(a), AxisKind::Scaled(b)] => {
                 let ($mx, $my) = (Shift(a), b);
                 $body
             }
             // A window is either scaled on every non-power-of-two axis or
             // on none (`AxisKind::of`), so the mixed pairs cannot occur.
-            #[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
             [AxisKind::Scaled(_), AxisKind::Span(_)] | [AxisKind::Span(_), AxisKind::Scaled(_)] => 0,
         }
     }};
@@ -497,26 +515,21 @@ macro_rules! with_maps {
 enum AxisKind {
     Shift(u32),
     Span(Span),
-    #[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
     Scaled(Scaled),
 }
 
 impl AxisKind {
     #[inline(always)]
     fn of(w: &Window) -> [AxisKind; 2] {
-        // Scaled applies to both non-power-of-two axes or to neither.
-        #[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
-        let scaled = Scaled::new(w);
+        // Scaled applies to every non-power-of-two axis or to none.
+        let scaled = w.scaled();
         core::array::from_fn(|axis| {
             let span = w.span[axis];
-            if let Some(k) = span.log2 {
-                return AxisKind::Shift(k);
+            match span.log2 {
+                Some(k) => AxisKind::Shift(k),
+                None if scaled => AxisKind::Scaled(Scaled { inv: f32::from_bits(span.inv) }),
+                None => AxisKind::Span(span),
             }
-            #[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
-            if let Some(s) = scaled {
-                return AxisKind::Scaled(s[axis]);
-            }
-            AxisKind::Span(span)
         })
     }
 }
@@ -735,12 +748,23 @@ impl<'a> Ldbn<'a> {
         point_fixed(window, i, j, self.offsets(window.origin[0].wrapping_add(i), window.origin[1].wrapping_add(j)))
     }
 
-    /// Point `(i, j)` of `window` in `[0,1)²` as `f32` (truncated, never 1.0).
+    /// Point `(i, j)` of `window` in `[0,1)²` as `f32` (never 1.0).
     ///
-    /// For power-of-two window sizes up to 2²⁴ the f32 stays inside its
-    /// stratum; for other sizes stratum boundaries are not representable in
-    /// f32 and a point can land one f32 step below its stratum (use
-    /// [`Ldbn::point_f64`] or [`Ldbn::point_fixed`] where that matters).
+    /// * A power-of-two side maps by truncating the exact point; up to 2²⁴
+    ///   strata the f32 stays inside its stratum.
+    /// * Another side of a window with no shift and both sides below 2²⁴
+    ///   strata maps by f32 arithmetic, column d at offset o as
+    ///   fl(fl(d + ⌊o/2⁸⌋·2⁻²⁴)·fl(1/n)), kept below 1. That is within
+    ///   2⁻²⁴ plus two f32 steps of the exact point and keeps the strata in
+    ///   order along the axis; two rounded operations, so the same bits on
+    ///   every IEEE-754 binary32 target; and [`Ldbn::fill`] then runs at
+    ///   nearly its power-of-two speed.
+    /// * Any other side maps by truncating the exact point.
+    ///
+    /// Stratum boundaries of a side that is not a power of two are not
+    /// representable in f32, so there a point can sit an f32 step or two
+    /// outside its stratum: use [`Ldbn::point_f64`], [`Ldbn::point_fixed`]
+    /// or [`Ldbn::point_strata`] where that matters.
     ///
     /// ```
     /// # #[cfg(feature = "ldbn-lloydfpo")] {
@@ -754,8 +778,8 @@ impl<'a> Ldbn<'a> {
     #[inline]
     #[must_use]
     pub const fn point_f32(&self, window: &Window, i: u32, j: u32) -> [f32; 2] {
-        let p = self.point_fixed(window, i, j);
-        [to_f32(p[0]), to_f32(p[1])]
+        let [i, j] = window.wrap(i, j);
+        point_f32(window, i, j, self.offsets(window.origin[0].wrapping_add(i), window.origin[1].wrapping_add(j)))
     }
 
     /// Point `(i, j)` of `window` in `[0,1)²` as `f64` (exact).
@@ -821,15 +845,23 @@ impl<'a> Ldbn<'a> {
         let low = (x0 & 15) as usize;
         let cols: [u32; 16] = core::array::from_fn(|q| (((low + q) & 15) as u32 & hi).reverse_bits());
         let first: [u32; 16] = core::array::from_fn(|q| if low + q < 16 { u32::MAX } else { 0 });
-        for_rows(window, out, |j, row_out| {
+        // Rows are walked over the whole output, not row slices: a row's
+        // short last block is written 16 wide where the output has room,
+        // and the next row overwrites the excess.
+        let n = out.len().min(window.len().min(usize::MAX as u64) as usize);
+        let Some((head, _)) = out.split_at_mut_checked(n) else { return 0 };
+        let size = window.size()[0] as usize;
+        let (mut k, mut j) = (0usize, 0u32);
+        while k < n {
+            let row_len = size.min(n - k);
             let y = y0.wrapping_add(j);
             let start = ((y & t_mask) as usize) << self.t_log2;
-            let Some(row) = e.get(start..start + t) else { return false };
+            let Some(row) = e.get(start..start + t) else { return k };
             let yb = my.base(j);
             let px = mx.row((y & !m_mask).reverse_bits());
             let mut xb = mx.base(0);
             let mut i = 0usize;
-            while i < row_out.len() {
+            while i < row_len {
                 let x = x0.wrapping_add(i as u32);
                 let at = (x & t_mask) as usize;
                 // The block's 16 columns x..x + 16 straddle two aligned
@@ -850,12 +882,16 @@ impl<'a> Ldbn<'a> {
                         &wrapped
                     }
                 };
-                let seg = 16.min(row_out.len() - i);
-                let Some(slots) = row_out.get_mut(i..i + seg) else { return false };
-                if let Ok(full) = <&mut [[f32; 2]; 16]>::try_from(&mut *slots) {
+                let seg = 16.min(row_len - i);
+                let at_out = k + i;
+                if let Some(full) =
+                    head.get_mut(at_out..at_out + 16).and_then(|s| <&mut [[f32; 2]; 16]>::try_from(s).ok())
+                {
+                    // A short block's `xb` is not used after.
                     xb = block16(mx, my, ent, xb, &px, yb, &ycol, shift, full);
                 } else {
-                    // The row's last, short block (`xb` is not used after).
+                    // The output's last, short block.
+                    let Some(slots) = head.get_mut(at_out..at_out + seg) else { return k };
                     let mut tmp = [[0.0f32; 2]; 16];
                     block16(mx, my, ent, xb, &px, yb, &ycol, shift, &mut tmp);
                     for (d, s) in slots.iter_mut().zip(tmp.iter()) {
@@ -864,8 +900,10 @@ impl<'a> Ldbn<'a> {
                 }
                 i += seg;
             }
-            true
-        })
+            k += row_len;
+            j = j.wrapping_add(1);
+        }
+        n
     }
 
     /// Like [`Ldbn::fill`], mapped into `rect`: every point lies in
@@ -1024,6 +1062,20 @@ const fn point_fixed(window: &Window, i: u32, j: u32, o: [u32; 2]) -> [u32; 2] {
     ]
 }
 
+/// [`Ldbn::point_f32`] of window column i, row j (both inside the window)
+/// whose stratum has offsets `o`: the truncated exact point, or on a
+/// [`Window::scaled`] window [`scaled_f32`] on the sides that are not
+/// powers of two.
+#[inline(always)]
+const fn point_f32(window: &Window, i: u32, j: u32, o: [u32; 2]) -> [f32; 2] {
+    if window.scaled() {
+        [window.span[0].scaled_f32(i, o[0]), window.span[1].scaled_f32(j, o[1])]
+    } else {
+        let p = point_fixed(window, i, j, o);
+        [to_f32(p[0]), to_f32(p[1])]
+    }
+}
+
 /// Splits the first `min(out.len(), size²)` slots of `out` into the
 /// window's rows and calls `row(j, slots)` for each (the last row may be
 /// short); stops early when `row` returns false. Returns the slots written.
@@ -1067,9 +1119,8 @@ fn fill_with<X: Map, Y: Map>(
         let mut xb = mx.base(0);
         for (i, p) in row.iter_mut().enumerate() {
             let o = offsets(window.origin[0].wrapping_add(i as u32), y);
-            let (u, v) = (mx.map(xb, o[0]), my.map(yb, o[1]));
+            *p = [mx.map(xb, o[0], sx), my.map(yb, o[1], sy)];
             xb = mx.next(xb);
-            *p = [to_f32(u.wrapping_add(sx)), to_f32(v.wrapping_add(sy))];
         }
         true
     })
@@ -1094,17 +1145,16 @@ fn block16<X: Map, Y: Map>(
 ) -> X::Base {
     for q in 0..16 {
         let b = ent[q] as u32;
-        let u = mx.apply(xb, mx.row_pre(row, b >> 4));
-        let v = my.map(yb, ycol[q] | b << 28);
+        let u = mx.out(xb, mx.row_pre(row, b >> 4), sx);
+        let v = my.map(yb, ycol[q] | b << 28, sy);
         xb = mx.next(xb);
-        out[q] = [to_f32(u.wrapping_add(sx)), to_f32(v.wrapping_add(sy))];
+        out[q] = [u, v];
     }
     xb
 }
 
 /// How a fill maps one axis: column d's base, the next column's, and an
-/// offset within a column, all equal to [`Span::unit`] in the bits that
-/// [`to_f32`] keeps (all bits, but for [`Scaled`]).
+/// offset within a column, to the f32 that [`Ldbn::point_f32`] gives.
 trait Map: Copy {
     /// Per column (row): what its strata share.
     type Base: Copy;
@@ -1116,13 +1166,15 @@ trait Map: Copy {
     fn base(&self, d: u32) -> Self::Base;
     fn next(&self, b: Self::Base) -> Self::Base;
     fn pre(&self, o: u32) -> Self::Pre;
-    fn apply(&self, b: Self::Base, p: Self::Pre) -> u32;
+    /// The f32 coordinate from a column base, an offset's [`Map::pre`] and
+    /// the window's shift on this axis.
+    fn out(&self, b: Self::Base, p: Self::Pre, shift: u32) -> f32;
     fn row(&self, ry: u32) -> Self::Row;
     /// [`Map::pre`] of `ry | v·2²⁸` for the row's `ry`, v < 16.
     fn row_pre(&self, row: &Self::Row, v: u32) -> Self::Pre;
     #[inline(always)]
-    fn map(&self, b: Self::Base, o: u32) -> u32 {
-        self.apply(b, self.pre(o))
+    fn map(&self, b: Self::Base, o: u32, shift: u32) -> f32 {
+        self.out(b, self.pre(o), shift)
     }
 }
 
@@ -1147,8 +1199,8 @@ impl Map for Shift {
         o >> self.0
     }
     #[inline(always)]
-    fn apply(&self, b: u32, p: u32) -> u32 {
-        b | p
+    fn out(&self, b: u32, p: u32, shift: u32) -> f32 {
+        to_f32((b | p).wrapping_add(shift))
     }
     type Row = u32;
     #[inline(always)]
@@ -1177,8 +1229,8 @@ impl Map for Span {
         Span::pre(self, o)
     }
     #[inline(always)]
-    fn apply(&self, b: [u32; 2], p: [u32; 2]) -> u32 {
-        Span::apply(self, b, p)
+    fn out(&self, b: [u32; 2], p: [u32; 2], shift: u32) -> f32 {
+        to_f32(Span::apply(self, b, p).wrapping_add(shift))
     }
     type Row = [[u32; 2]; 16];
     #[inline(always)]
@@ -1191,51 +1243,20 @@ impl Map for Span {
     }
 }
 
-/// A non-power-of-two axis of n < 2²⁶ strata in a window without a
-/// Cranley–Patterson shift, mapped in f64 where the hardware has vector
-/// f64 (results are the same bits as [`Span`]'s; this is only faster).
-///
-/// f32 keeps the top 24 bits of ⌊(d·2³² + max(o, n − 1))/n⌋ (the `max` is
-/// [`Span::unit`]'s step into the stratum), and by nested floors those are
-/// F = ⌊(d·2²⁴ + max(⌊o/2⁸⌋, ⌊(n − 1)/2⁸⌋))/n⌋. The numerator is below
-/// 2⁵⁰, so exact in f64; times r, the f64 just above 1/n, the product is
-/// at least F and less than F + 2⁻²⁶·⁶ ≤ F + 1/n below the next integer,
-/// so truncation gives F exactly. `apply` returns F·2⁸, which
-/// [`to_f32`] turns into the same f32 as the exact value.
-#[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+/// A non-power-of-two axis of a [`Window::scaled`] window, mapped to f32
+/// by [`scaled_f32`]: 4-lane f32 arithmetic on any SIMD unit, where the
+/// exact map needs 64-bit products.
 #[derive(Clone, Copy)]
 struct Scaled {
-    /// ⌊(n − 1)/2⁸⌋.
-    lo: f64,
-    /// The smallest f64 above fl(1/n), so above 1/n.
-    r: f64,
+    /// fl₃₂(1/n).
+    inv: f32,
 }
 
-#[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
-impl Scaled {
-    /// Both axes' maps, or `None` if the window is shifted or an axis is
-    /// too long; power-of-two axes get a (unused) map too.
-    #[inline(always)]
-    fn new(w: &Window) -> Option<[Scaled; 2]> {
-        let [a, b] = w.span;
-        if w.shift != [0, 0] || a.n.get() >= 1 << 26 || b.n.get() >= 1 << 26 {
-            return None;
-        }
-        let of = |n: u32| Scaled {
-            lo: ((n - 1) >> 8) as f64,
-            // 1/n > 0 is finite, so the next f64 up is the next bit pattern.
-            r: f64::from_bits((1.0 / n as f64).to_bits() + 1),
-        };
-        Some([of(a.n.get()), of(b.n.get())])
-    }
-}
-
-#[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
 impl Map for Scaled {
-    // The column itself: an integer induction vectorises, an f64 one (in
+    // The column itself: an integer induction vectorises, an f32 one (in
     // strict IEEE arithmetic) does not.
     type Base = u32;
-    type Pre = f64;
+    type Pre = f32;
     #[inline(always)]
     fn base(&self, d: u32) -> u32 {
         d
@@ -1245,25 +1266,13 @@ impl Map for Scaled {
         d.wrapping_add(1)
     }
     #[inline(always)]
-    fn pre(&self, o: u32) -> f64 {
-        let v = (o >> 8) as f64;
-        // A compare, not `f64::max`: one vector max instruction.
-        if v > self.lo {
-            v
-        } else {
-            self.lo
-        }
+    fn pre(&self, o: u32) -> f32 {
+        offset_f32(o)
     }
     #[inline(always)]
-    fn apply(&self, d: u32, p: f64) -> u32 {
-        // ⌊q⌋ without a float-to-int conversion (Rust's saturating `as`
-        // does not vectorise): q + 2⁵² holds the integer nearest q in its
-        // low mantissa bits; one less where that rounded up.
-        const BIG: f64 = 4_503_599_627_370_496.0;
-        let q = (d as f64 * 16_777_216.0 + p) * self.r;
-        let big = q + BIG;
-        let up = (big - BIG > q) as u32;
-        ((big.to_bits() as u32).wrapping_sub(up)) << 8
+    fn out(&self, d: u32, p: f32, _shift: u32) -> f32 {
+        // A scaled window has no shift.
+        scaled_f32(d, p, self.inv)
     }
     type Row = u32;
     #[inline(always)]
@@ -1271,8 +1280,33 @@ impl Map for Scaled {
         ry
     }
     #[inline(always)]
-    fn row_pre(&self, ry: &u32, v: u32) -> f64 {
-        self.pre(ry | v << 28)
+    fn row_pre(&self, ry: &u32, v: u32) -> f32 {
+        offset_f32(ry | v << 28)
+    }
+}
+
+/// The largest f32 below 1.
+const BELOW_ONE: f32 = 1.0 - 1.0 / 16_777_216.0;
+
+/// A 32-bit offset inside a stratum as an f32 fraction: its top 24 bits,
+/// exactly.
+#[inline(always)]
+const fn offset_f32(o: u32) -> f32 {
+    ((o >> 8) as i32 as f32) * (1.0 / 16_777_216.0)
+}
+
+/// The f32 map of column d < 2²⁴ of a side with fl₃₂(1/n) = `inv`, at
+/// fraction `p` (an [`offset_f32`]): fl(fl(d + p)·inv), kept below 1. Two
+/// correctly rounded operations (the conversions are exact), so the same
+/// bits on every IEEE-754 binary32 target, within two f32 steps of the
+/// exact point.
+#[inline(always)]
+const fn scaled_f32(d: u32, p: f32, inv: f32) -> f32 {
+    let v = (d as i32 as f32 + p) * inv;
+    if v < BELOW_ONE {
+        v
+    } else {
+        BELOW_ONE
     }
 }
 
@@ -1414,9 +1448,7 @@ impl LdbnHashed {
     #[must_use]
     pub const fn point_f32(&self, window: &Window, i: u32, j: u32) -> [f32; 2] {
         let [i, j] = window.wrap(i, j);
-        let o = self.offsets(window.origin[0].wrapping_add(i), window.origin[1].wrapping_add(j));
-        let p = point_fixed(window, i, j, o);
-        [to_f32(p[0]), to_f32(p[1])]
+        point_f32(window, i, j, self.offsets(window.origin[0].wrapping_add(i), window.origin[1].wrapping_add(j)))
     }
 
     /// Writes the window's points row by row; returns the count written.

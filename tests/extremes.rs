@@ -210,4 +210,6 @@ fn golden_hashes_at_the_extremes() {
 }
 
 /// Recorded from a release build; the debug build must give the same.
-const GOLDEN: u64 = 0x6a3e_cf42_3c05_5132;
+/// (Re-recorded when unshifted LDBN windows with sides that are not powers
+/// of two moved to the f32 map: only the 63 and 3 windows' hashes changed.)
+const GOLDEN: u64 = 0xfe6e_1696_7cce_855c;

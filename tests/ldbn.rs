@@ -173,11 +173,14 @@ fn per_point_batched_and_iterator_agree_bit_for_bit() {
         let bits = |v: &[[f32; 2]]| v.iter().flat_map(|p| [p[0].to_bits(), p[1].to_bits()]).collect::<Vec<_>>();
         assert_eq!(bits(&batched), bits(&single));
         assert_eq!(bits(&iter), bits(&single));
-        let fx: Vec<[f32; 2]> = (0..n as u32)
-            .map(|q| PUSHPULL.point_fixed(&w, q % k, q / k))
-            .map(|p| [to_f32(p[0]), to_f32(p[1])])
-            .collect();
-        assert_eq!(bits(&fx), bits(&single));
+        // Shifted or power-of-two: the truncated exact point.
+        if w.size()[0].is_power_of_two() {
+            let fx: Vec<[f32; 2]> = (0..n as u32)
+                .map(|q| PUSHPULL.point_fixed(&w, q % k, q / k))
+                .map(|p| [to_f32(p[0]), to_f32(p[1])])
+                .collect();
+            assert_eq!(bits(&fx), bits(&single));
+        }
     }
     // A short buffer gets a prefix, a long one the whole window.
     let w = Window::square([0, 0], 8).unwrap();
@@ -185,6 +188,55 @@ fn per_point_batched_and_iterator_agree_bit_for_bit() {
     assert_eq!(PUSHPULL.fill(&w, &mut short), 10);
     let mut long = vec![[0.0f32; 2]; 100];
     assert_eq!(PUSHPULL.fill(&w, &mut long), 64);
+}
+
+/// The distance from `v` to the next f32 up, in f64.
+fn f32_step(v: f32) -> f64 {
+    (f32::from_bits(v.to_bits() + 1) as f64) - v as f64
+}
+
+/// Sides that are not powers of two, on an unshifted window below 2²⁴
+/// strata per side, map to f32 by f32 arithmetic: within 2⁻²⁴ (the
+/// truncation the exact map makes too) plus two f32 steps of the exact
+/// point, never 1.0, and in stratum order along each axis.
+#[test]
+fn f32_map_of_other_sides_is_within_two_steps_and_keeps_stratum_order() {
+    let mut rng = 0x2545_f491_4f6c_dd1du64;
+    let mut next = move || {
+        rng = rng.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+        (rng >> 32) as u32
+    };
+    let sides = [3u32, 61, 63, 1080, 1920, 65_535, (1 << 23) + 1, (1 << 24) - 1];
+    let mut worst = 0.0f64;
+    for &n in &sides {
+        for _ in 0..4 {
+            let w = Window::new([next(), next()], [n, 5]).unwrap();
+            for l in [BALANCED, STEP] {
+                let mut last = [-1.0f32; 5];
+                // Every column of small sides; both ends and a random run of large ones.
+                let start = if n <= 2048 { 0 } else { next() % (n - 4096) };
+                let cols = (0..n.min(2048)).map(|c| start + c).chain([0, 1, n - 2, n - 1]);
+                for i in cols {
+                    for j in 0..5 {
+                        let p = l.point_f32(&w, i, j);
+                        let exact = l.point_f64(&w, i, j)[0];
+                        assert!((0.0..1.0).contains(&p[0]), "n {n}: {} at column {i}", p[0]);
+                        let err = ((p[0] as f64 - exact).abs() - 1.0 / 16_777_216.0) / f32_step(exact as f32);
+                        worst = worst.max(err);
+                        assert!(err <= 2.0, "n {n}, column {i}: {} is {err} steps from {exact}", p[0]);
+                        // Along a run of columns (the run ends where the
+                        // end columns are appended).
+                        if last[j as usize] >= 0.0 && i > start && i < start + n.min(2048) {
+                            assert!(p[0] >= last[j as usize], "n {n}: column {i} before column {}", i - 1);
+                        }
+                        last[j as usize] = p[0];
+                    }
+                }
+            }
+        }
+    }
+    // The rounding is seen (the bound is not slack everywhere).
+    assert!(worst > 0.0, "worst {worst}");
 }
 
 /// FNV-1a over the fixed-point coordinates of the first 64×64 window.
