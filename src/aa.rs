@@ -440,10 +440,24 @@ impl<'a> Aa<'a> {
     /// # }
     /// ```
     #[inline]
-    pub fn for_each_while(&self, w: &AaWindow, mut f: impl FnMut(AaPoint) -> bool) {
+    pub fn for_each_while(&self, w: &AaWindow, f: impl FnMut(AaPoint) -> bool) {
+        let full = [[0, (w.size[0] as i64) << FRAC_BITS], [0, (w.size[1] as i64) << FRAC_BITS]];
+        self.for_each_clipped(w, full, f);
+    }
+
+    /// [`Aa::for_each_while`] of the samples whose position relative to
+    /// the window origin (`rel`, fixed point) lies in `clip` = [[x₀, x₁),
+    /// [y₀, y₁)], a part of the window: the exact integer test of a
+    /// rectangle that is not grid-aligned, made only near its edges.
+    #[inline]
+    pub(crate) fn for_each_clipped(&self, w: &AaWindow, clip: [[i64; 2]; 2], mut f: impl FnMut(AaPoint) -> bool) {
         let m = self.margin;
         let [ox, oy] = w.origin;
         let (sx, sy) = (w.size[0] as i64, w.size[1] as i64);
+        // The grid steps wholly inside the clip: [c₀, c₁) per axis.
+        let one = 1i64 << FRAC_BITS;
+        let cells = |c: [i64; 2]| [(c[0] + one - 1) >> FRAC_BITS, c[1] >> FRAC_BITS];
+        let ([cx0, cx1], [cy0, cy1]) = (cells(clip[0]), cells(clip[1]));
         let t = self.t;
         let mut y = oy - m;
         while y < oy + sy + m {
@@ -469,12 +483,12 @@ impl<'a> Aa<'a> {
             }
             // Only samples within `m` of an edge can fall outside: the
             // interior of interior rows skips the test.
-            let go = if y >= oy + m && y < oy + sy - m && sx > 2 * m {
-                self.scan::<true>(w, &row, &mut x, &mut d, ox + m, &mut f)
-                    && self.scan::<false>(w, &row, &mut x, &mut d, ox + sx - m, &mut f)
-                    && self.scan::<true>(w, &row, &mut x, &mut d, x_hi, &mut f)
+            let go = if y >= oy + cy0 + m && y < oy + cy1 - m && cx1 - cx0 > 2 * m {
+                self.scan::<true>(w, &clip, &row, &mut x, &mut d, ox + cx0 + m, &mut f)
+                    && self.scan::<false>(w, &clip, &row, &mut x, &mut d, ox + cx1 - m, &mut f)
+                    && self.scan::<true>(w, &clip, &row, &mut x, &mut d, x_hi, &mut f)
             } else {
-                self.scan::<true>(w, &row, &mut x, &mut d, x_hi, &mut f)
+                self.scan::<true>(w, &clip, &row, &mut x, &mut d, x_hi, &mut f)
             };
             if !go {
                 return;
@@ -484,12 +498,14 @@ impl<'a> Aa<'a> {
     }
 
     /// Emits the set points of one row from (x, d) up to `x_end`, testing
-    /// the displaced position against the window when `CHECK`; false when
+    /// the displaced position against the clip when `CHECK`; false when
     /// `f` asked to stop.
     #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
     fn scan<const CHECK: bool>(
         &self,
         w: &AaWindow,
+        clip: &[[i64; 2]; 2],
         row: &Row,
         x: &mut i64,
         d: &mut u64,
@@ -498,7 +514,7 @@ impl<'a> Aa<'a> {
     ) -> bool {
         let t = self.t;
         let [s0, s1, s2] = self.steps;
-        let (wf, hf) = ((w.size[0] as i64) << FRAC_BITS, (w.size[1] as i64) << FRAC_BITS);
+        let [[x0, x1], [y0, y1]] = *clip;
         let base = row.row as usize * self.ids as usize;
         let disp = self.tables.displacements;
         let (mut xx, mut dd) = (*x, *d);
@@ -510,7 +526,7 @@ impl<'a> Aa<'a> {
                 _ => [0, 0],
             };
             let rel = [((xx - w.origin[0]) << FRAC_BITS) + off[0] as i64, row.ry + off[1] as i64];
-            if (!CHECK || (rel[0] >= 0 && rel[0] < wf && rel[1] >= 0 && rel[1] < hf))
+            if (!CHECK || (rel[0] >= x0 && rel[0] < x1 && rel[1] >= y0 && rel[1] < y1))
                 && !f(AaPoint { grid: [xx, row.y], offset: off, id: [col, row.row], rel })
             {
                 (*x, *d) = (xx, dd);

@@ -239,7 +239,10 @@ impl<'a> Scatter<'a> {
     #[inline]
     fn position(&self, sx: i64, sy: i64, o: [u32; 2]) -> [f64; 2] {
         let frac = 1.0 / 4_294_967_296.0;
-        [(sx as f64 + o[0] as f64 * frac) * self.step, (sy as f64 + o[1] as f64 * frac) * self.step]
+        // Strata lie within 2³⁰ + 2 of the origin ([`RANGE`]), so the i32
+        // conversion is exact, and it vectorises where i64's does not.
+        let s = [sx as i32 as f64, sy as i32 as f64];
+        [(s[0] + o[0] as f64 * frac) * self.step, (s[1] + o[1] as f64 * frac) * self.step]
     }
 
     /// The seeded stratum (tile) of world stratum (sx, sy), wrapping at 2³².
@@ -261,26 +264,201 @@ impl<'a> Scatter<'a> {
         Ok(n)
     }
 
-    /// Like [`Scatter::for_each`], stopping as soon as `f` returns false.
-    pub fn for_each_while(&self, rect: &WorldRect, mut f: impl FnMut([f64; 2]) -> bool) -> Result<(), ScatterError> {
+    /// The strata (tiles, grid points) `[x0, x1] × [y0, y1]` whose points
+    /// can lie in `rect`, before the one stratum of slack each side that
+    /// rounding needs.
+    fn strata(&self, rect: &WorldRect) -> Result<[i64; 4], ScatterError> {
         let s = |v: f64| v / self.step;
         let [lo, hi] = [rect.lo, rect.hi];
         if [lo[0], lo[1], hi[0], hi[1]].iter().any(|&v| s(v).abs() >= RANGE) {
             return Err(ScatterError::OutOfRange);
         }
-        // A stratum's point lies in [s, s + 1) steps up to rounding: one
-        // stratum of slack each side, and the exact test decides.
+        Ok([floor(s(lo[0])), floor(s(lo[1])), floor(s(hi[0])), floor(s(hi[1]))])
+    }
+
+    /// The strata `[a, b]` along one axis whose points can lie in `[lo,
+    /// hi)`, exactly: [`Scatter::position`] rounds fl(s + f) into [s, s + 1]
+    /// and then the product into [fl(s·step), fl((s + 1)·step)], both
+    /// monotonically, so stratum s holds a candidate only if fl((s + 1)·
+    /// step) ≥ lo and fl(s·step) < hi. Starts from the estimate `[a0 − 1,
+    /// b0 + 1]` of [`Scatter::strata`].
+    fn trim(&self, a0: i64, b0: i64, lo: f64, hi: f64) -> [i64; 2] {
+        let (mut a, mut b) = (a0 - 1, b0 + 1);
+        while a <= b && ((a + 1) as f64 * self.step) < lo {
+            a += 1;
+        }
+        while b >= a && (b as f64 * self.step) >= hi {
+            b -= 1;
+        }
+        [a, b]
+    }
+
+    /// [`Scatter::fill`] of an LDBN set: the same points in the same order
+    /// as [`Scatter::for_each`]. The strata wholly inside `rect` (by the
+    /// bounds of [`Scatter::trim`]) are written 16 at a time with no test;
+    /// only the rim is tested point by point.
+    fn fill_ldbn(&self, l: &Ldbn<'_>, rect: &WorldRect, out: &mut [[f64; 2]]) -> Result<(usize, bool), ScatterError> {
+        let [x0, y0, x1, y1] = self.strata(rect)?;
+        let [lo, hi] = [rect.lo, rect.hi];
+        let ([xa, xb], [ya, yb]) = (self.trim(x0, x1, lo[0], hi[0]), self.trim(y0, y1, lo[1], hi[1]));
         let inside = |p: [f64; 2]| p[0] >= lo[0] && p[0] < hi[0] && p[1] >= lo[1] && p[1] < hi[1];
-        let (x0, y0, x1, y1) = (floor(s(lo[0])), floor(s(lo[1])), floor(s(hi[0])), floor(s(hi[1])));
+        // The first and last stratum whose points all lie in [lo, hi).
+        let first = |a: i64, b: i64, lo: f64| (a..=b).find(|&s| s as f64 * self.step >= lo).unwrap_or(b + 1);
+        let last =
+            |a: i64, b: i64, hi: f64| (a..=b).rev().find(|&s| ((s + 1) as f64 * self.step) < hi).unwrap_or(a - 1);
+        let [fa, fb] = [first(xa, xb, lo[0]), last(xa, xb, hi[0])];
+        let [ra, rb] = [first(ya, yb, lo[1]), last(ya, yb, hi[1])];
+        let mut n = 0usize;
+        // One stratum with the test; false once `out` is full.
+        let tested = |out: &mut [[f64; 2]], n: &mut usize, sx: i64, sy: i64| {
+            let [cx, cy] = self.cell(sx, sy);
+            let p = self.position(sx, sy, l.offsets(cx, cy));
+            if inside(p) {
+                match out.get_mut(*n) {
+                    Some(slot) => *slot = p,
+                    None => return false,
+                }
+                *n += 1;
+            }
+            true
+        };
+        for sy in ya..=yb {
+            let (run_a, run_b) = if (ra..=rb).contains(&sy) { (fa, fb) } else { (xb + 1, xb) };
+            for sx in xa..run_a.min(xb + 1) {
+                if !tested(out, &mut n, sx, sy) {
+                    return Ok((n, false));
+                }
+            }
+            let mut sx = run_a;
+            while sx <= run_b {
+                let lanes = (run_b + 1 - sx).min(16) as usize;
+                let [cx, cy] = self.cell(sx, sy);
+                let offs = l.offsets16(cx, cy);
+                match out.get_mut(n..n + 16).and_then(|r| <&mut [[f64; 2]; 16]>::try_from(r).ok()) {
+                    Some(room) => {
+                        // Past `lanes` the slots are overwritten later or
+                        // lie past the count.
+                        for (q, (slot, o)) in room.iter_mut().zip(&offs).enumerate() {
+                            *slot = self.position(sx + q as i64, sy, *o);
+                        }
+                        n += lanes;
+                    }
+                    None => {
+                        for (q, o) in offs.iter().take(lanes).enumerate() {
+                            match out.get_mut(n) {
+                                Some(slot) => *slot = self.position(sx + q as i64, sy, *o),
+                                None => return Ok((n, false)),
+                            }
+                            n += 1;
+                        }
+                    }
+                }
+                sx += 16;
+            }
+            for sx in run_b.max(run_a - 1).max(xa - 1) + 1..=xb {
+                if !tested(out, &mut n, sx, sy) {
+                    return Ok((n, false));
+                }
+            }
+        }
+        Ok((n, true))
+    }
+
+    /// The smallest AA world fixed-point coordinate v (grid steps ·
+    /// 2^FRAC_BITS, seed shift removed) whose world position
+    /// fl(v·2^−FRAC_BITS·step) is at least `edge`. Positions are monotone
+    /// in v, so `v ≥ first(lo) && v < first(hi)` is exactly the world
+    /// test `lo ≤ p < hi`, made on integers.
+    fn aa_first(&self, edge: f64) -> i64 {
+        let unit = 1i64 << crate::aa::FRAC_BITS;
+        let p = |v: i64| v as f64 / unit as f64 * self.step;
+        // |edge| < 2³⁰ steps: v below 2⁴³, exact in f64.
+        let mut a = floor(edge / self.step * unit as f64) - 2;
+        while p(a) >= edge {
+            a -= unit;
+        }
+        let mut b = a + 1;
+        while p(b) < edge {
+            b += unit;
+        }
+        // p(a) < edge ≤ p(b).
+        while b - a > 1 {
+            let mid = a + (b - a) / 2;
+            if p(mid) >= edge {
+                b = mid;
+            } else {
+                a = mid;
+            }
+        }
+        b
+    }
+
+    /// Calls `f` with the world position of every AA sample in `rect`, row
+    /// by row; stops when `f` returns false. The membership test is
+    /// [`Scatter::aa_first`]'s exact integer form of the world test, made by
+    /// the AA scan itself and only near the edges.
+    #[inline(always)]
+    fn aa_inside(&self, a: &Aa<'_>, rect: &WorldRect, mut f: impl FnMut([f64; 2]) -> bool) -> Result<(), ScatterError> {
+        let [x0, y0, x1, y1] = self.strata(rect)?;
+        // One grid step of slack each side holds the rectangle; the scan
+        // adds the displacement margin itself.
+        let [tx, ty] = self.shift;
+        let origin = [x0 - 1 + tx, y0 - 1 + ty];
+        let size = [(x1 - x0 + 3) as u64, (y1 - y0 + 3) as u64];
+        let w = AaWindow::new(origin, size).map_err(|_| ScatterError::OutOfRange)?;
+        let unit = 1i64 << crate::aa::FRAC_BITS;
+        let rel = |axis: usize| {
+            let base = [x0 - 1, y0 - 1][axis] * unit;
+            let edge = |e: f64| (self.aa_first(e) - base).clamp(0, size[axis] as i64 * unit);
+            [edge(rect.lo[axis]), edge(rect.hi[axis])]
+        };
+        let clip = [rel(0), rel(1)];
+        let one = 1.0 / unit as f64;
+        a.for_each_clipped(&w, clip, |q| {
+            f([
+                ((q.grid[0] - tx) as f64 + q.offset[0] as f64 * one) * self.step,
+                ((q.grid[1] - ty) as f64 + q.offset[1] as f64 * one) * self.step,
+            ])
+        });
+        Ok(())
+    }
+
+    /// [`Scatter::fill`] of an AA pattern: [`Scatter::aa_inside`] with a
+    /// plain store.
+    fn fill_aa(&self, a: &Aa<'_>, rect: &WorldRect, out: &mut [[f64; 2]]) -> Result<(usize, bool), ScatterError> {
+        let (mut n, mut complete) = (0usize, true);
+        self.aa_inside(a, rect, |p| match out.get_mut(n) {
+            Some(slot) => {
+                *slot = p;
+                n += 1;
+                true
+            }
+            None => {
+                complete = false;
+                false
+            }
+        })?;
+        Ok((n, complete))
+    }
+
+    /// Like [`Scatter::for_each`], stopping as soon as `f` returns false.
+    pub fn for_each_while(&self, rect: &WorldRect, mut f: impl FnMut([f64; 2]) -> bool) -> Result<(), ScatterError> {
+        let [x0, y0, x1, y1] = self.strata(rect)?;
+        let [lo, hi] = [rect.lo, rect.hi];
+        // A stratum's point lies in [s, s + 1) steps up to rounding: the
+        // strata whose rounded points can reach the rectangle, and the
+        // exact test decides.
+        let inside = |p: [f64; 2]| p[0] >= lo[0] && p[0] < hi[0] && p[1] >= lo[1] && p[1] < hi[1];
+        let ([xa, xb], [ya, yb]) = (self.trim(x0, x1, lo[0], hi[0]), self.trim(y0, y1, lo[1], hi[1]));
         match &self.pattern {
             Pattern::Ldbn(l) => {
                 // 16 strata of a row at a time (one table read).
-                for sy in y0 - 1..=y1 + 1 {
-                    let mut sx = x0 - 1;
-                    while sx <= x1 + 1 {
+                for sy in ya..=yb {
+                    let mut sx = xa;
+                    while sx <= xb {
                         let [cx, cy] = self.cell(sx, sy);
                         let offs = l.offsets16(cx, cy);
-                        let lanes = (x1 + 2 - sx).min(16) as usize;
+                        let lanes = (xb + 1 - sx).min(16) as usize;
                         for (q, o) in offs.iter().take(lanes).enumerate() {
                             let p = self.position(sx + q as i64, sy, *o);
                             if inside(p) && !f(p) {
@@ -292,9 +470,9 @@ impl<'a> Scatter<'a> {
                 }
             }
             Pattern::Art(a) => {
-                for sy in y0 - 1..=y1 + 1 {
+                for sy in ya..=yb {
                     let row = self.cell(0, sy)[1];
-                    for sx in x0 - 1..=x1 + 1 {
+                    for sx in xa..=xb {
                         let p = self.position(sx, sy, a.point(a.pair(self.cell(sx, 0)[0], row)));
                         if inside(p) && !f(p) {
                             return Ok(());
@@ -302,35 +480,36 @@ impl<'a> Scatter<'a> {
                     }
                 }
             }
-            Pattern::Aa(a) => {
-                // The grid points whose displaced samples can land inside,
-                // found through an AA window with the displacement margin.
-                let m = a.margin() + 1;
-                let [tx, ty] = self.shift;
-                let origin = [x0 - m + tx, y0 - m + ty];
-                let size = [(x1 - x0 + 2 * m + 1) as u64, (y1 - y0 + 2 * m + 1) as u64];
-                let w = AaWindow::new(origin, size).map_err(|_| ScatterError::OutOfRange)?;
-                let one = 1.0 / (1u64 << crate::aa::FRAC_BITS) as f64;
-                let mut go = true;
-                a.for_each_while(&w, |q| {
-                    let p = [
-                        ((q.grid[0] - tx) as f64 + q.offset[0] as f64 * one) * self.step,
-                        ((q.grid[1] - ty) as f64 + q.offset[1] as f64 * one) * self.step,
-                    ];
-                    if inside(p) {
-                        go = f(p);
-                    }
-                    go
-                });
-            }
+            Pattern::Aa(a) => self.aa_inside(a, rect, f)?,
         }
         Ok(())
     }
 
     /// Writes the points in `rect` into `out`, in [`Scatter::for_each`]
     /// order; returns how many were written (at most `out.len()`) and
-    /// whether that was all of them.
+    /// whether that was all of them. Slots past the count are scratch: an
+    /// LDBN fill writes 16 points at a time where `out` has room.
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-balanced")] {
+    /// use bluegrid::ldbn::BALANCED;
+    /// use bluegrid::scatter::{Scatter, WorldRect};
+    /// let s = Scatter::with_spacing(&BALANCED, 2.0, 7).unwrap();
+    /// let rect = WorldRect::new([-50.0, 10.0], [50.0, 60.0]).unwrap();
+    /// let mut out = vec![[0.0f64; 2]; 4096];
+    /// let (n, complete) = s.fill(&rect, &mut out).unwrap();
+    /// assert!(complete && n > 500);
+    /// let mut seen = Vec::new();
+    /// s.for_each(&rect, |p| seen.push(p)).unwrap();
+    /// assert_eq!(&out[..n], &seen[..]);
+    /// # }
+    /// ```
     pub fn fill(&self, rect: &WorldRect, out: &mut [[f64; 2]]) -> Result<(usize, bool), ScatterError> {
+        match &self.pattern {
+            Pattern::Ldbn(l) => return self.fill_ldbn(l, rect, out),
+            Pattern::Aa(a) => return self.fill_aa(a, rect, out),
+            Pattern::Art(_) => {}
+        }
         let mut n = 0;
         let mut complete = true;
         self.for_each_while(rect, |p| match out.get_mut(n) {

@@ -309,3 +309,78 @@ fn art_uniform_minimum_distance_holds_and_is_attained_and_scatters() {
     let dmin = brute_dmin(&pts);
     assert!(dmin >= 4.0, "art scatter: {dmin}");
 }
+
+/// `fill` gives `for_each`'s points in its order, a prefix when the buffer
+/// is short (and says so), for every pattern, at the range's extremes and
+/// for buffer lengths around a block of 16.
+#[test]
+fn fill_is_for_each_in_order_for_any_buffer() {
+    let edge = (1u64 << 30) as f64 - 70.0;
+    for s in [
+        Scatter::with_spacing(&BALANCED, 1.0, 3).unwrap(),
+        Scatter::with_spacing(&PUSHPULL, 0.7, 9).unwrap(),
+        Scatter::with_spacing(&aa::FPO, 2.5, 4).unwrap(),
+        Scatter::with_spacing(&art::LLOYDFPO, 1.0, 5).unwrap(),
+    ] {
+        let st = s.step();
+        for lo in [[0.3, -7.1], [-edge * st, edge * st], [edge * st, -edge * st]] {
+            let rect = WorldRect::new(lo, [lo[0] + 37.3 * st, lo[1] + 21.9 * st]).unwrap();
+            let mut all = Vec::new();
+            s.for_each(&rect, |p| all.push(p)).unwrap();
+            assert!(all.len() > 50, "{}", all.len());
+            for len in [0, 1, 15, 16, 17, all.len() - 1, all.len(), all.len() + 40] {
+                let mut out = vec![[f64::NAN; 2]; len];
+                let (n, complete) = s.fill(&rect, &mut out).unwrap();
+                assert_eq!(n, len.min(all.len()));
+                assert_eq!(complete, len >= all.len());
+                let bits = |v: &[[f64; 2]]| v.iter().map(|p| p.map(f64::to_bits)).collect::<Vec<_>>();
+                assert_eq!(bits(&out[..n]), bits(&all[..n]), "buffer of {len}");
+            }
+            // The rectangle's points are those of a larger one that pass
+            // the world test: the edges clip exactly.
+            let big =
+                WorldRect::new([lo[0] - 5.3 * st, lo[1] - 4.1 * st], [lo[0] + 43.0 * st, lo[1] + 26.5 * st]).unwrap();
+            let [rlo, rhi] = rect.corners();
+            let mut kept = Vec::new();
+            s.for_each(&big, |p| {
+                if p[0] >= rlo[0] && p[0] < rhi[0] && p[1] >= rlo[1] && p[1] < rhi[1] {
+                    kept.push(p.map(f64::to_bits));
+                }
+            })
+            .unwrap();
+            let mut mine: Vec<_> = all.iter().map(|p| p.map(f64::to_bits)).collect();
+            mine.sort_unstable();
+            kept.sort_unstable();
+            assert_eq!(mine, kept);
+        }
+    }
+}
+
+/// A point exactly on a rectangle's lower edge is inside, one exactly on
+/// its upper edge is not (half-open, exactly, for every pattern).
+#[test]
+fn points_on_an_edge_follow_the_half_open_rule() {
+    for s in [
+        Scatter::with_spacing(&BALANCED, 1.3, 11).unwrap(),
+        Scatter::with_spacing(&aa::FPO, 2.5, 12).unwrap(),
+        Scatter::with_spacing(&aa::STEP, 1.7, 13).unwrap(),
+        Scatter::with_spacing(&art::LLOYDFPO, 1.0, 14).unwrap(),
+    ] {
+        let st = s.step();
+        let area = WorldRect::new([-3e3 * st, 1e4 * st], [-3e3 * st + 20.0 * st, 1e4 * st + 20.0 * st]).unwrap();
+        let mut pts = Vec::new();
+        s.for_each(&area, |p| pts.push(p)).unwrap();
+        for p in pts.iter().step_by(7) {
+            let has = |lo: [f64; 2], hi: [f64; 2]| {
+                let mut found = false;
+                s.for_each(&WorldRect::new(lo, hi).unwrap(), |q| found |= q == *p).unwrap();
+                found
+            };
+            let d = 3.0 * st;
+            assert!(has([p[0], p[1] - d], [p[0] + d, p[1] + d]), "lower x edge");
+            assert!(has([p[0] - d, p[1]], [p[0] + d, p[1] + d]), "lower y edge");
+            assert!(!has([p[0] - d, p[1] - d], [p[0], p[1] + d]), "upper x edge");
+            assert!(!has([p[0] - d, p[1] - d], [p[0] + d, p[1]]), "upper y edge");
+        }
+    }
+}
