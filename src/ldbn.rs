@@ -147,6 +147,26 @@ pub const fn stratum_offsets(x: u32, y: u32, lx: u32, ly: u32, m_mask: u32) -> [
     [((y & !m_mask) | ly).reverse_bits(), ((x & !m_mask) | lx).reverse_bits()]
 }
 
+/// Bit reversal of every byte.
+const REV8: [u8; 256] = {
+    let mut t = [0u8; 256];
+    let mut i = 0;
+    while i < 256 {
+        t[i] = (i as u8).reverse_bits();
+        i += 1;
+    }
+    t
+};
+
+/// rev₃₂(v) with its low 8 bits cleared: the reversal of v's low 24 bits,
+/// by three byte lookups.
+#[inline(always)]
+const fn rev24(v: u32) -> u32 {
+    ((REV8[(v & 255) as usize] as u32) << 24)
+        | ((REV8[((v >> 8) & 255) as usize] as u32) << 16)
+        | ((REV8[((v >> 16) & 255) as usize] as u32) << 8)
+}
+
 /// [φ(y), φ(x)] by one 64-bit reversal: rev₆₄(x·2³² + y) is
 /// rev₃₂(y)·2³² + rev₃₂(x), about half the work of two 32-bit reversals
 /// where the target has no bit-reverse instruction.
@@ -779,7 +799,24 @@ impl<'a> Ldbn<'a> {
     #[must_use]
     pub const fn point_f32(&self, window: &Window, i: u32, j: u32) -> [f32; 2] {
         let [i, j] = window.wrap(i, j);
-        point_f32(window, i, j, self.offsets(window.origin[0].wrapping_add(i), window.origin[1].wrapping_add(j)))
+        let [x, y] = [window.origin[0].wrapping_add(i), window.origin[1].wrapping_add(j)];
+        match (self.entries, window.log2()) {
+            // Without a shift, f32 keeps bits 31..8 of ⌊(d·2³² + o)/2^k⌋,
+            // which depend only on bits 31..8 of o: reversing the low 24
+            // bits of the stratum index by byte lookups is enough. (A shift
+            // is added below bit 8 and can carry from o's low bits.)
+            (Entries::Reversed(e), Some([kx, ky])) if window.shift[0] == 0 && window.shift[1] == 0 => {
+                let t_mask = (1u32 << self.t_log2) - 1;
+                let high = !((1u32 << self.m_log2) - 1);
+                let index = (((y & t_mask) << self.t_log2) | (x & t_mask)) as usize;
+                let b = if index < e.len() { e[index] } else { 0 } as u32;
+                let o = [rev24(y & high) | (b >> 4) << 28, rev24(x & high) | b << 28];
+                let u = ((((i as u64) << 32) | o[0] as u64) >> kx) as u32;
+                let v = ((((j as u64) << 32) | o[1] as u64) >> ky) as u32;
+                [to_f32(u), to_f32(v)]
+            }
+            _ => point_f32(window, i, j, self.offsets(x, y)),
+        }
     }
 
     /// Point `(i, j)` of `window` in `[0,1)²` as `f64` (exact).
