@@ -210,6 +210,7 @@ fn golden_hashes_at_the_extremes() {
 }
 
 /// Recorded from a release build; the debug build must give the same.
-/// (Re-recorded when unshifted LDBN windows with sides that are not powers
-/// of two moved to the f32 map: only the 63 and 3 windows' hashes changed.)
-const GOLDEN: u64 = 0xfe6e_1696_7cce_855c;
+/// (Re-recorded twice: when unshifted LDBN windows with sides that are not
+/// powers of two moved to the f32 map, only the 63 and 3 windows' hashes
+/// changed; when the ART ranking was refined, only the progressive fill's.)
+const GOLDEN: u64 = 0x9a5d_2093_7080_9760;

@@ -138,7 +138,7 @@ fn plane_quality(pts: &[table_gen::analysis::pointset::Point]) -> table_gen::ana
 }
 
 #[test]
-fn uniform_and_full_octaves_are_blue_noise_between_octaves_degrade() {
+fn uniform_and_full_octaves_are_blue_noise_and_prefixes_beat_the_authors() {
     // Thesis Fig. 5.17: 4,096 uniform points (a 64×64 window), in the plane.
     let l = table_gen::samplers::art::Loaded::from_profile("lloydfpo").unwrap();
     let a = l.tiles().unwrap();
@@ -148,12 +148,41 @@ fn uniform_and_full_octaves_are_blue_noise_between_octaves_degrade() {
     // A full octave (16³ samples of one tile) is as good: self-similarity.
     let o = plane_quality(&table_gen::samplers::art::progressive_points(&a, 4096, 3));
     assert!(o.dmin >= 0.70 && o.nu_eff >= 0.85, "octave: dmin {} nu_eff {}", o.dmin, o.nu_eff);
-    // Between octaves (§5.6.2) quality drops; points still keep apart.
-    for n in [1000, 2000, 10000] {
+    // Between octaves (§5.6.2) quality drops; the refined ranking keeps
+    // ν_eff above the thesis authors' own table (0.46, 0.49, 0.26 at 1000,
+    // 2000, 10000 samples) and points apart.
+    for (n, authors) in [(1000, 0.46), (2000, 0.49), (10000, 0.26)] {
         let q = plane_quality(&table_gen::samplers::art::progressive_points(&a, n, 3));
         eprintln!("progressive {n}: dmin {:.4}, nu_eff {:.4}", q.dmin, q.nu_eff);
-        assert!(q.dmin >= 0.35, "progressive {n}: dmin {}", q.dmin);
+        assert!(q.dmin >= 0.40, "progressive {n}: dmin {}", q.dmin);
+        assert!(q.nu_eff > authors, "progressive {n}: nu_eff {} not above the authors' {authors}", q.nu_eff);
     }
+}
+
+/// The prefix-energy swap search on a small torus (6 IDs per axis, 12×12
+/// tiles): it lowers the energy, keeps every order a permutation with rank
+/// 0 on the parent's point, and is deterministic.
+#[test]
+fn refined_ranking_lowers_the_prefix_energy_on_a_small_torus() {
+    use table_gen::samplers::art::{optimise, rank_on_torus, rank_refined, Environment, PrefixEnergy, KERNEL};
+    let env = Environment::new(3, 12).unwrap();
+    let t = optimise(env.clone(), 3, 5, |_, _| {}).unwrap();
+    let start = rank_on_torus(&env, &t.points, 12);
+    let before = PrefixEnergy::new(&env, &t.points, 12, &start, KERNEL).total();
+    let mut passes = 0;
+    let refined = rank_refined(&env, &t.points, 12, KERNEL, 30, |p, _| passes = p);
+    let after = PrefixEnergy::new(&env, &t.points, 12, &refined, KERNEL).total();
+    assert!(after < 0.99 * before, "energy {before} -> {after}");
+    assert!(passes < 30, "the search should converge");
+    for (o, s) in refined.iter().zip(&start) {
+        let mut sorted = *o;
+        sorted.sort_unstable();
+        assert_eq!(sorted, core::array::from_fn(|i| i as u8));
+        assert_eq!(o[0], s[0], "rank 0 stays the child holding the point");
+    }
+    assert_eq!(refined, rank_refined(&env, &t.points, 12, KERNEL, 30, |_, _| {}));
+    // `optimise` (what `table-gen art` runs) ships exactly this ranking.
+    assert_eq!(t.order, refined);
 }
 
 #[test]

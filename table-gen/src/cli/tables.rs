@@ -218,7 +218,8 @@ pub fn aa(a: AaArgs) -> Result<(), String> {
     Ok(())
 }
 
-/// `table-gen art`: the optimisation torus, Algorithm 5.1, ranking.
+/// `table-gen art`: the optimisation torus, Algorithm 5.1, ranking (void-and-cluster
+/// refined by the prefix-energy swap search).
 pub fn art(a: ArtArgs) -> Result<(), String> {
     use crate::samplers::art;
     let ArtArgs { ids_bits, period, iterations, seed, out_dir } = a;
@@ -229,7 +230,10 @@ pub fn art(a: ArtArgs) -> Result<(), String> {
     if !art::StringIds::prefix_holds_all_factors(period, ids_bits + 2) {
         return Err(format!("a {period}-letter torus misses some pairs of neighbouring {ids_bits}-letter IDs"));
     }
-    let bar = bar(iterations as u64, "{bar:30} {pos}/{len} Lloyd–FPO + snapping [{elapsed}]");
+    let bar = bar(
+        (iterations + art::RANK_PASSES) as u64,
+        "{bar:30} {pos}/{len} Lloyd–FPO + snapping, then ranking passes (stops when one makes no swap) [{elapsed}]",
+    );
     let t = std::time::Instant::now();
     let tiles = art::optimise(env, iterations, seed, |i, _| bar.set_position(i as u64))?;
     bar.finish_and_clear();

@@ -88,6 +88,84 @@ pub fn adaptive_points(a: &Art<'_>, n: usize, seed: u64, kind: DensityKind) -> R
     Ok(out)
 }
 
+/// The first `k` samples of every tile of a `side`×`side` window: a
+/// constant density of k per tile, in the window's [0, 1)².
+pub fn per_tile_points(a: &Art<'_>, k: u32, side: u32, seed: u64) -> Vec<Point> {
+    let o = origin(seed);
+    let mut pts = Vec::with_capacity((side * side * k) as usize);
+    for ty in 0..side {
+        for tx in 0..side {
+            for i in 0..k {
+                let p = a.progressive([o[0].wrapping_add(tx), o[1].wrapping_add(ty)], i);
+                pts.push([(tx as f64 + p[0] as f64) / side as f64, (ty as f64 + p[1] as f64) / side as f64]);
+            }
+        }
+    }
+    pts
+}
+
+/// Prefix counts of the ranking study (issue 14), and the thesis authors'
+/// ν_eff where the issue quotes it.
+const PREFIXES: [(usize, Option<f64>); 7] = [
+    (256, None),
+    (1000, Some(0.46)),
+    (2000, Some(0.49)),
+    (3000, None),
+    (4096, Some(0.86)),
+    (10000, Some(0.26)),
+    (16384, None),
+];
+
+/// Tiles a prefix quality is averaged over.
+const STUDY_TILES: u64 = 3;
+
+/// The ranking study: ν_eff and dmin (plane) of progressive prefixes of a
+/// tile (mean over [`STUDY_TILES`] tiles) and of every constant density of
+/// 1…15 samples per tile (a 24×24-tile window), for the shipped ranking
+/// and for the void-and-cluster ranking it starts from.
+pub fn ranking_markdown(l: &Loaded, seed: u64) -> Result<String, String> {
+    use std::fmt::Write as _;
+    let shipped = l.tiles()?;
+    let env = Environment::new(21, l.torus_ids.len() as u32)?;
+    let points: Vec<[u32; 2]> = l.points.chunks(2).map(|c| [c[0], c[1]]).collect();
+    let vc_order: Vec<u64> = rank_on_torus(&env, &points, l.torus_ids.len()).iter().map(pack_order).collect();
+    let vc_loaded = Loaded { order: vc_order, ..l.clone() };
+    let vc = vc_loaded.tiles()?;
+    let mean = |f: &dyn Fn(u64) -> Vec<Point>| -> Result<(f64, f64), String> {
+        let (mut nu, mut dm) = (0.0, 0.0);
+        for t in 0..STUDY_TILES {
+            let q = crate::analysis::eval::Quality::of(&f(seed + t), false)?;
+            nu += q.nu_eff / STUDY_TILES as f64;
+            dm += q.dmin / STUDY_TILES as f64;
+        }
+        Ok((nu, dm))
+    };
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "\nRanking (issue 14): the void-and-cluster order of §5.6 refined by a swap search on the torus \
+         against a Gaussian energy summed over every prefix density (`rank_refined`). Full octaves and \
+         uniform sampling do not depend on the order. ν_eff / dmin in the plane, mean of {STUDY_TILES} tiles:\n"
+    );
+    let _ = writeln!(
+        s,
+        "| progressive prefix | shipped (refined) | void-and-cluster | thesis authors' ν_eff |\n|---:|---:|---:|---:|"
+    );
+    for (n, authors) in PREFIXES {
+        let (a, b) = (mean(&|t| progressive_points(&shipped, n, t))?, mean(&|t| progressive_points(&vc, n, t))?);
+        let au = authors.map_or("".to_string(), |v| format!("{v:.2}"));
+        let _ = writeln!(s, "| {n} | {:.2} / {:.2} | {:.2} / {:.2} | {au} |", a.0, a.1, b.0, b.1);
+    }
+    let _ =
+        writeln!(s, "\n| samples per tile (24×24 tiles) | shipped (refined) | void-and-cluster |\n|---:|---:|---:|");
+    for k in 1..=15u32 {
+        let q = |a: &Art<'_>| crate::analysis::eval::Quality::of(&per_tile_points(a, k, 24, seed), false);
+        let (a, b) = (q(&shipped)?, q(&vc)?);
+        let _ = writeln!(s, "| {k} | {:.2} / {:.2} | {:.2} / {:.2} |", a.nu_eff, a.dmin, b.nu_eff, b.dmin);
+    }
+    Ok(s)
+}
+
 /// The ART section of the report: uniform and progressive quality in the
 /// plane, and how adaptive counts follow the density's integral.
 pub fn study_markdown(seed: u64, full: bool) -> Result<String, String> {
@@ -110,16 +188,10 @@ pub fn study_markdown(seed: u64, full: bool) -> Result<String, String> {
         Ok(())
     };
     row("uniform, 64×64 tiles", &uniform_points(&a, 4096, seed)?)?;
-    let prefixes: &[usize] =
-        if full { &[256, 1000, 2000, 4096, 10000, 65536] } else { &[256, 1000, 2000, 4096, 10000] };
-    for &n in prefixes {
-        let label = if (n as f64).log(16.0).fract() == 0.0 {
-            "progressive, full octave"
-        } else {
-            "progressive, between octaves"
-        };
-        row(label, &progressive_points(&a, n, seed))?;
+    if full {
+        row("progressive, full octave", &progressive_points(&a, 65536, seed))?;
     }
+    s.push_str(&ranking_markdown(&l, seed)?);
     let _ = writeln!(
         s,
         "\n| density | expected | drawn | worst 8×8 cell vs its integral (cells ≥ 1,000 expected) |\n|---|---:|---:|---:|"

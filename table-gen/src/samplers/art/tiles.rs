@@ -130,7 +130,9 @@ fn digit(u: f64) -> u8 {
 
 /// Algorithm 5.1 with the Lloyd–FPO recipe (§5.4.1) on the torus: points
 /// confined to their tiles, all points of one ID pair moved together, and
-/// snapping (§5.5) after every iteration. Then ranking (§5.6).
+/// snapping (§5.5) after every iteration. Then ranking (§5.6, refined by
+/// [`rank_refined`]). `progress(step, steps)` counts the iterations, then
+/// the ranking passes.
 pub fn optimise(
     env: Environment,
     iterations: usize,
@@ -215,7 +217,11 @@ pub fn optimise(
             ]
         })
         .collect();
-    let order = rank_on_torus(&env, &snapped, period);
+    // Ranking: void-and-cluster, then the prefix-energy swap search; its
+    // passes continue the progress count after the iterations.
+    let order = rank_refined(&env, &snapped, period, KERNEL, RANK_PASSES, |pass, _| {
+        progress(iterations + pass, iterations + RANK_PASSES)
+    });
     Ok(TileSet { env, points: snapped, order, torus })
 }
 
