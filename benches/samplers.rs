@@ -111,6 +111,17 @@ fn batched(c: &mut Criterion) {
             black_box(aa_trees.fill(black_box(&rect), &mut world).unwrap());
         })
     });
+    // The raw AA fill of the same square: the grid-aligned window of as
+    // many grid steps, in the unit square (f32).
+    let steps = (side / aa_trees.step()).round() as u64;
+    let aa_square = AaWindow::new([1 << 20, -(1 << 20)], [steps, steps]).unwrap();
+    let mut aa_buf = vec![[0.0f32; 2]; aa::FPO.count(&aa_square)];
+    g.throughput(Throughput::Elements(aa_buf.len() as u64));
+    g.bench_function(BenchmarkId::new("aa_fpo_fill_same_square", aa_buf.len()), |b| {
+        b.iter(|| {
+            black_box(aa::FPO.fill_unit_f32(black_box(&aa_square), &mut aa_buf));
+        })
+    });
     // fast_poisson (Bridson's algorithm), what game developers pick today,
     // on the same rectangle at the same 6 m spacing.
     let side_m = side;

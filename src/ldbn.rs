@@ -706,6 +706,26 @@ impl<'a> Ldbn<'a> {
         }
     }
 
+    /// [`Ldbn::offsets`] with bits 7…0 cleared: all that an f32 of an
+    /// unshifted point keeps (it truncates to 24 bits), by byte lookups for
+    /// the baked tables instead of a full bit reversal.
+    #[inline(always)]
+    pub(crate) const fn offsets24(&self, x: u32, y: u32) -> [u32; 2] {
+        match self.entries {
+            Entries::Reversed(e) => {
+                let t_mask = (1u32 << self.t_log2) - 1;
+                let high = !((1u32 << self.m_log2) - 1);
+                let index = (((y & t_mask) << self.t_log2) | (x & t_mask)) as usize;
+                let b = if index < e.len() { e[index] } else { 0 } as u32;
+                [rev24(y & high) | (b >> 4) << 28, rev24(x & high) | b << 28]
+            }
+            _ => {
+                let o = self.offsets(x, y);
+                [o[0] & !0xff, o[1] & !0xff]
+            }
+        }
+    }
+
     /// [`Ldbn::offsets`] of the 16 strata (x, y) … (x + 15, y) of a row
     /// (wrapping at 2³²), computed together: for the baked tables that is
     /// one table read and a few vector operations.
@@ -805,12 +825,8 @@ impl<'a> Ldbn<'a> {
             // which depend only on bits 31..8 of o: reversing the low 24
             // bits of the stratum index by byte lookups is enough. (A shift
             // is added below bit 8 and can carry from o's low bits.)
-            (Entries::Reversed(e), Some([kx, ky])) if window.shift[0] == 0 && window.shift[1] == 0 => {
-                let t_mask = (1u32 << self.t_log2) - 1;
-                let high = !((1u32 << self.m_log2) - 1);
-                let index = (((y & t_mask) << self.t_log2) | (x & t_mask)) as usize;
-                let b = if index < e.len() { e[index] } else { 0 } as u32;
-                let o = [rev24(y & high) | (b >> 4) << 28, rev24(x & high) | b << 28];
+            (Entries::Reversed(_), Some([kx, ky])) if window.shift[0] == 0 && window.shift[1] == 0 => {
+                let o = self.offsets24(x, y);
                 let u = ((((i as u64) << 32) | o[0] as u64) >> kx) as u32;
                 let v = ((((j as u64) << 32) | o[1] as u64) >> ky) as u32;
                 [to_f32(u), to_f32(v)]

@@ -187,12 +187,15 @@ impl<'a> PixelSampler<'a> {
     }
 
     /// [`PixelSampler::sample_2d`] in 32-bit fixed point (value / 2³²),
-    /// for a valid pixel and index.
+    /// for a valid pixel and index; bits 7…0 (below what the f32 keeps)
+    /// are not meaningful.
     const fn fixed_2d(&self, [x, y]: [u32; 2], index: u32, pair: u32) -> [u32; 2] {
         // One mix per window: the pair's coarse origin, and (index ≥ 1) the
         // fine one mixed from it.
         let h = splitmix64(self.seed ^ (pair as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15));
-        let o = self.ldbn.offsets((h as u32).wrapping_add(x), ((h >> 32) as u32).wrapping_add(y));
+        // Bits 7…0 never reach the f32 (to_f32 keeps 24 bits, and the fine
+        // offsets are shifted right by l ≥ 1 below the l cell bits).
+        let o = self.ldbn.offsets24((h as u32).wrapping_add(x), ((h >> 32) as u32).wrapping_add(y));
         if index == 0 {
             return o;
         }
@@ -204,7 +207,7 @@ impl<'a> PixelSampler<'a> {
         // already mixed, and the fine window is another scale.
         let f = h.rotate_left(29) ^ FINE;
         let fo =
-            self.ldbn.offsets((f as u32).wrapping_add((x << l) | cx), ((f >> 32) as u32).wrapping_add((y << l) | cy));
+            self.ldbn.offsets24((f as u32).wrapping_add((x << l) | cx), ((f >> 32) as u32).wrapping_add((y << l) | cy));
         [(cx << (32 - l)) | (fo[0] >> l), (cy << (32 - l)) | (fo[1] >> l)]
     }
 

@@ -213,4 +213,4 @@ fn golden_hashes_at_the_extremes() {
 /// (Re-recorded twice: when unshifted LDBN windows with sides that are not
 /// powers of two moved to the f32 map, only the 63 and 3 windows' hashes
 /// changed; when the ART ranking was refined, only the progressive fill's.)
-const GOLDEN: u64 = 0x9a5d_2093_7080_9760;
+const GOLDEN: u64 = 0x7977_6dfe_b1f1_09dc;

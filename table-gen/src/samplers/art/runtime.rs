@@ -120,7 +120,7 @@ const PREFIXES: [(usize, Option<f64>); 7] = [
 const STUDY_TILES: u64 = 3;
 
 /// The ranking study: ν_eff and dmin (plane) of progressive prefixes of a
-/// tile (mean over [`STUDY_TILES`] tiles) and of every constant density of
+/// tile (mean over three tiles) and of every constant density of
 /// 1…15 samples per tile (a 24×24-tile window), for the shipped ranking
 /// and for the void-and-cluster ranking it starts from.
 pub fn ranking_markdown(l: &Loaded, seed: u64) -> Result<String, String> {
