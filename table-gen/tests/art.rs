@@ -102,7 +102,8 @@ fn snapped_points_coincide_bit_exactly_with_a_child_and_ranks_start_there() {
     use table_gen::samplers::art::{optimise, Environment, SUB};
     let env = Environment::new(21, 96).unwrap();
     assert_eq!((env.per_axis(), env.col.len()), (64, 96));
-    let a = optimise(env.clone(), 4, 7, |_, _| {}).unwrap();
+    // One ranking pass: the structure, not the converged order.
+    let a = optimise(env.clone(), 4, 1, 7, |_, _| {}).unwrap();
     for (p, u) in a.points.iter().enumerate() {
         let (cx, cy) = ((u[0] >> 30) as usize, (u[1] >> 30) as usize);
         let c = a.points[env.child(p, cx, cy)];
@@ -116,7 +117,7 @@ fn snapped_points_coincide_bit_exactly_with_a_child_and_ranks_start_there() {
         assert_eq!(a.order[p][0] as usize, cy * SUB + cx, "rank 0 is the child holding the point");
     }
     // Same seed, same tiles.
-    let b = optimise(env, 4, 7, |_, _| {}).unwrap();
+    let b = optimise(env, 4, 1, 7, |_, _| {}).unwrap();
     assert_eq!(a.points, b.points);
     assert_eq!(a.order, b.order);
 }
@@ -124,7 +125,7 @@ fn snapped_points_coincide_bit_exactly_with_a_child_and_ranks_start_there() {
 #[test]
 fn lloyd_fpo_with_snapping_gives_blue_noise_on_the_torus() {
     use table_gen::samplers::art::{optimise, Environment};
-    let t = optimise(Environment::new(21, 96).unwrap(), 20, 1, |_, _| {}).unwrap();
+    let t = optimise(Environment::new(21, 96).unwrap(), 20, 0, 1, |_, _| {}).unwrap();
     let q = table_gen::analysis::eval::Quality::of(&t.torus, true).unwrap();
     eprintln!(
         "96×96 torus after 20 iterations: dmin {:.4}, nu_eff {:.4}, anisotropy {:.2} dB",
@@ -164,31 +165,54 @@ fn uniform_and_full_octaves_are_blue_noise_and_prefixes_beat_the_authors() {
 /// 0 on the parent's point, and is deterministic.
 #[test]
 fn refined_ranking_lowers_the_prefix_energy_on_a_small_torus() {
-    use table_gen::samplers::art::{optimise, rank_on_torus, rank_refined, Environment, PrefixEnergy, KERNEL};
+    use table_gen::samplers::art::{
+        optimise, rank_on_torus, rank_refined, Environment, PrefixEnergy, KERNEL, RANK_PASSES,
+    };
     let env = Environment::new(3, 12).unwrap();
-    let t = optimise(env.clone(), 3, 5, |_, _| {}).unwrap();
+    let t = optimise(env.clone(), 3, RANK_PASSES, 5, |_, _| {}).unwrap();
     let start = rank_on_torus(&env, &t.points, 12);
     let before = PrefixEnergy::new(&env, &t.points, 12, &start, KERNEL).total();
     let mut passes = 0;
-    let refined = rank_refined(&env, &t.points, 12, KERNEL, 30, |p, _| passes = p);
+    let refined = rank_refined(&env, &t.points, 12, KERNEL, RANK_PASSES, |p, _| passes = p);
     let after = PrefixEnergy::new(&env, &t.points, 12, &refined, KERNEL).total();
     assert!(after < 0.99 * before, "energy {before} -> {after}");
-    assert!(passes < 30, "the search should converge");
+    assert!(passes < RANK_PASSES, "the search should converge");
     for (o, s) in refined.iter().zip(&start) {
         let mut sorted = *o;
         sorted.sort_unstable();
         assert_eq!(sorted, core::array::from_fn(|i| i as u8));
         assert_eq!(o[0], s[0], "rank 0 stays the child holding the point");
     }
-    assert_eq!(refined, rank_refined(&env, &t.points, 12, KERNEL, 30, |_, _| {}));
+    assert_eq!(refined, rank_refined(&env, &t.points, 12, KERNEL, RANK_PASSES, |_, _| {}));
     // `optimise` (what `table-gen art` runs) ships exactly this ranking.
     assert_eq!(t.order, refined);
 }
 
+/// The shipped table's points come out of Algorithm 5.1 bit for bit, and
+/// its child orders are a local minimum of the prefix energy: one more
+/// swap pass from them makes no swap (the cheap half of regeneration,
+/// 15 s; the full one is the ignored test below).
 #[test]
+fn shipped_points_regenerate_and_the_shipped_order_is_converged() {
+    use table_gen::samplers::art::{optimise, Environment, Loaded, PrefixEnergy, KERNEL};
+    let env = Environment::new(21, 96).unwrap();
+    let t = optimise(env.clone(), 20, 0, 1, |_, _| {}).unwrap();
+    let l = Loaded::from_profile("lloydfpo").unwrap();
+    let shipped: Vec<[u32; 2]> = l.points.chunks(2).map(|c| [c[0], c[1]]).collect();
+    assert!(t.points == shipped, "Algorithm 5.1 no longer reproduces the shipped points");
+    let mut order: Vec<[u8; 16]> =
+        l.order.iter().map(|&o| core::array::from_fn(|r| ((o >> (4 * r)) & 15) as u8)).collect();
+    let mut energy = PrefixEnergy::new(&env, &shipped, 96, &order, KERNEL);
+    assert_eq!(energy.pass(&mut order).0, 0, "the shipped order is not a local minimum of the prefix energy");
+}
+
+/// `table-gen art` reproduces the shipped table byte for byte: the full
+/// optimiser (about 40 s), so not in CI; run with `--ignored`.
+#[test]
+#[ignore]
 fn regenerating_the_table_is_bit_for_bit() {
-    use table_gen::samplers::art::{encode, optimise, Environment};
-    let t = optimise(Environment::new(21, 96).unwrap(), 20, 1, |_, _| {}).unwrap();
+    use table_gen::samplers::art::{encode, optimise, Environment, RANK_PASSES};
+    let t = optimise(Environment::new(21, 96).unwrap(), 20, RANK_PASSES, 1, |_, _| {}).unwrap();
     let q = table_gen::analysis::eval::Quality::of(&t.torus, true).unwrap();
     let bytes = encode(&t, "lloydfpo", 20, 1, &q).unwrap();
     let shipped = std::fs::read(format!("{}/../tables/art-lloydfpo.bin", env!("CARGO_MANIFEST_DIR"))).unwrap();

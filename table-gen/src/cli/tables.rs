@@ -235,7 +235,7 @@ pub fn art(a: ArtArgs) -> Result<(), String> {
         "{bar:30} {pos}/{len} Lloyd–FPO + snapping, then ranking passes (stops when one makes no swap) [{elapsed}]",
     );
     let t = std::time::Instant::now();
-    let tiles = art::optimise(env, iterations, seed, |i, _| bar.set_position(i as u64))?;
+    let tiles = art::optimise(env, iterations, art::RANK_PASSES, seed, |i, _| bar.set_position(i as u64))?;
     bar.finish_and_clear();
     let q = eval::Quality::of(&tiles.torus, true)?;
     eprintln!(

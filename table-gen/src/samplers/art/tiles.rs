@@ -131,11 +131,13 @@ fn digit(u: f64) -> u8 {
 /// Algorithm 5.1 with the Lloyd–FPO recipe (§5.4.1) on the torus: points
 /// confined to their tiles, all points of one ID pair moved together, and
 /// snapping (§5.5) after every iteration. Then ranking (§5.6, refined by
-/// [`rank_refined`]). `progress(step, steps)` counts the iterations, then
-/// the ranking passes.
+/// [`rank_refined`], at most `rank_passes` swap passes; the shipped table
+/// uses [`RANK_PASSES`]). `progress(step, steps)` counts the iterations,
+/// then the ranking passes.
 pub fn optimise(
     env: Environment,
     iterations: usize,
+    rank_passes: usize,
     seed: u64,
     mut progress: impl FnMut(usize, usize),
 ) -> Result<TileSet, String> {
@@ -219,8 +221,8 @@ pub fn optimise(
         .collect();
     // Ranking: void-and-cluster, then the prefix-energy swap search; its
     // passes continue the progress count after the iterations.
-    let order = rank_refined(&env, &snapped, period, KERNEL, RANK_PASSES, |pass, _| {
-        progress(iterations + pass, iterations + RANK_PASSES)
+    let order = rank_refined(&env, &snapped, period, KERNEL, rank_passes, |pass, _| {
+        progress(iterations + pass, iterations + rank_passes)
     });
     Ok(TileSet { env, points: snapped, order, torus })
 }
