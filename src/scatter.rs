@@ -409,7 +409,8 @@ impl<'a> Scatter<'a> {
         let unit = 1i64 << crate::aa::FRAC_BITS;
         let rel = |axis: usize| {
             let base = [x0 - 1, y0 - 1][axis] * unit;
-            let edge = |e: f64| (self.aa_first(e) - base).clamp(0, size[axis] as i64 * unit);
+            // max then min, not `clamp` (whose min ≤ max assertion is a panic path).
+            let edge = |e: f64| (self.aa_first(e) - base).max(0).min(size[axis] as i64 * unit);
             [edge(rect.lo[axis]), edge(rect.hi[axis])]
         };
         let clip = [rel(0), rel(1)];
