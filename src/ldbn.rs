@@ -726,6 +726,25 @@ impl<'a> Ldbn<'a> {
         }
     }
 
+    /// The top `l` bits (1 ≤ l ≤ 24) of [`Ldbn::offsets`]: for a baked
+    /// table and l ≤ log₂ m they are the stored nibbles' top bits (the
+    /// reversed row and column bits sit below them), so no reversal.
+    #[inline(always)]
+    pub(crate) const fn top_bits(&self, x: u32, y: u32, l: u32) -> [u32; 2] {
+        match self.entries {
+            Entries::Reversed(e) if l <= self.m_log2 && l <= 4 => {
+                let t_mask = (1u32 << self.t_log2) - 1;
+                let index = (((y & t_mask) << self.t_log2) | (x & t_mask)) as usize;
+                let b = if index < e.len() { e[index] } else { 0 } as u32;
+                [(b >> 4) >> (4 - l), (b & 15) >> (4 - l)]
+            }
+            _ => {
+                let o = self.offsets24(x, y);
+                [o[0] >> (32 - l), o[1] >> (32 - l)]
+            }
+        }
+    }
+
     /// [`Ldbn::offsets`] of the 16 strata (x, y) … (x + 15, y) of a row
     /// (wrapping at 2³²), computed together: for the baked tables that is
     /// one table read and a few vector operations.

@@ -195,14 +195,16 @@ impl<'a> PixelSampler<'a> {
         let h = splitmix64(self.seed ^ (pair as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15));
         // Bits 7…0 never reach the f32 (to_f32 keeps 24 bits, and the fine
         // offsets are shifted right by l ≥ 1 below the l cell bits).
-        let o = self.ldbn.offsets24((h as u32).wrapping_add(x), ((h >> 32) as u32).wrapping_add(y));
+        let (cx0, cy0) = ((h as u32).wrapping_add(x), ((h >> 32) as u32).wrapping_add(y));
         if index == 0 {
-            return o;
+            return self.ldbn.offsets24(cx0, cy0);
         }
-        // index ≥ 1 implies spp ≥ 2, so 1 ≤ L ≤ 8.
+        // index ≥ 1 implies spp ≥ 2, so 1 ≤ L ≤ 8; of sample 0 only its
+        // sub-cell is needed, its offsets' top L bits.
         let l = self.levels;
         let [a, b] = digits(index, l);
-        let (cx, cy) = ((o[0] >> (32 - l)) ^ a, (o[1] >> (32 - l)) ^ b);
+        let t = self.ldbn.top_bits(cx0, cy0, l);
+        let (cx, cy) = (t[0] ^ a, t[1] ^ b);
         // A second origin from the first, without a second full mix: h is
         // already mixed, and the fine window is another scale.
         let f = h.rotate_left(29) ^ FINE;
