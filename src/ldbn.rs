@@ -1597,7 +1597,7 @@ mod tests {
     #[test]
     fn partial_offsets_agree_with_the_full_ones() {
         let natural: [u8; 256] =
-            core::array::from_fn(|i| ((i * 7 + i / 16 * 3) % 16 | ((i * 5 + i / 16 * 11) % 16) << 4) as u8);
+            core::array::from_fn(|i| (((i * 7 + i / 16 * 3) % 16) | (((i * 5 + i / 16 * 11) % 16) << 4)) as u8);
         let eight: [u8; 256] = core::array::from_fn(|i| natural[i] & 0x77);
         let reversed = reverse_nibbles(&natural);
         let reversed8 = reverse_nibbles(&eight);
