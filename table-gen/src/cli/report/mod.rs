@@ -288,7 +288,7 @@ pub fn run(opts: &ReportOptions, show_progress: bool) -> Result<PathBuf, String>
     bar.set_message("ART: uniform, progressive, adaptive");
     let art = format!(
         "\n## ART: uniform, progressive and adaptive (compare thesis Fig. 5.10, 5.17)\n\n{}",
-        crate::samplers::art::study_markdown(opts.seed.max(3), opts.full)?
+        crate::samplers::art::study_markdown(opts.seed.max(3), opts.full, Some(&opts.out.join("art-ranking.png")))?
     );
     section("ART study", &mut t);
     bar.finish_and_clear();

@@ -123,7 +123,7 @@ const STUDY_TILES: u64 = 3;
 /// tile (mean over three tiles) and of every constant density of
 /// 1…15 samples per tile (a 24×24-tile window), for the shipped ranking
 /// and for the void-and-cluster ranking it starts from.
-pub fn ranking_markdown(l: &Loaded, seed: u64) -> Result<String, String> {
+pub fn ranking_markdown(l: &Loaded, seed: u64, png: Option<&std::path::Path>) -> Result<String, String> {
     use std::fmt::Write as _;
     let shipped = l.tiles()?;
     let env = Environment::new(21, l.torus_ids.len() as u32)?;
@@ -151,10 +151,33 @@ pub fn ranking_markdown(l: &Loaded, seed: u64) -> Result<String, String> {
         s,
         "| progressive prefix | shipped (refined) | void-and-cluster | thesis authors' ν_eff |\n|---:|---:|---:|---:|"
     );
+    let mut curves: [Vec<(f64, f64)>; 3] = Default::default();
     for (n, authors) in PREFIXES {
         let (a, b) = (mean(&|t| progressive_points(&shipped, n, t))?, mean(&|t| progressive_points(&vc, n, t))?);
         let au = authors.map_or("".to_string(), |v| format!("{v:.2}"));
         let _ = writeln!(s, "| {n} | {:.2} / {:.2} | {:.2} / {:.2} | {au} |", a.0, a.1, b.0, b.1);
+        let x = (n as f64).log2();
+        curves[0].push((x, a.0));
+        curves[1].push((x, b.0));
+        if let Some(v) = authors {
+            curves[2].push((x, v));
+        }
+    }
+    if let Some(path) = png {
+        use crate::analysis::chart::{lines_png, Series};
+        let [refined, vc, authors] = curves;
+        lines_png(
+            path,
+            "ART progressive prefixes: blue noise between octaves",
+            ["log₂ of the samples taken from one tile (8 = 256, 12 = 4,096: full octaves)", "ν_eff (effective Nyquist frequency; blue noise ≈ 0.85, white noise ≈ 0)"],
+            &format!("art-lloydfpo, in the plane, mean of {STUDY_TILES} tiles. The authors' values are their own table as issue 14 measured it."),
+            &[
+                Series { name: "refined ranking (shipped)", points: refined, dashed: false },
+                Series { name: "void-and-cluster (before)", points: vc, dashed: false },
+                Series { name: "thesis authors' table", points: authors, dashed: true },
+            ],
+        )?;
+        let _ = writeln!(s, "\n![ART progressive prefixes](art-ranking.png)");
     }
     let _ =
         writeln!(s, "\n| samples per tile (24×24 tiles) | shipped (refined) | void-and-cluster |\n|---:|---:|---:|");
@@ -168,7 +191,7 @@ pub fn ranking_markdown(l: &Loaded, seed: u64) -> Result<String, String> {
 
 /// The ART section of the report: uniform and progressive quality in the
 /// plane, and how adaptive counts follow the density's integral.
-pub fn study_markdown(seed: u64, full: bool) -> Result<String, String> {
+pub fn study_markdown(seed: u64, full: bool, png: Option<&std::path::Path>) -> Result<String, String> {
     use std::fmt::Write as _;
     let l = Loaded::from_profile("lloydfpo")?;
     let a = l.tiles()?;
@@ -191,7 +214,7 @@ pub fn study_markdown(seed: u64, full: bool) -> Result<String, String> {
     if full {
         row("progressive, full octave", &progressive_points(&a, 65536, seed))?;
     }
-    s.push_str(&ranking_markdown(&l, seed)?);
+    s.push_str(&ranking_markdown(&l, seed, png)?);
     let _ = writeln!(
         s,
         "\n| density | expected | drawn | worst 8×8 cell vs its integral (cells ≥ 1,000 expected) |\n|---|---:|---:|---:|"
