@@ -706,6 +706,15 @@ impl<'a> Ldbn<'a> {
         }
     }
 
+    /// The table byte of stratum (x, y) (0 outside the table, which a
+    /// validated sampler never reads).
+    #[inline(always)]
+    const fn byte(&self, e: &[u8], x: u32, y: u32) -> u32 {
+        let t_mask = (1u32 << self.t_log2) - 1;
+        let index = (((y & t_mask) << self.t_log2) | (x & t_mask)) as usize;
+        (if index < e.len() { e[index] } else { 0 }) as u32
+    }
+
     /// [`Ldbn::offsets`] with bits 7…0 cleared: all that an f32 of an
     /// unshifted point keeps (it truncates to 24 bits), by byte lookups for
     /// the baked tables instead of a full bit reversal.
@@ -713,10 +722,8 @@ impl<'a> Ldbn<'a> {
     pub(crate) const fn offsets24(&self, x: u32, y: u32) -> [u32; 2] {
         match self.entries {
             Entries::Reversed(e) => {
-                let t_mask = (1u32 << self.t_log2) - 1;
                 let high = !((1u32 << self.m_log2) - 1);
-                let index = (((y & t_mask) << self.t_log2) | (x & t_mask)) as usize;
-                let b = if index < e.len() { e[index] } else { 0 } as u32;
+                let b = self.byte(e, x, y);
                 [rev24(y & high) | (b >> 4) << 28, rev24(x & high) | b << 28]
             }
             _ => {
@@ -733,9 +740,7 @@ impl<'a> Ldbn<'a> {
     pub(crate) const fn top_bits(&self, x: u32, y: u32, l: u32) -> [u32; 2] {
         match self.entries {
             Entries::Reversed(e) if l <= self.m_log2 && l <= 4 => {
-                let t_mask = (1u32 << self.t_log2) - 1;
-                let index = (((y & t_mask) << self.t_log2) | (x & t_mask)) as usize;
-                let b = if index < e.len() { e[index] } else { 0 } as u32;
+                let b = self.byte(e, x, y);
                 [(b >> 4) >> (4 - l), (b & 15) >> (4 - l)]
             }
             _ => {

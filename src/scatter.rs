@@ -424,24 +424,6 @@ impl<'a> Scatter<'a> {
         Ok(())
     }
 
-    /// [`Scatter::fill`] of an AA pattern: [`Scatter::aa_inside`] with a
-    /// plain store.
-    fn fill_aa(&self, a: &Aa<'_>, rect: &WorldRect, out: &mut [[f64; 2]]) -> Result<(usize, bool), ScatterError> {
-        let (mut n, mut complete) = (0usize, true);
-        self.aa_inside(a, rect, |p| match out.get_mut(n) {
-            Some(slot) => {
-                *slot = p;
-                n += 1;
-                true
-            }
-            None => {
-                complete = false;
-                false
-            }
-        })?;
-        Ok((n, complete))
-    }
-
     /// Like [`Scatter::for_each`], stopping as soon as `f` returns false.
     pub fn for_each_while(&self, rect: &WorldRect, mut f: impl FnMut([f64; 2]) -> bool) -> Result<(), ScatterError> {
         let [x0, y0, x1, y1] = self.strata(rect)?;
@@ -506,10 +488,9 @@ impl<'a> Scatter<'a> {
     /// # }
     /// ```
     pub fn fill(&self, rect: &WorldRect, out: &mut [[f64; 2]]) -> Result<(usize, bool), ScatterError> {
-        match &self.pattern {
-            Pattern::Ldbn(l) => return self.fill_ldbn(l, rect, out),
-            Pattern::Aa(a) => return self.fill_aa(a, rect, out),
-            Pattern::Art(_) => {}
+        // AA and ART store straight from the scan (AA clips in it).
+        if let Pattern::Ldbn(l) = &self.pattern {
+            return self.fill_ldbn(l, rect, out);
         }
         let mut n = 0;
         let mut complete = true;
