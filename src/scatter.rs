@@ -393,13 +393,19 @@ impl<'a> Scatter<'a> {
         b
     }
 
-    /// Calls `f` with the world position of every AA sample in `rect`, row
-    /// by row; stops when `f` returns false. The membership test is
+    /// Calls `f` with the world position of every AA sample in `rect`
+    /// (whose [`Scatter::strata`] are given), row by row; stops when `f`
+    /// returns false. The membership test is
     /// [`Scatter::aa_first`]'s exact integer form of the world test, made by
     /// the AA scan itself and only near the edges.
     #[inline(always)]
-    fn aa_inside(&self, a: &Aa<'_>, rect: &WorldRect, mut f: impl FnMut([f64; 2]) -> bool) -> Result<(), ScatterError> {
-        let [x0, y0, x1, y1] = self.strata(rect)?;
+    fn aa_inside(
+        &self,
+        a: &Aa<'_>,
+        rect: &WorldRect,
+        [x0, y0, x1, y1]: [i64; 4],
+        mut f: impl FnMut([f64; 2]) -> bool,
+    ) -> Result<(), ScatterError> {
         // One grid step of slack each side holds the rectangle; the scan
         // adds the displacement margin itself.
         let [tx, ty] = self.shift;
@@ -463,7 +469,7 @@ impl<'a> Scatter<'a> {
                     }
                 }
             }
-            Pattern::Aa(a) => self.aa_inside(a, rect, f)?,
+            Pattern::Aa(a) => self.aa_inside(a, rect, [x0, y0, x1, y1], f)?,
         }
         Ok(())
     }

@@ -190,6 +190,14 @@ fn per_point_batched_and_iterator_agree_bit_for_bit() {
     assert_eq!(PUSHPULL.fill(&w, &mut long), 64);
 }
 
+/// A seeded 64-bit LCG's top 32 bits: origins and offsets for the tests.
+fn lcg(mut state: u64) -> impl FnMut() -> u32 {
+    move || {
+        state = state.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+        (state >> 32) as u32
+    }
+}
+
 /// The distance from `v` to the next f32 up, in f64.
 fn f32_step(v: f32) -> f64 {
     (f32::from_bits(v.to_bits() + 1) as f64) - v as f64
@@ -201,11 +209,7 @@ fn f32_step(v: f32) -> f64 {
 /// point, never 1.0, and in stratum order along each axis.
 #[test]
 fn f32_map_of_other_sides_is_within_two_steps_and_keeps_stratum_order() {
-    let mut rng = 0x2545_f491_4f6c_dd1du64;
-    let mut next = move || {
-        rng = rng.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
-        (rng >> 32) as u32
-    };
+    let mut next = lcg(0x2545_f491_4f6c_dd1du64);
     let sides = [3u32, 61, 63, 1080, 1920, 65_535, (1 << 23) + 1, (1 << 24) - 1];
     let mut worst = 0.0f64;
     for &n in &sides {
@@ -421,11 +425,7 @@ fn rectangular_windows_of_any_size() {
 /// side each handles and across the switch between them.
 #[test]
 fn fill_equals_random_access_on_every_side_kind() {
-    let mut rng = 0x9e37_79b9_7f4a_7c15u64;
-    let mut next = move || {
-        rng = rng.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
-        (rng >> 32) as u32
-    };
+    let mut next = lcg(0x9e37_79b9_7f4a_7c15u64);
     let sizes = [
         [3u32, 3u32],
         [63, 65],
