@@ -348,12 +348,16 @@ fn per_point(c: &mut Criterion) {
         })
     });
     // Random access: a fresh stratum anywhere in a 2¹⁶×2¹⁶ window per call.
+    // The window is opaque to the optimiser (black_box once per batch, so
+    // nothing about it is constant-folded) but, as in a user's loop over
+    // one window, loop-invariant.
     let w = Window::square([0, 0], 1 << 16).unwrap();
     g.bench_function("ldbn_balanced_random_access", |b| {
         b.iter(|| {
+            let w = black_box(w);
             for p in out.iter_mut() {
                 let q = lcg(&mut k);
-                *p = BALANCED.point_f32(black_box(&w), q & 0xffff, q >> 16);
+                *p = BALANCED.point_f32(&w, q & 0xffff, q >> 16);
             }
             black_box(&out);
         })
@@ -376,9 +380,10 @@ fn per_point(c: &mut Criterion) {
     let frame = Window::new([0, 0], [1920, 1080]).unwrap();
     g.bench_function("ldbn_balanced_random_access_1920x1080", |b| {
         b.iter(|| {
+            let frame = black_box(frame);
             for p in out.iter_mut() {
                 let q = lcg(&mut k);
-                *p = BALANCED.point_f32(black_box(&frame), q % 1920, (q >> 16) % 1080);
+                *p = BALANCED.point_f32(&frame, q % 1920, (q >> 16) % 1080);
             }
             black_box(&out);
         })

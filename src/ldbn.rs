@@ -147,6 +147,23 @@ pub const fn stratum_offsets(x: u32, y: u32, lx: u32, ly: u32, m_mask: u32) -> [
     [((y & !m_mask) | ly).reverse_bits(), ((x & !m_mask) | lx).reverse_bits()]
 }
 
+/// to_f32 of the fixed point ⌊(d·2³² + o)/2^k⌋ (d < 2^k ≤ 2³¹), without a
+/// variable shift: (d·2²⁴ + ⌊o/2⁸⌋) with its low k bits cleared has at
+/// most 24 significant bits, so it converts exactly, and scaling by
+/// 2^−(24+k) is exact. Mask and scale depend only on k, so a loop over one
+/// window hoists them.
+#[inline(always)]
+const fn truncated_f32(d: u32, o: u32, k: u32) -> f32 {
+    let v = (((d as u64) << 24) | (o >> 8) as u64) & !(low_mask(k) as u64);
+    (v as i64) as f32 * f32::from_bits((127 - 24 - k) << 23)
+}
+
+/// The low k bits set (k ≤ 32): i mod 2^k as a mask.
+#[inline(always)]
+const fn low_mask(k: u32) -> u32 {
+    (((1u64) << k) - 1) as u32
+}
+
 /// Bit reversal of every byte.
 const REV8: [u8; 256] = {
     let mut t = [0u8; 256];
@@ -162,9 +179,25 @@ const REV8: [u8; 256] = {
 /// by three byte lookups.
 #[inline(always)]
 const fn rev24(v: u32) -> u32 {
-    ((REV8[(v & 255) as usize] as u32) << 24)
-        | ((REV8[((v >> 8) & 255) as usize] as u32) << 16)
-        | ((REV8[((v >> 16) & 255) as usize] as u32) << 8)
+    rev_top(v, 24, 0)
+}
+
+/// The top `bits` bits of rev₃₂(v) (bits ≤ 24) where v's low `zero` bits
+/// are known to be zero, by one byte lookup per byte of v they come from;
+/// the bits below them are zero or the next bits of rev₃₂(v).
+#[inline(always)]
+const fn rev_top(v: u32, bits: u32, zero: u32) -> u32 {
+    let mut r = 0;
+    if bits > zero {
+        r |= (REV8[(v & 255) as usize] as u32) << 24;
+    }
+    if bits > 8 {
+        r |= (REV8[((v >> 8) & 255) as usize] as u32) << 16;
+    }
+    if bits > 16 {
+        r |= (REV8[((v >> 16) & 255) as usize] as u32) << 8;
+    }
+    r
 }
 
 /// [φ(y), φ(x)] by one 64-bit reversal: rev₆₄(x·2³² + y) is
@@ -733,6 +766,30 @@ impl<'a> Ldbn<'a> {
         }
     }
 
+    /// The top `bits` bits (≤ 24) of [`Ldbn::offsets`], exact; the bits
+    /// below them are zero or the next bits of the offsets. A point of a
+    /// 2^k-wide unshifted window keeps 24 − k offset bits in its f32, so a
+    /// large window reads fewer bytes than [`Ldbn::offsets24`].
+    #[inline(always)]
+    const fn offsets_top(&self, x: u32, y: u32, bits: u32) -> [u32; 2] {
+        match self.entries {
+            Entries::Reversed(e) => {
+                let high = !((1u32 << self.m_log2) - 1);
+                let b = self.byte(e, x, y);
+                let m = self.m_log2;
+                if m == 4 && bits <= 8 {
+                    // The next nibble of both axes from one lookup: reversing
+                    // the byte (x bits 7…4, y bits 7…4) puts rev₄ of y's
+                    // nibble high and rev₄ of x's low.
+                    let r = REV8[((x & 0xf0) | ((y >> 4) & 15)) as usize] as u32;
+                    return [((b & 0xf0) | (r >> 4)) << 24, (((b & 15) << 4) | (r & 15)) << 24];
+                }
+                [rev_top(y & high, bits, m) | (b >> 4) << 28, rev_top(x & high, bits, m) | b << 28]
+            }
+            _ => self.offsets24(x, y),
+        }
+    }
+
     /// The top `l` bits (1 ≤ l ≤ 24) of [`Ldbn::offsets`]: for a baked
     /// table and l ≤ log₂ m they are the stored nibbles' top bits (the
     /// reversed row and column bits sit below them), so no reversal.
@@ -839,24 +896,33 @@ impl<'a> Ldbn<'a> {
     /// assert_eq!(((p[0] * 65536.0) as u32, (p[1] * 65536.0) as u32), (40_000, 123));
     /// # }
     /// ```
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub const fn point_f32(&self, window: &Window, i: u32, j: u32) -> [f32; 2] {
-        let [i, j] = window.wrap(i, j);
-        let [x, y] = [window.origin[0].wrapping_add(i), window.origin[1].wrapping_add(j)];
         match (self.entries, window.log2()) {
             // Without a shift, f32 keeps bits 31..8 of ⌊(d·2³² + o)/2^k⌋,
-            // which depend only on bits 31..8 of o: reversing the low 24
-            // bits of the stratum index by byte lookups is enough. (A shift
-            // is added below bit 8 and can carry from o's low bits.)
+            // which depend only on bits 31..(8 + k) of o: reversing the low
+            // 24 − k bits of the stratum index by byte lookups is enough. (A
+            // shift is added below bit 8 and can carry from o's low bits.)
             (Entries::Reversed(_), Some([kx, ky])) if window.shift[0] == 0 && window.shift[1] == 0 => {
-                let o = self.offsets24(x, y);
-                let u = ((((i as u64) << 32) | o[0] as u64) >> kx) as u32;
-                let v = ((((j as u64) << 32) | o[1] as u64) >> ky) as u32;
-                [to_f32(u), to_f32(v)]
+                // Inlined into the caller's loop, so kept small: the wrap is
+                // a mask, everything else is out of line.
+                let [i, j] = [i & low_mask(kx), j & low_mask(ky)];
+                let [x, y] = [window.origin[0].wrapping_add(i), window.origin[1].wrapping_add(j)];
+                let k = if kx < ky { kx } else { ky };
+                let o = self.offsets_top(x, y, 24u32.saturating_sub(k));
+                [truncated_f32(i, o[0], kx), truncated_f32(j, o[1], ky)]
             }
-            _ => point_f32(window, i, j, self.offsets(x, y)),
+            _ => self.point_f32_general(window, i, j),
         }
+    }
+
+    /// [`Ldbn::point_f32`] on the windows its inlined fast path leaves out.
+    #[inline]
+    const fn point_f32_general(&self, window: &Window, i: u32, j: u32) -> [f32; 2] {
+        let [i, j] = window.wrap(i, j);
+        let [x, y] = [window.origin[0].wrapping_add(i), window.origin[1].wrapping_add(j)];
+        point_f32(window, i, j, self.offsets(x, y))
     }
 
     /// Point `(i, j)` of `window` in `[0,1)²` as `f64` (exact).

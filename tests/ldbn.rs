@@ -458,3 +458,25 @@ fn fill_equals_random_access_on_every_side_kind() {
         }
     }
 }
+
+/// Random access on an unshifted power-of-two window reads only the offset
+/// bits its f32 keeps (fewer table bytes the larger the window): it must
+/// still be the truncation of the exact point, for every side 2^k, on
+/// square and oblong windows, at origins that wrap, for every table kind.
+#[test]
+fn power_of_two_random_access_truncates_the_exact_point_at_every_side() {
+    let mut next = lcg(0x5851_f42d_4c95_7f2d);
+    for l in [BALANCED, BALANCED64, PUSHPULL, LLOYDFPO, STEP, PVDC] {
+        for kx in 0..32u32 {
+            for ky in [kx, (kx * 7 + 3) % 32] {
+                let origin = [next().wrapping_sub(1 << kx), u32::MAX - (next() & 0xff)];
+                let w = Window::new(origin, [1 << kx, 1 << ky]).unwrap();
+                for _ in 0..64 {
+                    let (i, j) = (next(), next());
+                    let f = l.point_fixed(&w, i, j);
+                    assert_eq!(l.point_f32(&w, i, j), [to_f32(f[0]), to_f32(f[1])], "2^{kx}×2^{ky} at ({i}, {j})");
+                }
+            }
+        }
+    }
+}
