@@ -8,6 +8,7 @@
 use bluegrid::aa::{self, AaWindow};
 use bluegrid::art::{self, ArtWindow};
 use bluegrid::ldbn::{LdbnHashed, Window, BALANCED, LLOYDFPO, PUSHPULL};
+use bluegrid::parts::to_f32;
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
@@ -376,6 +377,23 @@ fn per_point(c: &mut Criterion) {
             })
         });
     }
+    // The raw sampler doing by hand what sample 5 does: the coarse
+    // stratum's offsets give sample 0's sub-cell, and the fine window's
+    // offsets place sample 5 in its sub-cell (digits of 5 at 2 levels: 2, 3).
+    g.bench_function("pixel_index5_by_hand_two_offsets_lookups", |b| {
+        b.iter(|| {
+            let [ox, oy, fx, fy] = black_box([11u32, 22, 33, 44]);
+            for p in out.iter_mut() {
+                let q = lcg(&mut k);
+                let (x, y) = (q % 1920, (q >> 16) % 1080);
+                let o = BALANCED.offsets(ox.wrapping_add(x), oy.wrapping_add(y));
+                let c = [(o[0] >> 30) ^ 2, (o[1] >> 30) ^ 3];
+                let f = BALANCED.offsets(fx.wrapping_add((x << 2) | c[0]), fy.wrapping_add((y << 2) | c[1]));
+                *p = [to_f32((c[0] << 30) | (f[0] >> 2)), to_f32((c[1] << 30) | (f[1] >> 2))];
+            }
+            black_box(&out);
+        })
+    });
     // The same over a 1920×1080 pixel grid (both sides not powers of two).
     let frame = Window::new([0, 0], [1920, 1080]).unwrap();
     g.bench_function("ldbn_balanced_random_access_1920x1080", |b| {

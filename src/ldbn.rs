@@ -175,31 +175,6 @@ const REV8: [u8; 256] = {
     t
 };
 
-/// rev₃₂(v) with its low 8 bits cleared: the reversal of v's low 24 bits,
-/// by three byte lookups.
-#[inline(always)]
-const fn rev24(v: u32) -> u32 {
-    rev_top(v, 24, 0)
-}
-
-/// The top `bits` bits of rev₃₂(v) (bits ≤ 24) where v's low `zero` bits
-/// are known to be zero, by one byte lookup per byte of v they come from;
-/// the bits below them are zero or the next bits of rev₃₂(v).
-#[inline(always)]
-const fn rev_top(v: u32, bits: u32, zero: u32) -> u32 {
-    let mut r = 0;
-    if bits > zero {
-        r |= (REV8[(v & 255) as usize] as u32) << 24;
-    }
-    if bits > 8 {
-        r |= (REV8[((v >> 8) & 255) as usize] as u32) << 16;
-    }
-    if bits > 16 {
-        r |= (REV8[((v >> 16) & 255) as usize] as u32) << 8;
-    }
-    r
-}
-
 /// [φ(y), φ(x)] by one 64-bit reversal: rev₆₄(x·2³² + y) is
 /// rev₃₂(y)·2³² + rev₃₂(x), about half the work of two 32-bit reversals
 /// where the target has no bit-reverse instruction.
@@ -748,45 +723,34 @@ impl<'a> Ldbn<'a> {
         (if index < e.len() { e[index] } else { 0 }) as u32
     }
 
-    /// [`Ldbn::offsets`] with bits 7…0 cleared: all that an f32 of an
-    /// unshifted point keeps (it truncates to 24 bits), by byte lookups for
-    /// the baked tables instead of a full bit reversal.
-    #[inline(always)]
-    pub(crate) const fn offsets24(&self, x: u32, y: u32) -> [u32; 2] {
-        match self.entries {
-            Entries::Reversed(e) => {
-                let high = !((1u32 << self.m_log2) - 1);
-                let b = self.byte(e, x, y);
-                [rev24(y & high) | (b >> 4) << 28, rev24(x & high) | b << 28]
-            }
-            _ => {
-                let o = self.offsets(x, y);
-                [o[0] & !0xff, o[1] & !0xff]
-            }
-        }
-    }
-
     /// The top `bits` bits (≤ 24) of [`Ldbn::offsets`], exact; the bits
-    /// below them are zero or the next bits of the offsets. A point of a
-    /// 2^k-wide unshifted window keeps 24 − k offset bits in its f32, so a
-    /// large window reads fewer bytes than [`Ldbn::offsets24`].
+    /// below them are not meaningful. An f32 keeps 24
+    /// bits, and a point of a 2^k-wide unshifted window only 24 − k offset
+    /// bits, so the f32 paths read no more than that: for a baked table the
+    /// table's m bits, then one byte lookup for both axes where 8 bits do
+    /// (m = 16), else one 64-bit reversal (cheaper than four or six byte
+    /// lookups, measured in the pixel path).
     #[inline(always)]
-    const fn offsets_top(&self, x: u32, y: u32, bits: u32) -> [u32; 2] {
+    pub(crate) const fn offsets_top(&self, x: u32, y: u32, bits: u32) -> [u32; 2] {
         match self.entries {
             Entries::Reversed(e) => {
                 let high = !((1u32 << self.m_log2) - 1);
                 let b = self.byte(e, x, y);
-                let m = self.m_log2;
-                if m == 4 && bits <= 8 {
-                    // The next nibble of both axes from one lookup: reversing
-                    // the byte (x bits 7…4, y bits 7…4) puts rev₄ of y's
-                    // nibble high and rev₄ of x's low.
+                if self.m_log2 == 4 && bits <= 8 {
+                    // Reversing the byte (x bits 7…4, y bits 7…4) puts rev₄
+                    // of y's nibble high and rev₄ of x's low.
                     let r = REV8[((x & 0xf0) | ((y >> 4) & 15)) as usize] as u32;
                     return [((b & 0xf0) | (r >> 4)) << 24, (((b & 15) << 4) | (r & 15)) << 24];
                 }
-                [rev_top(y & high, bits, m) | (b >> 4) << 28, rev_top(x & high, bits, m) | b << 28]
+                let (nx, ny) = ((b >> 4) << 28, b << 28);
+                if bits <= self.m_log2 {
+                    [nx, ny]
+                } else {
+                    let [ox, oy] = reverse_pair(x & high, y & high);
+                    [ox | nx, oy | ny]
+                }
             }
-            _ => self.offsets24(x, y),
+            _ => self.offsets(x, y),
         }
     }
 
@@ -801,7 +765,7 @@ impl<'a> Ldbn<'a> {
                 [(b >> 4) >> (4 - l), (b & 15) >> (4 - l)]
             }
             _ => {
-                let o = self.offsets24(x, y);
+                let o = self.offsets_top(x, y, l);
                 [o[0] >> (32 - l), o[1] >> (32 - l)]
             }
         }
@@ -1685,7 +1649,11 @@ mod tests {
             let (x, y) = (s as u32, (s >> 32) as u32);
             for l in &tables {
                 let full = l.offsets(x, y);
-                assert_eq!(l.offsets24(x, y), [full[0] & !0xff, full[1] & !0xff]);
+                for bits in 1..=24 {
+                    let keep = !(u32::MAX >> bits);
+                    let top = l.offsets_top(x, y, bits);
+                    assert_eq!([top[0] & keep, top[1] & keep], [full[0] & keep, full[1] & keep], "{bits} bits");
+                }
                 for bits in 1..=8 {
                     assert_eq!(l.top_bits(x, y, bits), [full[0] >> (32 - bits), full[1] >> (32 - bits)], "l = {bits}");
                 }

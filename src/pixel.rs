@@ -78,6 +78,28 @@ pub struct PixelSampler<'a> {
     spp: u32,
     levels: u32,
     seed: u64,
+    /// The mixed window origins of pairs 0…3 (camera, lens, light, BSDF in
+    /// a path tracer), so those pairs skip the per-call mix.
+    mixed: [u64; CACHED_PAIRS],
+}
+
+/// Pairs whose window origins [`PixelSampler`] mixes once, up front.
+const CACHED_PAIRS: usize = 4;
+
+/// The mixed window origin of `pair` under `seed`.
+const fn pair_origin(seed: u64, pair: u32) -> u64 {
+    splitmix64(seed ^ (pair as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15))
+}
+
+/// [`pair_origin`] of the cached pairs.
+const fn mix_pairs(seed: u64) -> [u64; CACHED_PAIRS] {
+    let mut m = [0; CACHED_PAIRS];
+    let mut p = 0;
+    while p < CACHED_PAIRS {
+        m[p] = pair_origin(seed, p as u32);
+        p += 1;
+    }
+    m
 }
 
 /// Salts that keep the coarse window, the fine window, the 1D sequence and
@@ -87,9 +109,10 @@ const ONE_D: u64 = 0xbb67_ae85_84ca_a73b;
 const FRAME: u64 = 0x3c6e_f372_fe94_f82b;
 
 /// (a, b): the sub-cell offsets of sample `i` on a 2^levels grid, digit k of
-/// i (base 4, lowest first) giving bit levels − 1 − k.
-#[inline(always)]
-const fn digits(i: u32, levels: u32) -> [u32; 2] {
+/// i (base 4, lowest first) giving bit levels − 1 − k; digit d adds
+/// (d ⊕ d/2, d) mod 2 (quadrant (0,0), (1,1), (1,0), (0,1)). The loop, for
+/// [`DIGITS`] and the tests.
+const fn digits_by_loop(i: u32, levels: u32) -> [u32; 2] {
     let (mut a, mut b, mut k) = (0, 0, 0);
     while k < levels {
         let d = (i >> (2 * k)) & 3;
@@ -98,6 +121,28 @@ const fn digits(i: u32, levels: u32) -> [u32; 2] {
         k += 1;
     }
     [a, b]
+}
+
+/// [`digits_by_loop`] of every byte at 4 levels, as a·16 + b.
+const DIGITS: [u8; 256] = {
+    let mut t = [0u8; 256];
+    let mut v = 0;
+    while v < 256 {
+        let [a, b] = digits_by_loop(v as u32, 4);
+        t[v] = (a * 16 + b) as u8;
+        v += 1;
+    }
+    t
+};
+
+/// [`digits_by_loop`] for i < 4^levels, 1 ≤ levels ≤ 8, by two lookups: the
+/// low byte's four digits are the top four of the 8-level offsets, the
+/// high byte's the next four.
+#[inline(always)]
+const fn digits(i: u32, levels: u32) -> [u32; 2] {
+    let (lo, hi) = (DIGITS[(i & 255) as usize] as u32, DIGITS[((i >> 8) & 255) as usize] as u32);
+    let drop = 8u32.wrapping_sub(levels) & 7;
+    [((lo & 0xf0) | (hi >> 4)) >> drop, (((lo & 15) << 4) | (hi & 15)) >> drop]
 }
 
 impl<'a> PixelSampler<'a> {
@@ -129,14 +174,15 @@ impl<'a> PixelSampler<'a> {
         if (size[0] as u64) << levels > 1 << 32 || (size[1] as u64) << levels > 1 << 32 {
             return Err(PixelError::GridTooLarge);
         }
-        Ok(PixelSampler { ldbn: *ldbn, size, spp, levels, seed })
+        Ok(PixelSampler { ldbn: *ldbn, size, spp, levels, seed, mixed: mix_pairs(seed) })
     }
 
     /// The same sampler reseeded for frame `frame`: every sample changes,
     /// every property holds.
     #[must_use]
     pub const fn with_frame(self, frame: u64) -> PixelSampler<'a> {
-        PixelSampler { seed: splitmix64(self.seed ^ splitmix64(frame ^ FRAME)), ..self }
+        let seed = splitmix64(self.seed ^ splitmix64(frame ^ FRAME));
+        PixelSampler { seed, mixed: mix_pairs(seed), ..self }
     }
 
     /// Grid size [W, H].
@@ -178,6 +224,7 @@ impl<'a> PixelSampler<'a> {
     /// assert_eq!(s.sample_2d([0, 0], 4, 0), Err(PixelError::IndexOutside));
     /// # }
     /// ```
+    #[inline(always)]
     pub const fn sample_2d(&self, pixel: [u32; 2], index: u32, pair: u32) -> Result<[f32; 2], PixelError> {
         if let Err(e) = self.check(pixel, index) {
             return Err(e);
@@ -189,28 +236,49 @@ impl<'a> PixelSampler<'a> {
     /// [`PixelSampler::sample_2d`] in 32-bit fixed point (value / 2³²),
     /// for a valid pixel and index; bits 7…0 (below what the f32 keeps)
     /// are not meaningful.
+    #[inline(always)]
     const fn fixed_2d(&self, [x, y]: [u32; 2], index: u32, pair: u32) -> [u32; 2] {
         // One mix per window: the pair's coarse origin, and (index ≥ 1) the
         // fine one mixed from it.
-        let h = splitmix64(self.seed ^ (pair as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15));
+        let h = if (pair as usize) < CACHED_PAIRS { self.mixed[pair as usize] } else { pair_origin(self.seed, pair) };
         // Bits 7…0 never reach the f32 (to_f32 keeps 24 bits, and the fine
         // offsets are shifted right by l ≥ 1 below the l cell bits).
         let (cx0, cy0) = ((h as u32).wrapping_add(x), ((h >> 32) as u32).wrapping_add(y));
         if index == 0 {
-            return self.ldbn.offsets24(cx0, cy0);
+            return self.ldbn.offsets_top(cx0, cy0, 24);
         }
-        // index ≥ 1 implies spp ≥ 2, so 1 ≤ L ≤ 8; of sample 0 only its
-        // sub-cell is needed, its offsets' top L bits.
-        let l = self.levels;
-        let [a, b] = digits(index, l);
-        let t = self.ldbn.top_bits(cx0, cy0, l);
+        // index ≥ 1 implies spp ≥ 2, so 1 ≤ L ≤ 8. One copy per L: the
+        // shifts by L are then constants (a variable shift is three µops on
+        // x86 without BMI2, and a sample makes eight).
+        match self.levels {
+            1 => self.later::<1>(x, y, cx0, cy0, index, h),
+            2 => self.later::<2>(x, y, cx0, cy0, index, h),
+            3 => self.later::<3>(x, y, cx0, cy0, index, h),
+            4 => self.later::<4>(x, y, cx0, cy0, index, h),
+            5 => self.later::<5>(x, y, cx0, cy0, index, h),
+            6 => self.later::<6>(x, y, cx0, cy0, index, h),
+            7 => self.later::<7>(x, y, cx0, cy0, index, h),
+            _ => self.later::<8>(x, y, cx0, cy0, index, h),
+        }
+    }
+
+    /// Sample `index` ≥ 1 of pixel (x, y), whose coarse stratum is (cx0,
+    /// cy0) and pair origin h, at L levels.
+    #[inline(always)]
+    const fn later<const L: u32>(&self, x: u32, y: u32, cx0: u32, cy0: u32, index: u32, h: u64) -> [u32; 2] {
+        // Of sample 0 only its sub-cell is needed, its offsets' top L bits.
+        let [a, b] = digits(index, L);
+        let t = self.ldbn.top_bits(cx0, cy0, L);
         let (cx, cy) = (t[0] ^ a, t[1] ^ b);
         // A second origin from the first, without a second full mix: h is
         // already mixed, and the fine window is another scale.
         let f = h.rotate_left(29) ^ FINE;
-        let fo =
-            self.ldbn.offsets24((f as u32).wrapping_add((x << l) | cx), ((f >> 32) as u32).wrapping_add((y << l) | cy));
-        [(cx << (32 - l)) | (fo[0] >> l), (cy << (32 - l)) | (fo[1] >> l)]
+        let fo = self.ldbn.offsets_top(
+            (f as u32).wrapping_add((x << L) | cx),
+            ((f >> 32) as u32).wrapping_add((y << L) | cy),
+            24 - L,
+        );
+        [(cx << (32 - L)) | (fo[0] >> L), (cy << (32 - L)) | (fo[1] >> L)]
     }
 
     /// Sample `index` of `pixel` for the single dimension `dim`, in
@@ -236,5 +304,18 @@ impl<'a> PixelSampler<'a> {
         let key = splitmix64(self.seed ^ ONE_D ^ splitmix64(dim as u64));
         let h = splitmix64(key ^ (((pixel[1] as u64) << 32) | pixel[0] as u64));
         Ok(to_f32(index.reverse_bits() ^ h as u32))
+    }
+}
+
+#[cfg(test)]
+mod digit_tests {
+    /// The lookups agree with the loop for every index of every level.
+    #[test]
+    fn digits_by_lookup_equal_the_loop() {
+        for levels in 1..=8 {
+            for i in 0..1u32 << (2 * levels) {
+                assert_eq!(super::digits(i, levels), super::digits_by_loop(i, levels), "i = {i}, L = {levels}");
+            }
+        }
     }
 }
