@@ -72,6 +72,18 @@ fn main() {
         }
     }
 
+    // Post-optimised locations belong to one tile set: refuse a pair of
+    // files that were not made together.
+    let checksum_of = |id: &str| tables.iter().find(|(_, t)| t.id() == id).map(|(_, t)| t.header.checksum);
+    if let (Some(post), Some(base)) = (
+        tables.iter().find(|(_, t)| t.id() == "art-postopt").map(|(_, t)| t.param("base_checksum")),
+        checksum_of("art-lloydfpo"),
+    ) {
+        if post != Some(base as i64) {
+            fail(&dir.join("art-postopt.bin"), &"made from another art-lloydfpo.bin; regenerate it");
+        }
+    }
+
     let sources: Vec<codegen::Source<'_>> =
         tables.iter().map(|(path, table)| codegen::Source { path, table }).collect();
     let code = codegen::generate(&sources, |t| {
@@ -90,6 +102,7 @@ fn main() {
                 let ids = &name[base.len()..];
                 format!("aa --profile {base}{}", if ids.is_empty() { String::new() } else { format!(" --ids {ids}") })
             }
+            format::SamplerKind::Art if name == "postopt" => "art-postopt".to_string(),
             format::SamplerKind::Art => "art".to_string(),
         };
         format!("cargo run --release -p table-gen -- {args}")

@@ -205,6 +205,37 @@ fn batched(c: &mut Criterion) {
             black_box(&buf);
         })
     });
+    // Post-optimised ART (feature art-postopt): the same 4096 samples as
+    // 32×32 tiles at 4 per tile, and the stipple density with
+    // post-optimised leaves.
+    #[cfg(feature = "art-postopt")]
+    {
+        let pw = ArtWindow::new([1 << 20, 77], [32, 32]).unwrap();
+        g.throughput(Throughput::Elements(BATCH as u64));
+        g.bench_function(BenchmarkId::new("art_postopt_uniform_4_per_tile", BATCH), |b| {
+            b.iter(|| {
+                art::POSTOPT.fill_uniform(black_box(&pw), 4, &mut buf).unwrap();
+                black_box(&buf);
+            })
+        });
+        let mut count = 0u64;
+        art::POSTOPT.adaptive(&sw, &density, |_| count += 1).unwrap();
+        g.throughput(Throughput::Elements(count));
+        g.bench_function(BenchmarkId::new("art_postopt_adaptive_stipple", count), |b| {
+            b.iter(|| {
+                let mut k = 0usize;
+                art::POSTOPT
+                    .adaptive(black_box(&sw), &density, |p| {
+                        if let Some(o) = buf.get_mut(k) {
+                            *o = [p[0] as f32, p[1] as f32];
+                        }
+                        k += 1;
+                    })
+                    .unwrap();
+                black_box(&buf);
+            })
+        });
+    }
     g.throughput(Throughput::Elements(BATCH as u64));
     g.bench_function(BenchmarkId::new("hammersley_parts", BATCH), |b| {
         b.iter(|| {

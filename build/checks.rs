@@ -9,6 +9,7 @@ pub fn check(table: &Table) -> Result<(), String> {
     match table.header.sampler {
         SamplerKind::Ldbn => check_ldbn(table),
         SamplerKind::Aa => check_aa(table),
+        SamplerKind::Art if table.header.profile == "postopt" => check_art_postopt(table),
         SamplerKind::Art => check_art(table),
     }
 }
@@ -175,6 +176,24 @@ pub fn check_art(table: &Table) -> Result<(), String> {
         if o & 15 != own {
             return Err(format!("pair {p}: rank 0 must be the child holding the point (cell {own})"));
         }
+    }
+    Ok(())
+}
+
+/// Post-optimised ART (`art-postopt`): `locations` holding ids² × 120
+/// (x, y) pairs of u16, and the checksum of the tile set they belong to.
+pub fn check_art_postopt(table: &Table) -> Result<(), String> {
+    let n = param(table, "ids")?;
+    if !(1..=255).contains(&n) {
+        return Err(format!("ids = {n} must be in 1..=255"));
+    }
+    if param(table, "counts")? != 15 {
+        return Err("`counts` must be 15 (4×4 subdivision)".into());
+    }
+    param(table, "base_checksum")?;
+    let loc = values(table, "locations", ElemType::U16)?;
+    if loc.len() as i64 != n * n * 120 * 2 {
+        return Err(format!("`locations` must hold {n}²·120 (x, y) pairs"));
     }
     Ok(())
 }

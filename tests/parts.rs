@@ -99,6 +99,7 @@ fn compiled_tables_are_exactly_the_enabled_features() {
         ("aa-fpo32", cfg!(feature = "aa-fpo32")),
         ("aa-fpo128", cfg!(feature = "aa-fpo128")),
         ("art-lloydfpo", cfg!(feature = "art-lloydfpo")),
+        ("art-postopt", cfg!(feature = "art-postopt")),
     ];
     for (name, on) in features {
         assert_eq!(compiled.contains(&name), on, "{name}");

@@ -232,3 +232,115 @@ fn a_table_whose_child_orders_are_not_permutations_fails_the_check() {
             .unwrap();
     assert!(table_gen::table::checks::check(&bad).unwrap_err().contains("permutation"));
 }
+
+/// The post-ranking optimiser (§5.6.2) on a small seeded torus (6 IDs per
+/// axis, 12×12 tiles): it starts from the progressive locations, keeps one
+/// sample per tile at the pair's own point, keeps every location inside
+/// its tile, lifts every count's ν_eff on the torus by more than 0.1 over
+/// progressive (about 0.5 to 0.8–0.9) with dmin above 0.55, and is
+/// deterministic.
+#[test]
+fn post_optimisation_improves_every_count_on_a_small_torus() {
+    use table_gen::analysis::eval::Quality;
+    use table_gen::samplers::art::{
+        optimise, pack_order, post_optimise, progressive_start, slot, Coherence, Environment, COHERENCE, COUNTS, SLOTS,
+    };
+    let env = Environment::new(3, 12).unwrap();
+    let t = optimise(env.clone(), 3, 2, 5, |_, _| {}).unwrap();
+    let order: Vec<u64> = t.order.iter().map(pack_order).collect();
+    let start = progressive_start(&env, &t.points, &order);
+    let post = post_optimise(&env, &t.points, &order, 6, COHERENCE, 9, |_, _| {}).unwrap();
+    let torus = |loc: &[[f64; 2]], k: usize| -> Vec<[f64; 2]> {
+        let mut v = Vec::new();
+        for y in 0..12 {
+            for x in 0..12 {
+                let p = env.pair(env.col[x], env.col[y]);
+                for r in 0..k {
+                    let u = loc[p * SLOTS + slot(k, r)];
+                    v.push([(x as f64 + u[0]) / 12.0, (y as f64 + u[1]) / 12.0]);
+                }
+            }
+        }
+        v
+    };
+    for p in 0..t.points.len() {
+        assert_eq!(post.loc[p * SLOTS + slot(1, 0)], start.loc[p * SLOTS + slot(1, 0)], "one per tile is uniform ART");
+    }
+    assert!(post.loc.iter().all(|u| (0.0..1.0).contains(&u[0]) && (0.0..1.0).contains(&u[1])));
+    for k in 2..=COUNTS {
+        let (a, b) =
+            (Quality::of(&torus(&start.loc, k), true).unwrap(), Quality::of(&torus(&post.loc, k), true).unwrap());
+        assert!(b.nu_eff > a.nu_eff + 0.1 && b.dmin > 0.55, "k = {k}: {a:?} -> {b:?}");
+    }
+    assert_eq!(post, post_optimise(&env, &t.points, &order, 6, COHERENCE, 9, |_, _| {}).unwrap());
+    // Coherence pulls a sample's locations over the counts together.
+    let spread = |loc: &[[f64; 2]]| -> f64 {
+        let mut s = 0.0;
+        for p in 0..t.points.len() {
+            for k in 2..COUNTS {
+                let (a, b) = (loc[p * SLOTS + slot(k, 0)], loc[p * SLOTS + slot(k + 1, 0)]);
+                s += (a[0] - b[0]).hypot(a[1] - b[1]);
+            }
+        }
+        s
+    };
+    let loose = post_optimise(&env, &t.points, &order, 6, Coherence { sigma: 1.0, blend: 0.0 }, 9, |_, _| {}).unwrap();
+    assert!(spread(&post.loc) < spread(&loose.loc), "coherence should keep locations closer across counts");
+}
+
+/// The shipped post-optimised table against issue 14's goal: ν_eff ≥ 0.80
+/// and dmin ≥ 0.60 at 1,000, 2,000, 3,000 and 10,000 samples (through
+/// `PostOpt::plan`, within 2%; mean of 8 origins), and ν_eff ≥ 0.80 at
+/// every count per tile, 0.15 above progressive; it belongs to the shipped
+/// tile set.
+#[test]
+fn shipped_post_optimised_table_meets_the_goals() {
+    use table_gen::analysis::eval::Quality;
+    use table_gen::samplers::art::{load_postopt, per_tile_points, postopt_points, Loaded, COUNTS};
+    let l = Loaded::from_profile("lloydfpo").unwrap();
+    let a = l.tiles().unwrap();
+    let loc = load_postopt(&l).unwrap();
+    let post = bluegrid::art::PostOpt::new(a, &loc).unwrap();
+    // The mean over 8 window origins: one closest pair decides a window's
+    // dmin (at 1,000 it ranges 0.59–0.70 over these origins).
+    for n in [1000usize, 2000, 3000, 10000] {
+        let (mut nu, mut dmin) = (0.0, 0.0);
+        for seed in 1..=8 {
+            let pts = postopt_points(&post, n, seed).unwrap();
+            assert!(pts.len().abs_diff(n) * 50 <= n, "{n}: drew {}", pts.len());
+            let q = Quality::of(&pts, false).unwrap();
+            nu += q.nu_eff / 8.0;
+            dmin += q.dmin / 8.0;
+        }
+        assert!(nu >= 0.80 && dmin >= 0.60, "{n}: mean nu_eff {nu} dmin {dmin}");
+    }
+    for k in 2..=COUNTS as u32 {
+        let w = bluegrid::art::ArtWindow::new([7, 9], [24, 24]).unwrap();
+        let mut out = vec![[0.0f32; 2]; 576 * k as usize];
+        assert_eq!(post.fill_uniform(&w, k, &mut out), Ok(out.len()));
+        let pts: Vec<[f64; 2]> = out.iter().map(|p| [p[0] as f64, p[1] as f64]).collect();
+        let (q, pr) = (Quality::of(&pts, false).unwrap(), Quality::of(&per_tile_points(&a, k, 24, 3), false).unwrap());
+        assert!(
+            q.nu_eff >= 0.80 && q.nu_eff > pr.nu_eff + 0.15,
+            "k = {k}: nu_eff {} (progressive {})",
+            q.nu_eff,
+            pr.nu_eff
+        );
+    }
+}
+
+/// `table-gen art-postopt` reproduces the shipped table byte for byte: the
+/// full optimiser (about 11 minutes on 2 cores), so not in CI; run with
+/// `--ignored`.
+#[test]
+#[ignore]
+fn regenerating_the_post_optimised_table_is_bit_for_bit() {
+    use table_gen::samplers::art::{encode_postopt, post_optimise, Environment, Loaded, COHERENCE, POSTOPT_ITERATIONS};
+    let l = Loaded::from_profile("lloydfpo").unwrap();
+    let env = Environment::new(21, l.torus_ids.len() as u32).unwrap();
+    let points: Vec<[u32; 2]> = l.points.chunks(2).map(|c| [c[0], c[1]]).collect();
+    let post = post_optimise(&env, &points, &l.order, POSTOPT_ITERATIONS, COHERENCE, 1, |_, _| {}).unwrap();
+    let bytes = encode_postopt(&post, &l, POSTOPT_ITERATIONS, 1, COHERENCE).unwrap();
+    let shipped = std::fs::read(format!("{}/../tables/art-postopt.bin", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    assert!(bytes == shipped, "`table-gen art-postopt` no longer reproduces tables/art-postopt.bin");
+}

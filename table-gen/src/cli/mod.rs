@@ -45,6 +45,9 @@ enum Command {
     /// Make an ART table: 21-letter Thue–Morse IDs on the 96×96 torus,
     /// Algorithm 5.1 (Lloyd–FPO) with snapping, ranking.
     Art(tables::ArtArgs),
+    /// Make the post-optimised ART table (§5.6.2) from `art-lloydfpo`: own
+    /// locations for every count of 1…15 samples per tile.
+    ArtPostopt(tables::ArtPostoptArgs),
     /// LDBN speed/accuracy trade: t in 32..=256, m in 1..=32 (writes a table).
     LdbnTrade(tables::TradeArgs),
     /// The main job: measure every sampler and write out/report.md.
@@ -72,6 +75,7 @@ pub fn run<I: IntoIterator<Item = T>, T: Into<OsString> + Clone>(args: I) -> Res
         Some(Command::Ldbn(a)) => tables::ldbn(a),
         Some(Command::Aa(a)) => tables::aa(a),
         Some(Command::Art(a)) => tables::art(a),
+        Some(Command::ArtPostopt(a)) => tables::art_postopt(a),
         Some(Command::LdbnTrade(a)) => tables::ldbn_trade(a),
         Some(Command::Report(a)) => report::run_cli(a),
     }

@@ -90,6 +90,30 @@ pub struct ArtArgs {
     out_dir: PathBuf,
 }
 
+/// Arguments of `table-gen art-postopt`.
+#[derive(clap::Args)]
+pub struct ArtPostoptArgs {
+    /// Iterations, each one Lloyd–FPO pass per count and one coherence
+    /// blend (at most 1000).
+    #[arg(long, default_value_t = crate::samplers::art::POSTOPT_ITERATIONS)]
+    iterations: usize,
+    /// Gaussian σ, in counts, of the coherence low-pass (0.1..=8).
+    #[arg(long, default_value_t = crate::samplers::art::COHERENCE.sigma)]
+    sigma: f64,
+    /// Blend toward the low-pass per iteration (0..=1; 0 turns coherence off).
+    #[arg(long, default_value_t = crate::samplers::art::COHERENCE.blend)]
+    blend: f64,
+    /// Seed.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Output folder.
+    #[arg(long, default_value = "tables")]
+    out_dir: PathBuf,
+    /// Measure and print, do not write the table.
+    #[arg(long)]
+    dry_run: bool,
+}
+
 /// Arguments of `table-gen ldbn-trade`.
 #[derive(clap::Args)]
 pub struct TradeArgs {
@@ -249,6 +273,44 @@ pub fn art(a: ArtArgs) -> Result<(), String> {
     let profile = "lloydfpo";
     let bytes = art::encode(&tiles, profile, iterations, seed, &q)?;
     let path = out_dir.join(format!("art-{profile}.bin"));
+    write_file(&path, bytes)?;
+    println!("wrote {}", path.display());
+    Ok(())
+}
+
+/// `table-gen art-postopt`: post-ranking optimisation (§5.6.2) of the
+/// shipped `art-lloydfpo` tile set.
+pub fn art_postopt(a: ArtPostoptArgs) -> Result<(), String> {
+    use crate::samplers::art;
+    let ArtPostoptArgs { iterations, sigma, blend, seed, out_dir, dry_run } = a;
+    in_range("iterations", iterations, 0, 1000)?;
+    in_range("sigma", sigma, 0.1, 8.0)?;
+    in_range("blend", blend, 0.0, 1.0)?;
+    let l = art::Loaded::from_profile("lloydfpo")?;
+    let env = art::Environment::new(21, l.torus_ids.len() as u32)?;
+    let points: Vec<[u32; 2]> = l.points.chunks(2).map(|c| [c[0], c[1]]).collect();
+    let bar =
+        bar(iterations as u64, "{bar:30} {pos}/{len} iterations: Lloyd–FPO per count, then coherence [{elapsed}]");
+    let t = std::time::Instant::now();
+    let post =
+        art::post_optimise(&env, &points, &l.order, iterations, art::Coherence { sigma, blend }, seed, |i, _| {
+            bar.set_position(i as u64)
+        })?;
+    bar.finish_and_clear();
+    eprintln!("{iterations} iterations in {:.1} s", t.elapsed().as_secs_f64());
+    let tiles = l.tiles()?;
+    let start = art::progressive_start(&env, &points, &l.order);
+    eprintln!("k per tile (24×24 tiles): progressive nu_eff/dmin -> post-optimised nu_eff/dmin");
+    for k in 1..=art::COUNTS {
+        let q = |loc: &[[f64; 2]]| eval::Quality::of(&art::window_points(&tiles, loc, k, 24, [0, 0]), false);
+        let (a, b) = (q(&start.loc)?, q(&post.loc)?);
+        eprintln!("{k:2}: {:.3}/{:.3} -> {:.3}/{:.3}", a.nu_eff, a.dmin, b.nu_eff, b.dmin);
+    }
+    if dry_run {
+        return Ok(());
+    }
+    let bytes = art::encode_postopt(&post, &l, iterations, seed, art::Coherence { sigma, blend })?;
+    let path = out_dir.join("art-postopt.bin");
     write_file(&path, bytes)?;
     println!("wrote {}", path.display());
     Ok(())

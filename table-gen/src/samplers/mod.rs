@@ -25,7 +25,7 @@ pub fn names() -> Vec<&'static str> {
         "ldbn-hashed",
     ]);
     v.extend(AA_SAMPLERS);
-    v.extend(["art", "art-progressive", "art-adaptive"]);
+    v.extend(["art", "art-progressive", "art-adaptive", "art-postopt"]);
     v
 }
 
@@ -36,6 +36,11 @@ fn art_points(name: &str, n: usize, seed: u64, density: &str) -> Result<Vec<Poin
     match name {
         "art" => crate::samplers::art::uniform_points(&a, n, seed),
         "art-progressive" => Ok(crate::samplers::art::progressive_points(&a, n, seed)),
+        "art-postopt" => {
+            let loc = crate::samplers::art::load_postopt(&l)?;
+            let post = bluegrid::art::PostOpt::new(a, &loc).map_err(|e| e.to_string())?;
+            crate::samplers::art::postopt_points(&post, n, seed)
+        }
         _ => crate::samplers::art::adaptive_points(&a, n, seed, crate::samplers::art::DensityKind::parse(density)?),
     }
 }
@@ -180,7 +185,7 @@ pub fn generate_with(name: &str, n: usize, seed: u64, density: &str) -> Result<V
         "fast-poisson" => fast_poisson_points(n, seed),
         _ if name == "ldbn" || name.starts_with("ldbn-") => ldbn_points(name, n, seed),
         _ if name == "aa" || name.starts_with("aa-") => aa_points(name, n, seed),
-        "art" | "art-progressive" | "art-adaptive" => art_points(name, n, seed, density),
+        "art" | "art-progressive" | "art-adaptive" | "art-postopt" => art_points(name, n, seed, density),
         _ => peers::generate(name, n, seed),
     }
 }

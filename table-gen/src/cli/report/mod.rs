@@ -290,6 +290,7 @@ pub fn run(opts: &ReportOptions, show_progress: bool) -> Result<PathBuf, String>
         "\n## ART: uniform, progressive and adaptive (compare thesis Fig. 5.10, 5.17)\n\n{}",
         crate::samplers::art::study_markdown(opts.seed.max(3), opts.full, Some(&opts.out.join("art-ranking.png")))?
     );
+    let art = art + &crate::samplers::art::postopt_markdown(opts.seed.max(3), Some(&opts.out.join("art-postopt.png")))?;
     section("ART study", &mut t);
     bar.finish_and_clear();
 

@@ -17,6 +17,8 @@ use rand::Rng;
 
 mod runtime;
 pub use runtime::*;
+mod postopt;
+pub use postopt::*;
 mod rank;
 pub use rank::*;
 mod tiles;

@@ -148,6 +148,8 @@ pub struct Loaded {
     pub torus_ids: Vec<u8>,
     /// dmin and ν_eff of the optimised torus.
     pub reference: (f64, f64),
+    /// The file's header checksum (what `art-postopt` records as its base).
+    pub checksum: u64,
 }
 
 impl Loaded {
@@ -172,6 +174,7 @@ impl Loaded {
             order: get("order"),
             torus_ids: get("torus_ids").into_iter().map(|v| v as u8).collect(),
             reference: (p("reference_dmin_e4"), p("reference_nu_eff_e4")),
+            checksum: table.header.checksum,
         })
     }
 
