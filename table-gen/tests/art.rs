@@ -344,3 +344,36 @@ fn regenerating_the_post_optimised_table_is_bit_for_bit() {
     let shipped = std::fs::read(format!("{}/../tables/art-postopt.bin", env!("CARGO_MANIFEST_DIR"))).unwrap();
     assert!(bytes == shipped, "`table-gen art-postopt` no longer reproduces tables/art-postopt.bin");
 }
+
+/// Multi-class ART's two-pass optimiser (§5.4.2) on a small torus (6 IDs
+/// per axis, 12×12 tiles, 2 classes): from random locations it makes every
+/// class and the union blue noise, keeps locations in their tiles, and is
+/// deterministic.
+#[test]
+fn multiclass_optimisation_makes_each_class_and_the_union_blue_noise() {
+    use table_gen::analysis::eval::Quality;
+    use table_gen::samplers::art::{optimise_multiclass, Environment, MultiClassSet};
+    let env = Environment::new(3, 12).unwrap();
+    let torus = |set: &MultiClassSet, class: Option<usize>| -> Vec<[f64; 2]> {
+        let mut v = Vec::new();
+        for y in 0..12 {
+            for x in 0..12 {
+                let p = env.pair(env.col[x], env.col[y]);
+                for c in (0..set.k).filter(|&c| class.is_none_or(|k| k == c)) {
+                    let u = set.loc[p * set.k + c];
+                    v.push([(x as f64 + u[0]) / 12.0, (y as f64 + u[1]) / 12.0]);
+                }
+            }
+        }
+        v
+    };
+    let start = optimise_multiclass(&env, 2, 0, 4, |_, _| {}).unwrap();
+    let done = optimise_multiclass(&env, 2, 30, 4, |_, _| {}).unwrap();
+    assert!(done.loc.iter().all(|u| (0.0..1.0).contains(&u[0]) && (0.0..1.0).contains(&u[1])));
+    for class in [Some(0), Some(1), None] {
+        let (a, b) =
+            (Quality::of(&torus(&start, class), true).unwrap(), Quality::of(&torus(&done, class), true).unwrap());
+        assert!(b.dmin > a.dmin + 0.2 && b.nu_eff > a.nu_eff + 0.2, "{class:?}: {a:?} -> {b:?}");
+    }
+    assert_eq!(done, optimise_multiclass(&env, 2, 30, 4, |_, _| {}).unwrap());
+}

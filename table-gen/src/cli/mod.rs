@@ -48,6 +48,10 @@ enum Command {
     /// Make the post-optimised ART table (§5.6.2) from `art-lloydfpo`: own
     /// locations for every count of 1…15 samples per tile.
     ArtPostopt(tables::ArtPostoptArgs),
+    /// Optimise and measure multi-class ART (§5.4.2): 2, 3 and 4 classes,
+    /// one sample per class per tile, 44×44 IDs on the 48×48 torus (no
+    /// table or runtime yet).
+    ArtMulticlass(tables::ArtMulticlassArgs),
     /// LDBN speed/accuracy trade: t in 32..=256, m in 1..=32 (writes a table).
     LdbnTrade(tables::TradeArgs),
     /// The main job: measure every sampler and write out/report.md.
@@ -76,6 +80,7 @@ pub fn run<I: IntoIterator<Item = T>, T: Into<OsString> + Clone>(args: I) -> Res
         Some(Command::Aa(a)) => tables::aa(a),
         Some(Command::Art(a)) => tables::art(a),
         Some(Command::ArtPostopt(a)) => tables::art_postopt(a),
+        Some(Command::ArtMulticlass(a)) => tables::art_multiclass(a),
         Some(Command::LdbnTrade(a)) => tables::ldbn_trade(a),
         Some(Command::Report(a)) => report::run_cli(a),
     }

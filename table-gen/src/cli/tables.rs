@@ -114,6 +114,18 @@ pub struct ArtPostoptArgs {
     dry_run: bool,
 }
 
+/// Arguments of `table-gen art-multiclass`.
+#[derive(clap::Args)]
+pub struct ArtMulticlassArgs {
+    /// Iterations, each a Lloyd–FPO pass per class, then Lloyd steps over
+    /// all classes (at most 1000).
+    #[arg(long, default_value_t = crate::samplers::art::MULTICLASS_ITERATIONS)]
+    iterations: usize,
+    /// Seed.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+}
+
 /// Arguments of `table-gen ldbn-trade`.
 #[derive(clap::Args)]
 pub struct TradeArgs {
@@ -313,6 +325,46 @@ pub fn art_postopt(a: ArtPostoptArgs) -> Result<(), String> {
     let path = out_dir.join("art-postopt.bin");
     write_file(&path, bytes)?;
     println!("wrote {}", path.display());
+    Ok(())
+}
+
+/// `table-gen art-multiclass`: multi-class ART (§5.4.2) for 2, 3 and 4
+/// classes, optimised and measured (per class and union, about 4,096
+/// points). It writes no table yet: the runtime for it is not built.
+pub fn art_multiclass(a: ArtMulticlassArgs) -> Result<(), String> {
+    use crate::samplers::art;
+    let ArtMulticlassArgs { iterations, seed } = a;
+    in_range("iterations", iterations, 0, 1000)?;
+    let env = art::Environment::new(art::MULTICLASS_ID_BITS, art::MULTICLASS_PERIOD)?;
+    let table = art::column_id_table(&env.ids)?;
+    let column = |x: u32| art::column_id_fast(&table, x) as usize;
+    let bar = bar(
+        (iterations * art::CLASS_COUNTS.len()) as u64,
+        "{bar:30} {pos}/{len} iterations (2, 3, 4 classes): Lloyd–FPO per class, then over all [{elapsed}]",
+    );
+    let t = std::time::Instant::now();
+    let mut sets = Vec::new();
+    for (n, &k) in art::CLASS_COUNTS.iter().enumerate() {
+        sets.push(art::optimise_multiclass(&env, k, iterations, seed, |i, _| {
+            bar.set_position((n * iterations + i) as u64)
+        })?);
+    }
+    bar.finish_and_clear();
+    eprintln!("{} IDs per axis, {} iterations in {:.1} s", env.per_axis(), iterations, t.elapsed().as_secs_f64());
+    for set in &sets {
+        let side = ((4096.0 / set.k as f64).sqrt().round() as u32).max(1);
+        let pts = art::multiclass_window(column, env.per_axis(), set, side, [0, 0]);
+        let all: Vec<_> = pts.iter().map(|p| p.0).collect();
+        let u = eval::Quality::of(&all, false)?;
+        let mut line =
+            format!("K = {}: {} points, union nu_eff/dmin {:.3}/{:.3}; classes", set.k, all.len(), u.nu_eff, u.dmin);
+        for c in 0..set.k {
+            let one: Vec<_> = pts.iter().filter(|p| p.1 == c).map(|p| p.0).collect();
+            let q = eval::Quality::of(&one, false)?;
+            line += &format!(" {:.3}/{:.3}", q.nu_eff, q.dmin);
+        }
+        eprintln!("{line}");
+    }
     Ok(())
 }
 

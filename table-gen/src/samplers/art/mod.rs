@@ -17,6 +17,8 @@ use rand::Rng;
 
 mod runtime;
 pub use runtime::*;
+mod multiclass;
+pub use multiclass::*;
 mod postopt;
 pub use postopt::*;
 mod rank;
