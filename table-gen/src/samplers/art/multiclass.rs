@@ -6,9 +6,9 @@
 //! the goals are not met (see the README).
 //!
 //! Each iteration has two passes, as the thesis does: every class alone
-//! (one sample per tile, Lloyd–FPO), then all classes at once
-//! ([`GLOBAL_LLOYD`] Lloyd steps over K samples per tile); all tiles of an
-//! ID pair move together, confined to the tile. The thesis uses
+//! (one sample per tile, two Lloyd–FPO steps), then all classes at once
+//! (Lloyd–FPO on even iterations, [`GLOBAL_LLOYD`] Lloyd steps on odd
+//! ones); all tiles of an ID pair move together, confined to the tile. The thesis uses
 //! conflict-coverage push-pull per class; here that did worse per class.
 
 use super::*;
@@ -22,7 +22,7 @@ pub const MULTICLASS_PERIOD: u32 = 48;
 pub const CLASS_COUNTS: [usize; 3] = [2, 3, 4];
 /// Iterations of the shipped table.
 pub const MULTICLASS_ITERATIONS: usize = 80;
-/// Lloyd steps of the global pass per iteration.
+/// Lloyd steps of the global pass on odd iterations.
 pub const GLOBAL_LLOYD: usize = 2;
 /// The K in-tile locations of every ID pair: `loc[pair · k + class]`.
 #[derive(Clone, Debug, PartialEq)]
@@ -105,9 +105,13 @@ pub fn optimise_multiclass(
             let pass_seed = seed.wrapping_add((it * 16 + n) as u64);
             if pass.classes.len() == 1 && k > 1 {
                 pass.o.lloyd_fpo_iteration(pass_seed);
+                pass.o.lloyd_fpo_iteration(pass_seed ^ 1);
+            } else if it % 2 == 0 {
+                pass.o.lloyd_fpo_iteration(pass_seed);
             } else {
-                // Globally a plain Lloyd step: smaller moves than the
-                // per-class passes, so the classes keep their spacing.
+                // Every other iteration globally plain Lloyd steps: smaller
+                // moves than the per-class passes, so the classes keep
+                // their spacing.
                 for _ in 0..GLOBAL_LLOYD {
                     pass.o.lloyd_iteration();
                 }
