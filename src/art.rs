@@ -614,7 +614,8 @@ impl<'a> PostOpt<'a> {
     /// The square window side and count per tile whose side² · k is closest
     /// to `n` (ties to the larger window): `n` samples at constant density
     /// over the unit square, within 2% for every n ≥ 942 and within 4% for
-    /// n ≥ 100 (both tested up to 10⁶), exactly for many n.
+    /// n ≥ 100 (tested at every n below 5,000 and every 97th to 10⁶),
+    /// exactly for many n.
     pub fn plan(&self, n: u64) -> Result<(u32, u32), ArtError> {
         if n == 0 {
             return Err(ArtError::CountOutOfRange);

@@ -65,6 +65,8 @@ fn the_plan_is_within_two_percent_from_942() {
     let (side, k) = POSTOPT.plan(941).unwrap();
     assert!((side as u64 * side as u64 * k as u64).abs_diff(941) * 50 > 941, "the bound is tight at 941");
     assert_eq!(POSTOPT.plan(2000), Ok((20, 5)));
+    // 10,000 is 100² × 1 and 50² × 4: a tie goes to the larger window.
+    assert_eq!(POSTOPT.plan(10_000), Ok((100, 1)));
     assert_eq!(POSTOPT.plan(1000), Ok((10, 10)));
 }
 

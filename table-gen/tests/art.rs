@@ -301,6 +301,9 @@ fn shipped_post_optimised_table_meets_the_goals() {
     let a = l.tiles().unwrap();
     let loc = load_postopt(&l).unwrap();
     let post = bluegrid::art::PostOpt::new(a, &loc).unwrap();
+    let mut other = l.clone();
+    other.checksum ^= 1;
+    assert!(load_postopt(&other).unwrap_err().contains("another art-lloydfpo"), "a foreign base is refused");
     // The mean over 8 window origins: one closest pair decides a window's
     // dmin (at 1,000 it ranges 0.59–0.70 over these origins).
     for n in [1000usize, 2000, 3000, 10000] {
