@@ -23,6 +23,8 @@ mod postopt;
 pub use postopt::*;
 mod rank;
 pub use rank::*;
+mod tilegroups;
+use tilegroups::TileGroups;
 mod tiles;
 pub use tiles::*;
 

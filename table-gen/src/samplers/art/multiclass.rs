@@ -12,7 +12,6 @@
 //! conflict-coverage push-pull per class; here that did worse per class.
 
 use super::*;
-use crate::optimise::Optimiser;
 
 /// Letters of a multi-class ID string: 44 IDs per axis.
 pub const MULTICLASS_ID_BITS: u32 = 15;
@@ -33,14 +32,6 @@ pub struct MultiClassSet {
     pub loc: Vec<[f64; 2]>,
 }
 
-/// One optimiser over some of the classes and, per (pair, class) group it
-/// holds, one instance.
-struct Pass {
-    classes: Vec<usize>,
-    o: Optimiser,
-    first: Vec<(usize, usize)>,
-}
-
 /// Optimises `k` classes on `env`'s torus from seeded random locations.
 pub fn optimise_multiclass(
     env: &Environment,
@@ -52,73 +43,38 @@ pub fn optimise_multiclass(
     if !(1..=8).contains(&k) {
         return Err(format!("{k} classes; 1..=8 are supported"));
     }
-    let period = env.col.len();
     let pairs = env.per_axis() * env.per_axis();
-    let s = 1.0 / period as f64;
     let mut r = rng(seed);
     let mut loc: Vec<[f64; 2]> = (0..pairs * k).map(|_| [r.random::<f64>(), r.random::<f64>()]).collect();
-    let build = |classes: Vec<usize>, loc: &[[f64; 2]]| -> Result<Pass, String> {
-        let (mut pts, mut cells, mut group, mut first) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-        let mut seen = vec![false; pairs * k];
-        for y in 0..period {
-            for x in 0..period {
-                let p = env.pair(env.col[x], env.col[y]);
-                for &c in &classes {
-                    let u = loc[p * k + c];
-                    if !seen[p * k + c] {
-                        seen[p * k + c] = true;
-                        first.push((p * k + c, pts.len()));
-                    }
-                    pts.push([(x as f64 + u[0]) * s, (y as f64 + u[1]) * s]);
-                    cells.push([[x as f64 * s, y as f64 * s], [(x + 1) as f64 * s, (y + 1) as f64 * s]]);
-                    group.push((p * k + c) as u32);
-                }
-            }
-        }
-        let o = Optimiser::new(&pts)
-            .map_err(|e| e.to_string())?
-            .with_cells(cells)
-            .map_err(|e| e.to_string())?
-            .with_groups(&group)
-            .map_err(|e| e.to_string())?;
-        Ok(Pass { classes, o, first })
+    // Group p·k + c is class c of pair p: one pass per class, then one over
+    // all classes.
+    let pass = |classes: Vec<usize>, loc: &[[f64; 2]]| {
+        let items = |p: usize| classes.iter().map(|&c| (p * k + c, p * k + c)).collect();
+        TileGroups::new(env, loc, items).map(|g| (classes.len(), g))
     };
-    let mut passes: Vec<Pass> = (0..k).map(|c| build(vec![c], &loc)).collect::<Result<_, _>>()?;
+    let mut passes: Vec<(usize, TileGroups)> = (0..k).map(|c| pass(vec![c], &loc)).collect::<Result<_, _>>()?;
     if k > 1 {
-        passes.push(build((0..k).collect(), &loc)?);
+        passes.push(pass((0..k).collect(), &loc)?);
     }
-    if passes.iter().any(|p| p.first.len() != pairs * p.classes.len()) {
-        return Err("some ID pair holds no tile of the torus".into());
-    }
-    let in_tile = |o: &Optimiser, i: usize| {
-        let q = o.positions()[i];
-        let t = |v: f64| (v * period as f64).floor().clamp(0.0, period as f64 - 1.0);
-        [q[0] * period as f64 - t(q[0]), q[1] * period as f64 - t(q[1])]
-    };
     for it in 0..iterations {
-        for (n, pass) in passes.iter_mut().enumerate() {
+        for (n, (classes, g)) in passes.iter_mut().enumerate() {
             // Bring the pass up to date with the others' moves.
-            for &(g, i) in &pass.first {
-                let (now, want) = (in_tile(&pass.o, i), loc[g]);
-                pass.o.shift(i, [(want[0] - now[0]) * s, (want[1] - now[1]) * s]);
-            }
+            g.write(&loc);
             let pass_seed = seed.wrapping_add((it * 16 + n) as u64);
-            if pass.classes.len() == 1 && k > 1 {
-                pass.o.lloyd_fpo_iteration(pass_seed);
-                pass.o.lloyd_fpo_iteration(pass_seed ^ 1);
+            if *classes == 1 && k > 1 {
+                g.o.lloyd_fpo_iteration(pass_seed);
+                g.o.lloyd_fpo_iteration(pass_seed ^ 1);
             } else if it % 2 == 0 {
-                pass.o.lloyd_fpo_iteration(pass_seed);
+                g.o.lloyd_fpo_iteration(pass_seed);
             } else {
                 // Every other iteration globally plain Lloyd steps: smaller
                 // moves than the per-class passes, so the classes keep
                 // their spacing.
                 for _ in 0..GLOBAL_LLOYD {
-                    pass.o.lloyd_iteration();
+                    g.o.lloyd_iteration();
                 }
             }
-            for &(g, i) in &pass.first {
-                loc[g] = in_tile(&pass.o, i);
-            }
+            g.read(&mut loc);
         }
         progress(it + 1, iterations);
     }

@@ -17,7 +17,6 @@
 //!   children's points), so iteration 0 is progressive ART.
 
 use super::*;
-use crate::optimise::Optimiser;
 use bluegrid::art::PostOpt;
 
 /// Largest count per tile with its own locations (m − 1).
@@ -89,13 +88,6 @@ pub fn progressive_start(env: &Environment, points: &[[u32; 2]], order: &[u64]) 
     Locations { loc }
 }
 
-/// One count's optimiser and, per (pair, sample) group, one instance.
-struct PerCount {
-    k: usize,
-    o: Optimiser,
-    first: Vec<usize>,
-}
-
 /// Runs the post-ranking optimisation from the progressive locations of
 /// the tile set (`points`, packed `order`) on `env`'s torus. `progress(i,
 /// n)` counts iterations.
@@ -108,85 +100,33 @@ pub fn post_optimise(
     seed: u64,
     mut progress: impl FnMut(usize, usize),
 ) -> Result<Locations, String> {
-    let period = env.col.len();
     let pairs = points.len();
     if pairs != env.per_axis() * env.per_axis() || order.len() != pairs {
         return Err(format!("{pairs} points and {} orders for {} ID pairs", order.len(), env.per_axis().pow(2)));
     }
-    let s = 1.0 / period as f64;
     let mut post = progressive_start(env, points, order);
-    let mut counts = Vec::with_capacity(COUNTS - 1);
-    for k in 2..=COUNTS {
-        let (mut pts, mut cells, mut group) = (Vec::new(), Vec::new(), Vec::new());
-        let mut first = vec![usize::MAX; pairs * k];
-        for y in 0..period {
-            for x in 0..period {
-                let p = env.pair(env.col[x], env.col[y]);
-                for r in 0..k {
-                    let u = post.loc[p * SLOTS + slot(k, r)];
-                    let g = p * k + r;
-                    if first[g] == usize::MAX {
-                        first[g] = pts.len();
-                    }
-                    pts.push([(x as f64 + u[0]) * s, (y as f64 + u[1]) * s]);
-                    cells.push([[x as f64 * s, y as f64 * s], [(x + 1) as f64 * s, (y + 1) as f64 * s]]);
-                    group.push(g as u32);
-                }
-            }
-        }
-        if first.contains(&usize::MAX) {
-            return Err("some ID pair holds no tile of the torus".into());
-        }
-        let o = Optimiser::new(&pts)
-            .map_err(|e| e.to_string())?
-            .with_cells(cells)
-            .map_err(|e| e.to_string())?
-            .with_groups(&group)
-            .map_err(|e| e.to_string())?;
-        counts.push(PerCount { k, o, first });
-    }
-    let in_tile = |o: &Optimiser, i: usize| {
-        let q = o.positions()[i];
-        let t = i_tile(o, i, period);
-        [q[0] * period as f64 - t[0], q[1] * period as f64 - t[1]]
-    };
+    // One optimiser per count k ≥ 2; group p·k + r is sample r of pair p.
+    let mut counts: Vec<(usize, TileGroups)> = (2..=COUNTS)
+        .map(|k| {
+            let items = |p: usize| (0..k).map(|r| (p * k + r, p * SLOTS + slot(k, r))).collect();
+            TileGroups::new(env, &post.loc, items).map(|g| (k, g))
+        })
+        .collect::<Result<_, _>>()?;
     for it in 0..iterations {
-        for c in &mut counts {
-            c.o.lloyd_fpo_iteration(seed.wrapping_add((it * 16 + c.k) as u64));
-            for p in 0..pairs {
-                for r in 0..c.k {
-                    post.loc[p * SLOTS + slot(c.k, r)] = in_tile(&c.o, c.first[p * c.k + r]);
-                }
-            }
+        for (k, g) in &mut counts {
+            g.o.lloyd_fpo_iteration(seed.wrapping_add((it * 16 + *k) as u64));
+            g.read(&mut post.loc);
         }
         smooth(env, points, order, &mut post, coherence);
-        for c in &mut counts {
-            for p in 0..pairs {
-                for r in 0..c.k {
-                    let i = c.first[p * c.k + r];
-                    let (now, want) = (in_tile(&c.o, i), post.loc[p * SLOTS + slot(c.k, r)]);
-                    c.o.shift(i, [(want[0] - now[0]) * s, (want[1] - now[1]) * s]);
-                }
-            }
+        for (_, g) in &mut counts {
+            g.write(&post.loc);
             // A refused shift (it would leave the tile) keeps the optimiser's
             // position: read it back so the table is what was optimised.
-            for p in 0..pairs {
-                for r in 0..c.k {
-                    post.loc[p * SLOTS + slot(c.k, r)] = in_tile(&c.o, c.first[p * c.k + r]);
-                }
-            }
+            g.read(&mut post.loc);
         }
         progress(it + 1, iterations);
     }
     Ok(post)
-}
-
-/// The torus tile of point i, from its position (points never leave their
-/// tiles).
-fn i_tile(o: &Optimiser, i: usize, period: usize) -> [f64; 2] {
-    let q = o.positions()[i];
-    let t = |v: f64| ((v * period as f64).floor()).clamp(0.0, period as f64 - 1.0);
-    [t(q[0]), t(q[1])]
 }
 
 /// Blends each sample's locations over the counts toward their Gaussian
