@@ -724,12 +724,12 @@ impl<'a> Ldbn<'a> {
     }
 
     /// The top `bits` bits (≤ 24) of [`Ldbn::offsets`], exact; the bits
-    /// below them are not meaningful. An f32 keeps 24
-    /// bits, and a point of a 2^k-wide unshifted window only 24 − k offset
-    /// bits, so the f32 paths read no more than that: for a baked table the
-    /// table's m bits, then one byte lookup for both axes where 8 bits do
-    /// (m = 16), else one 64-bit reversal (cheaper than four or six byte
-    /// lookups, measured in the pixel path).
+    /// below them are not meaningful. An f32 keeps 24 bits, and a point of
+    /// a 2^k-wide unshifted window only 24 − k offset bits, so the f32 paths
+    /// read no more than that: for a baked table the table's m bits, then
+    /// one byte lookup for both axes where 8 bits do (m = 16), else one
+    /// 64-bit reversal (cheaper than four or six byte lookups, measured in
+    /// the pixel path).
     #[inline(always)]
     pub(crate) const fn offsets_top(&self, x: u32, y: u32, bits: u32) -> [u32; 2] {
         match self.entries {
@@ -866,7 +866,7 @@ impl<'a> Ldbn<'a> {
         match (self.entries, window.log2()) {
             // Without a shift, f32 keeps bits 31..8 of ⌊(d·2³² + o)/2^k⌋,
             // which depend only on bits 31..(8 + k) of o: reversing the low
-            // 24 − k bits of the stratum index by byte lookups is enough. (A
+            // 24 − k bits of the stratum index is enough (`offsets_top`). (A
             // shift is added below bit 8 and can carry from o's low bits.)
             (Entries::Reversed(_), Some([kx, ky])) if window.shift[0] == 0 && window.shift[1] == 0 => {
                 // Inlined into the caller's loop, so kept small: the wrap is
