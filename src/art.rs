@@ -497,13 +497,11 @@ impl<'a> Art<'a> {
         new_point: bool,
         f: &mut impl FnMut([f64; 2]),
     ) {
-        let size = 1.0 / (1u64 << (2 * cell.depth)) as f64;
-        let (sx, sy) = (1.0 / w.size[0] as f64, 1.0 / w.size[1] as f64);
-        let origin = [cell.tile[0] as f64 + fx(cell.pos[0]), cell.tile[1] as f64 + fx(cell.pos[1])];
+        let frame = cell.frame(w);
         let pair = ids[1] * self.n + ids[0];
         if new_point {
             let p = self.point(pair);
-            let at = [(origin[0] + fx(p[0]) * size) * sx, (origin[1] + fx(p[1]) * size) * sy];
+            let at = frame.at([fx(p[0]), fx(p[1])]);
             if (cell.base as f64 + 0.5) < clean(density.at(at)) * area {
                 f([at[0].min(ONE_BELOW), at[1].min(ONE_BELOW)]);
             }
@@ -512,13 +510,11 @@ impl<'a> Art<'a> {
             return;
         }
         let step = 16u64.pow(cell.depth);
-        let lo = [origin[0] * sx, origin[1] * sy];
-        let hi = [(origin[0] + size) * sx, (origin[1] + size) * sy];
+        let (lo, hi) = frame.bounds();
         let bound = clean(density.max_over(lo, hi)) * area;
         if (cell.base + step) as f64 + 0.5 >= bound {
             return;
         }
-        let shift = 30 - 2 * cell.depth;
         for r in 0..16u32 {
             // Ranks carry increasing indices: once one cannot pass anywhere
             // in this cell, neither can any later rank or its subtree.
@@ -526,12 +522,7 @@ impl<'a> Art<'a> {
                 break;
             }
             let c = self.ranked(pair, r);
-            let child = Cell {
-                tile: cell.tile,
-                pos: [cell.pos[0] | ((c % SUB) << shift), cell.pos[1] | ((c / SUB) << shift)],
-                depth: cell.depth + 1,
-                base: cell.base + r as u64 * step,
-            };
+            let child = cell.child(c, cell.base + r as u64 * step);
             // Rank 0 shares the parent's point: already decided above.
             self.descend(w, density, area, self.child_ids(ids, c), &child, r != 0, f);
         }
@@ -715,12 +706,9 @@ impl<'a> PostOpt<'a> {
         t: f64,
         f: &mut impl FnMut([f64; 2]),
     ) {
-        let size = 1.0 / (1u64 << (2 * cell.depth)) as f64;
-        let (sx, sy) = (1.0 / w.size[0] as f64, 1.0 / w.size[1] as f64);
-        let origin = [cell.tile[0] as f64 + fx(cell.pos[0]), cell.tile[1] as f64 + fx(cell.pos[1])];
-        let lo = [origin[0] * sx, origin[1] * sy];
-        let hi = [(origin[0] + size) * sx, (origin[1] + size) * sy];
-        let cell_area = area * size * size;
+        let frame = cell.frame(w);
+        let (lo, hi) = frame.bounds();
+        let cell_area = area * frame.size * frame.size;
         if clean(density.max_over(lo, hi)) * cell_area < t {
             return;
         }
@@ -732,24 +720,18 @@ impl<'a> PostOpt<'a> {
             let pair = ids[1] * self.art.n + ids[0];
             for r in 0..k {
                 let [x, y] = self.location(pair, k, r).unwrap_or([0, 0]);
-                let at = [(origin[0] + x as f64 / 65536.0 * size) * sx, (origin[1] + y as f64 / 65536.0 * size) * sy];
+                let at = frame.at([x as f64 / 65536.0, y as f64 / 65536.0]);
                 f([at[0].min(ONE_BELOW), at[1].min(ONE_BELOW)]);
             }
             return;
         }
-        let shift = 30 - 2 * cell.depth;
         let pair = ids[1] * self.art.n + ids[0];
         for r in 0..16u32 {
             // The children's ranks are an ordered dither: child of rank r
             // rounds up above (r + ½)/16, so 16 siblings of equal expected
             // count c take c between them, not 16·round(c).
             let c = self.art.ranked(pair, r);
-            let child = Cell {
-                tile: cell.tile,
-                pos: [cell.pos[0] | ((c % SUB) << shift), cell.pos[1] | ((c / SUB) << shift)],
-                depth: cell.depth + 1,
-                base: 0,
-            };
+            let child = cell.child(c, 0);
             let t = (r as f64 + 0.5) / 16.0;
             self.leaf_or_split(w, density, area, self.art.child_ids(ids, c), &child, t, f);
         }
@@ -763,6 +745,49 @@ struct Cell {
     pos: [u32; 2],
     depth: u32,
     base: u64,
+}
+
+/// Where a [`Cell`] lies in the window: its side in tiles, the window's
+/// scale and the cell's corner in tiles.
+struct Frame {
+    size: f64,
+    scale: [f64; 2],
+    origin: [f64; 2],
+}
+
+impl Frame {
+    /// In-cell position u ∈ [0, 1)² in the window's [0, 1)².
+    fn at(&self, u: [f64; 2]) -> [f64; 2] {
+        [(self.origin[0] + u[0] * self.size) * self.scale[0], (self.origin[1] + u[1] * self.size) * self.scale[1]]
+    }
+
+    /// The cell's corners in the window's [0, 1)².
+    fn bounds(&self) -> ([f64; 2], [f64; 2]) {
+        let [sx, sy] = self.scale;
+        let o = self.origin;
+        ([o[0] * sx, o[1] * sy], [(o[0] + self.size) * sx, (o[1] + self.size) * sy])
+    }
+}
+
+impl Cell {
+    fn frame(&self, w: &ArtWindow) -> Frame {
+        Frame {
+            size: 1.0 / (1u64 << (2 * self.depth)) as f64,
+            scale: [1.0 / w.size[0] as f64, 1.0 / w.size[1] as f64],
+            origin: [self.tile[0] as f64 + fx(self.pos[0]), self.tile[1] as f64 + fx(self.pos[1])],
+        }
+    }
+
+    /// Child cell `c = cy·4 + cx`, whose point has progressive index `base`.
+    fn child(&self, c: u32, base: u64) -> Cell {
+        let shift = 30 - 2 * self.depth;
+        Cell {
+            tile: self.tile,
+            pos: [self.pos[0] | ((c % SUB) << shift), self.pos[1] | ((c / SUB) << shift)],
+            depth: self.depth + 1,
+            base,
+        }
+    }
 }
 
 const ONE_BELOW: f64 = 1.0 - f64::EPSILON / 2.0;
