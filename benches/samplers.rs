@@ -339,6 +339,21 @@ fn large_window(c: &mut Criterion) {
     g.finish();
 }
 
+/// Fills `out` with `f` of successive LCG states (random indices). The state
+/// is held in a local for the loop: a captured `&mut` stays in memory, and
+/// its store-to-load round trip per call would bound every row here (≈9
+/// cycles a call, measured with perf) while white noise keeps its state in
+/// registers.
+#[inline(always)]
+fn per_index(state: &mut u32, out: &mut [[f32; 2]], mut f: impl FnMut(u32) -> [f32; 2]) {
+    let mut k = *state;
+    for p in out.iter_mut() {
+        k = k.wrapping_mul(747_796_405).wrapping_add(2_891_336_453);
+        *p = f(k);
+    }
+    *state = k;
+}
+
 /// One call per point, 1,024 calls per iteration (so criterion's own
 /// per-iteration cost does not swamp a few-nanosecond call), each at an
 /// index from an LCG: random access, no batching API.
@@ -347,17 +362,13 @@ fn per_point(c: &mut Criterion) {
     let mut g = c.benchmark_group("2d_f32_per_point");
     g.throughput(Throughput::Elements(CALLS as u64));
     let mut out = vec![[0.0f32; 2]; CALLS];
-    let lcg = |k: &mut u32| {
-        *k = k.wrapping_mul(747_796_405).wrapping_add(2_891_336_453);
-        *k
-    };
     let mut k = 0u32;
     g.bench_function("sobol_burley", |b| {
         b.iter(|| {
-            for p in out.iter_mut() {
-                let i = lcg(&mut k) & 0xffff;
-                *p = [sobol_burley::sample(i, 0, 7), sobol_burley::sample(i, 1, 7)];
-            }
+            per_index(&mut k, &mut out, |q| {
+                let i = q & 0xffff;
+                [sobol_burley::sample(i, 0, 7), sobol_burley::sample(i, 1, 7)]
+            });
             black_box(&out);
         })
     });
@@ -373,9 +384,7 @@ fn per_point(c: &mut Criterion) {
     // ART progressive: sample i of a tile for random i (Algorithm 5.2).
     g.bench_function("art_progressive_random_index", |b| {
         b.iter(|| {
-            for p in out.iter_mut() {
-                *p = art::LLOYDFPO.progressive([5, 9], lcg(&mut k));
-            }
+            per_index(&mut k, &mut out, |q| art::LLOYDFPO.progressive([5, 9], q));
             black_box(&out);
         })
     });
@@ -387,10 +396,7 @@ fn per_point(c: &mut Criterion) {
     g.bench_function("ldbn_balanced_random_access", |b| {
         b.iter(|| {
             let w = black_box(w);
-            for p in out.iter_mut() {
-                let q = lcg(&mut k);
-                *p = BALANCED.point_f32(&w, q & 0xffff, q >> 16);
-            }
+            per_index(&mut k, &mut out, |q| BALANCED.point_f32(&w, q & 0xffff, q >> 16));
             black_box(&out);
         })
     });
@@ -400,10 +406,9 @@ fn per_point(c: &mut Criterion) {
     for index in [0u32, 5] {
         g.bench_function(format!("pixel_sampler_1920x1080_16spp_index{index}"), |b| {
             b.iter(|| {
-                for p in out.iter_mut() {
-                    let q = lcg(&mut k);
-                    *p = pixels.sample_2d([q % 1920, (q >> 16) % 1080], index, 0).unwrap_or_default();
-                }
+                per_index(&mut k, &mut out, |q| {
+                    pixels.sample_2d([q % 1920, (q >> 16) % 1080], index, 0).unwrap_or_default()
+                });
                 black_box(&out);
             })
         });
@@ -414,14 +419,13 @@ fn per_point(c: &mut Criterion) {
     g.bench_function("pixel_index5_by_hand_two_offsets_lookups", |b| {
         b.iter(|| {
             let [ox, oy, fx, fy] = black_box([11u32, 22, 33, 44]);
-            for p in out.iter_mut() {
-                let q = lcg(&mut k);
+            per_index(&mut k, &mut out, |q| {
                 let (x, y) = (q % 1920, (q >> 16) % 1080);
                 let o = BALANCED.offsets(ox.wrapping_add(x), oy.wrapping_add(y));
                 let c = [(o[0] >> 30) ^ 2, (o[1] >> 30) ^ 3];
                 let f = BALANCED.offsets(fx.wrapping_add((x << 2) | c[0]), fy.wrapping_add((y << 2) | c[1]));
-                *p = [to_f32((c[0] << 30) | (f[0] >> 2)), to_f32((c[1] << 30) | (f[1] >> 2))];
-            }
+                [to_f32((c[0] << 30) | (f[0] >> 2)), to_f32((c[1] << 30) | (f[1] >> 2))]
+            });
             black_box(&out);
         })
     });
@@ -430,10 +434,7 @@ fn per_point(c: &mut Criterion) {
     g.bench_function("ldbn_balanced_random_access_1920x1080", |b| {
         b.iter(|| {
             let frame = black_box(frame);
-            for p in out.iter_mut() {
-                let q = lcg(&mut k);
-                *p = BALANCED.point_f32(&frame, q % 1920, (q >> 16) % 1080);
-            }
+            per_index(&mut k, &mut out, |q| BALANCED.point_f32(&frame, q % 1920, (q >> 16) % 1080));
             black_box(&out);
         })
     });

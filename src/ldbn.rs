@@ -714,6 +714,25 @@ impl<'a> Ldbn<'a> {
         }
     }
 
+    /// The table of a sampler of the shipped shape (a baked t = 128, m = 16
+    /// table), sized, for [`Ldbn::shipped`].
+    #[inline]
+    pub(crate) const fn shipped_table(&self) -> Option<&'a [u8; 1 << 14]> {
+        match self.entries {
+            Entries::Reversed(e) if self.t_log2 == 7 && self.m_log2 == 4 => e.first_chunk(),
+            _ => None,
+        }
+    }
+
+    /// The sampler over a [`Ldbn::shipped_table`]: inlined, its sizes are
+    /// constants, so a caller that holds a sampler by value (and would
+    /// otherwise pay variable shifts, a bounds check and the entry-kind
+    /// match on every lookup) gets the code of a `const` sampler.
+    #[inline(always)]
+    pub(crate) const fn shipped(table: &'a [u8; 1 << 14]) -> Ldbn<'a> {
+        Ldbn { entries: Entries::Reversed(table), t_log2: 7, m_log2: 4, min_distance: None }
+    }
+
     /// The table byte of stratum (x, y) (0 outside the table, which a
     /// validated sampler never reads).
     #[inline(always)]

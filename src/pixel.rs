@@ -81,6 +81,9 @@ pub struct PixelSampler<'a> {
     /// The mixed window origins of pairs 0…3 (camera, lens, light, BSDF in
     /// a path tracer), so those pairs skip the per-call mix.
     mixed: [u64; CACHED_PAIRS],
+    /// `ldbn`'s table when it has the shipped shape (t = 128, m = 16), for
+    /// a path with its sizes as constants.
+    shipped: Option<&'a [u8; 1 << 14]>,
 }
 
 /// Pairs whose window origins [`PixelSampler`] mixes once, up front.
@@ -174,7 +177,7 @@ impl<'a> PixelSampler<'a> {
         if (size[0] as u64) << levels > 1 << 32 || (size[1] as u64) << levels > 1 << 32 {
             return Err(PixelError::GridTooLarge);
         }
-        Ok(PixelSampler { ldbn: *ldbn, size, spp, levels, seed, mixed: mix_pairs(seed) })
+        Ok(PixelSampler { ldbn: *ldbn, size, spp, levels, seed, mixed: mix_pairs(seed), shipped: ldbn.shipped_table() })
     }
 
     /// The same sampler reseeded for frame `frame`: every sample changes,
@@ -237,7 +240,16 @@ impl<'a> PixelSampler<'a> {
     /// for a valid pixel and index; bits 7…0 (below what the f32 keeps)
     /// are not meaningful.
     #[inline(always)]
-    const fn fixed_2d(&self, [x, y]: [u32; 2], index: u32, pair: u32) -> [u32; 2] {
+    const fn fixed_2d(&self, pixel: [u32; 2], index: u32, pair: u32) -> [u32; 2] {
+        match self.shipped {
+            Some(table) => self.fixed_2d_with(&Ldbn::shipped(table), pixel, index, pair),
+            None => self.fixed_2d_with(&self.ldbn, pixel, index, pair),
+        }
+    }
+
+    /// [`PixelSampler::fixed_2d`] with `ldbn`, this sampler's table.
+    #[inline(always)]
+    const fn fixed_2d_with(&self, ldbn: &Ldbn<'a>, [x, y]: [u32; 2], index: u32, pair: u32) -> [u32; 2] {
         // One mix per window: the pair's coarse origin, and (index ≥ 1) the
         // fine one mixed from it.
         let h = if (pair as usize) < CACHED_PAIRS { self.mixed[pair as usize] } else { pair_origin(self.seed, pair) };
@@ -245,35 +257,35 @@ impl<'a> PixelSampler<'a> {
         // offsets are shifted right by l ≥ 1 below the l cell bits).
         let (cx0, cy0) = ((h as u32).wrapping_add(x), ((h >> 32) as u32).wrapping_add(y));
         if index == 0 {
-            return self.ldbn.offsets_top(cx0, cy0, 24);
+            return ldbn.offsets_top(cx0, cy0, 24);
         }
         // index ≥ 1 implies spp ≥ 2, so 1 ≤ L ≤ 8. One copy per L: the
         // shifts by L are then constants (a variable shift is three µops on
         // x86 without BMI2, and a sample makes eight).
         match self.levels {
-            1 => self.later::<1>(x, y, cx0, cy0, index, h),
-            2 => self.later::<2>(x, y, cx0, cy0, index, h),
-            3 => self.later::<3>(x, y, cx0, cy0, index, h),
-            4 => self.later::<4>(x, y, cx0, cy0, index, h),
-            5 => self.later::<5>(x, y, cx0, cy0, index, h),
-            6 => self.later::<6>(x, y, cx0, cy0, index, h),
-            7 => self.later::<7>(x, y, cx0, cy0, index, h),
-            _ => self.later::<8>(x, y, cx0, cy0, index, h),
+            1 => Self::later::<1>(ldbn, x, y, cx0, cy0, index, h),
+            2 => Self::later::<2>(ldbn, x, y, cx0, cy0, index, h),
+            3 => Self::later::<3>(ldbn, x, y, cx0, cy0, index, h),
+            4 => Self::later::<4>(ldbn, x, y, cx0, cy0, index, h),
+            5 => Self::later::<5>(ldbn, x, y, cx0, cy0, index, h),
+            6 => Self::later::<6>(ldbn, x, y, cx0, cy0, index, h),
+            7 => Self::later::<7>(ldbn, x, y, cx0, cy0, index, h),
+            _ => Self::later::<8>(ldbn, x, y, cx0, cy0, index, h),
         }
     }
 
     /// Sample `index` ≥ 1 of pixel (x, y), whose coarse stratum is (cx0,
     /// cy0) and pair origin h, at L levels.
     #[inline(always)]
-    const fn later<const L: u32>(&self, x: u32, y: u32, cx0: u32, cy0: u32, index: u32, h: u64) -> [u32; 2] {
+    const fn later<const L: u32>(ldbn: &Ldbn<'_>, x: u32, y: u32, cx0: u32, cy0: u32, index: u32, h: u64) -> [u32; 2] {
         // Of sample 0 only its sub-cell is needed, its offsets' top L bits.
         let [a, b] = digits(index, L);
-        let t = self.ldbn.top_bits(cx0, cy0, L);
+        let t = ldbn.top_bits(cx0, cy0, L);
         let (cx, cy) = (t[0] ^ a, t[1] ^ b);
         // A second origin from the first, without a second full mix: h is
         // already mixed, and the fine window is another scale.
         let f = h.rotate_left(29) ^ FINE;
-        let fo = self.ldbn.offsets_top(
+        let fo = ldbn.offsets_top(
             (f as u32).wrapping_add((x << L) | cx),
             ((f >> 32) as u32).wrapping_add((y << L) | cy),
             24 - L,
@@ -308,13 +320,54 @@ impl<'a> PixelSampler<'a> {
 }
 
 #[cfg(test)]
-mod digit_tests {
+mod tests {
     /// The lookups agree with the loop for every index of every level.
     #[test]
     fn digits_by_lookup_equal_the_loop() {
         for levels in 1..=8 {
             for i in 0..1u32 << (2 * levels) {
                 assert_eq!(super::digits(i, levels), super::digits_by_loop(i, levels), "i = {i}, L = {levels}");
+            }
+        }
+    }
+
+    /// The path over the shipped table shape, whose sizes are constants,
+    /// gives the bits of the general path: every level count, cached and
+    /// other pairs, frames, and grids up to the 2³² strata limit.
+    #[test]
+    #[cfg(feature = "ldbn-balanced")]
+    fn shipped_path_equals_the_general_path() {
+        use super::PixelSampler;
+        use crate::ldbn::BALANCED;
+        let mut k = 12_345u32;
+        let mut next = || {
+            k = k.wrapping_mul(747_796_405).wrapping_add(2_891_336_453);
+            k
+        };
+        for (size, spp) in [
+            ([1920, 1080], 1),
+            ([1920, 1080], 2),
+            ([7, 3], 5),
+            ([640, 480], 16),
+            ([33, 65], 1000),
+            ([1 << 16, 9], 1 << 16),
+            ([(u32::MAX >> 4) + 1, 1], 256),
+        ] {
+            for frame in [0, 1, u64::MAX] {
+                let s = PixelSampler::new(&BALANCED, size, spp, 0xdead_beef).unwrap().with_frame(frame);
+                assert!(s.shipped.is_some());
+                let general = PixelSampler { shipped: None, ..s };
+                for _ in 0..2000 {
+                    let pixel = [next() % size[0], next() % size[1]];
+                    let (index, pair) = (next() % spp, next() % 7);
+                    assert_eq!(
+                        s.sample_2d(pixel, index, pair),
+                        general.sample_2d(pixel, index, pair),
+                        "{size:?} spp {spp} {pixel:?} {index} {pair}"
+                    );
+                }
+                let last = [size[0] - 1, size[1] - 1];
+                assert_eq!(s.sample_2d(last, spp - 1, 3), general.sample_2d(last, spp - 1, 3));
             }
         }
     }
