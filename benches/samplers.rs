@@ -339,19 +339,23 @@ fn large_window(c: &mut Criterion) {
     g.finish();
 }
 
-/// Fills `out` with `f` of successive LCG states (random indices). The state
-/// is held in a local for the loop: a captured `&mut` stays in memory, and
-/// its store-to-load round trip per call would bound every row here (≈9
-/// cycles a call, measured with perf) while white noise keeps its state in
-/// registers.
-#[inline(always)]
-fn per_index(state: &mut u32, out: &mut [[f32; 2]], mut f: impl FnMut(u32) -> [f32; 2]) {
-    let mut k = *state;
-    for p in out.iter_mut() {
-        k = k.wrapping_mul(747_796_405).wrapping_add(2_891_336_453);
-        *p = f(k);
-    }
-    *state = k;
+/// Fills `$out` with `$body` of successive LCG states `$q` (random
+/// indices). The state is held in a local for the loop: a captured `&mut`
+/// stays in memory, and its store-to-load round trip per call would bound
+/// every row here (≈9 cycles a call, measured with perf) while white noise
+/// keeps its state in registers. A macro, not a function taking a closure:
+/// a closure's `[f32; 2]` result would come back packed in an integer
+/// register, four instructions a call that a user's own loop does not pay.
+macro_rules! per_index {
+    ($state:expr, $out:expr, |$q:ident| $body:expr) => {{
+        let mut k: u32 = *$state;
+        for p in $out.iter_mut() {
+            k = k.wrapping_mul(747_796_405).wrapping_add(2_891_336_453);
+            let $q = k;
+            *p = $body;
+        }
+        *$state = k;
+    }};
 }
 
 /// One call per point, 1,024 calls per iteration (so criterion's own
@@ -365,7 +369,7 @@ fn per_point(c: &mut Criterion) {
     let mut k = 0u32;
     g.bench_function("sobol_burley", |b| {
         b.iter(|| {
-            per_index(&mut k, &mut out, |q| {
+            per_index!(&mut k, &mut out, |q| {
                 let i = q & 0xffff;
                 [sobol_burley::sample(i, 0, 7), sobol_burley::sample(i, 1, 7)]
             });
@@ -384,7 +388,7 @@ fn per_point(c: &mut Criterion) {
     // ART progressive: sample i of a tile for random i (Algorithm 5.2).
     g.bench_function("art_progressive_random_index", |b| {
         b.iter(|| {
-            per_index(&mut k, &mut out, |q| art::LLOYDFPO.progressive([5, 9], q));
+            per_index!(&mut k, &mut out, |q| art::LLOYDFPO.progressive([5, 9], q));
             black_box(&out);
         })
     });
@@ -396,7 +400,7 @@ fn per_point(c: &mut Criterion) {
     g.bench_function("ldbn_balanced_random_access", |b| {
         b.iter(|| {
             let w = black_box(w);
-            per_index(&mut k, &mut out, |q| BALANCED.point_f32(&w, q & 0xffff, q >> 16));
+            per_index!(&mut k, &mut out, |q| BALANCED.point_f32(&w, q & 0xffff, q >> 16));
             black_box(&out);
         })
     });
@@ -406,7 +410,7 @@ fn per_point(c: &mut Criterion) {
     for index in [0u32, 5] {
         g.bench_function(format!("pixel_sampler_1920x1080_16spp_index{index}"), |b| {
             b.iter(|| {
-                per_index(&mut k, &mut out, |q| {
+                per_index!(&mut k, &mut out, |q| {
                     pixels.sample_2d([q % 1920, (q >> 16) % 1080], index, 0).unwrap_or_default()
                 });
                 black_box(&out);
@@ -419,7 +423,7 @@ fn per_point(c: &mut Criterion) {
     g.bench_function("pixel_index5_by_hand_two_offsets_lookups", |b| {
         b.iter(|| {
             let [ox, oy, fx, fy] = black_box([11u32, 22, 33, 44]);
-            per_index(&mut k, &mut out, |q| {
+            per_index!(&mut k, &mut out, |q| {
                 let (x, y) = (q % 1920, (q >> 16) % 1080);
                 let o = BALANCED.offsets(ox.wrapping_add(x), oy.wrapping_add(y));
                 let c = [(o[0] >> 30) ^ 2, (o[1] >> 30) ^ 3];
@@ -434,7 +438,7 @@ fn per_point(c: &mut Criterion) {
     g.bench_function("ldbn_balanced_random_access_1920x1080", |b| {
         b.iter(|| {
             let frame = black_box(frame);
-            per_index(&mut k, &mut out, |q| BALANCED.point_f32(&frame, q % 1920, (q >> 16) % 1080));
+            per_index!(&mut k, &mut out, |q| BALANCED.point_f32(&frame, q % 1920, (q >> 16) % 1080));
             black_box(&out);
         })
     });

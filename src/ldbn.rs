@@ -882,6 +882,17 @@ impl<'a> Ldbn<'a> {
     #[inline(always)]
     #[must_use]
     pub const fn point_f32(&self, window: &Window, i: u32, j: u32) -> [f32; 2] {
+        let (u, v) = self.point_f32_pair(window, i, j);
+        [u, v]
+    }
+
+    /// [`Ldbn::point_f32`] as a pair of scalars: a `[f32; 2]` result leaves
+    /// a function packed into one integer register, and a caller's loop
+    /// then pays four instructions to pack it where one vector store of
+    /// the pair does (`point_f32` itself is small enough for rustc to
+    /// inline before that ABI applies).
+    #[inline(always)]
+    const fn point_f32_pair(&self, window: &Window, i: u32, j: u32) -> (f32, f32) {
         match (self.entries, window.log2()) {
             // Without a shift, f32 keeps bits 31..8 of ⌊(d·2³² + o)/2^k⌋,
             // which depend only on bits 31..(8 + k) of o: reversing the low
@@ -894,7 +905,7 @@ impl<'a> Ldbn<'a> {
                 let [x, y] = [window.origin[0].wrapping_add(i), window.origin[1].wrapping_add(j)];
                 let k = if kx < ky { kx } else { ky };
                 let o = self.offsets_top(x, y, 24u32.saturating_sub(k));
-                [truncated_f32(i, o[0], kx), truncated_f32(j, o[1], ky)]
+                (truncated_f32(i, o[0], kx), truncated_f32(j, o[1], ky))
             }
             _ => self.point_f32_general(window, i, j),
         }
@@ -902,10 +913,11 @@ impl<'a> Ldbn<'a> {
 
     /// [`Ldbn::point_f32`] on the windows its inlined fast path leaves out.
     #[inline]
-    const fn point_f32_general(&self, window: &Window, i: u32, j: u32) -> [f32; 2] {
+    const fn point_f32_general(&self, window: &Window, i: u32, j: u32) -> (f32, f32) {
         let [i, j] = window.wrap(i, j);
         let [x, y] = [window.origin[0].wrapping_add(i), window.origin[1].wrapping_add(j)];
-        point_f32(window, i, j, self.offsets(x, y))
+        let [u, v] = point_f32(window, i, j, self.offsets(x, y));
+        (u, v)
     }
 
     /// Point `(i, j)` of `window` in `[0,1)²` as `f64` (exact).
