@@ -30,6 +30,8 @@
 use crate::parts::{to_f32, to_f64};
 use core::num::NonZeroU32;
 
+pub mod gpu;
+
 /// Why an [`Ldbn`], a [`Window`] or a [`Rect`] cannot be made.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum LdbnError {

@@ -90,6 +90,23 @@ mod ldbn {
         true
     }
 
+    /// The GPU form (u32 and f32 only), as a shader runs it.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_ldbn_gpu_point(w: &bluegrid::ldbn::gpu::GpuWindow, i: u32, j: u32, out: &mut [f32; 2]) -> bool {
+        use bluegrid::ldbn::gpu::GpuTable;
+        #[cfg(any(feature = "ldbn", not(feature = "ldbn-balanced64")))]
+        const G: Option<GpuTable<4096>> = GpuTable::new(&L);
+        #[cfg(all(not(feature = "ldbn"), feature = "ldbn-balanced64"))]
+        const G: Option<GpuTable<1024>> = GpuTable::new(&L);
+        match G {
+            Some(g) => {
+                *out = g.point_f32(w, i, j);
+                true
+            }
+            None => false,
+        }
+    }
+
     /// The same in f64 and in fixed point.
     #[no_mangle]
     pub extern "C" fn bluegrid_ldbn_point_exact(x: u32, y: u32, size: u32, i: u32, j: u32, out: &mut [f64; 2]) -> u64 {

@@ -1,0 +1,180 @@
+//! LDBN in the form a GPU takes: u32 and f32 arithmetic only (no u64, no
+//! f64, no division), the table as a fixed-size array of words, and no
+//! slice that could panic. This is what a rust-gpu shader calls, and what
+//! the WGSL module of `table-gen wgsl` mirrors line by line; both give the
+//! bits of [`Ldbn::point_f32`] on every window that has a GPU form
+//! ([`Window::gpu`]).
+//!
+//! ```
+//! # #[cfg(feature = "ldbn-balanced")] {
+//! use bluegrid::ldbn::gpu::GpuTable;
+//! use bluegrid::ldbn::{Window, BALANCED};
+//! const TABLE: GpuTable<4096> = match GpuTable::new(&BALANCED) {
+//!     Some(t) => t,
+//!     None => panic!("BALANCED has t = 128: 4,096 words"),
+//! };
+//! let w = Window::new([7, u32::MAX - 3], [1920, 1080]).unwrap();
+//! let g = w.gpu().unwrap();
+//! assert_eq!(TABLE.point_f32(&g, 100, 200), BALANCED.point_f32(&w, 100, 200));
+//! # }
+//! ```
+
+use super::{Entries, Ldbn, Window, BELOW_ONE};
+use core::num::NonZeroU32;
+
+/// The `log2` word of an axis whose side is not a power of two.
+pub const NOT_POW2: u32 = 32;
+
+/// A window in GPU form: eight u32 words ([`GpuWindow::words`], also its
+/// `repr(C)` layout).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(C)]
+pub struct GpuWindow {
+    origin: [u32; 2],
+    size: [NonZeroU32; 2],
+    log2: [u32; 2],
+    inv: [u32; 2],
+}
+
+impl Window {
+    /// This window in GPU form, where it has one: no Cranley–Patterson
+    /// shift, and both sides powers of two or both below 2²⁴ (the windows
+    /// whose [`Ldbn::point_f32`] needs no 64-bit arithmetic). `None`
+    /// otherwise.
+    ///
+    /// ```
+    /// use bluegrid::ldbn::Window;
+    /// assert!(Window::new([0, 0], [1920, 1080]).unwrap().gpu().is_some());
+    /// assert!(Window::new([0, 0], [1 << 30, 1 << 30]).unwrap().gpu().is_some());
+    /// assert!(Window::new([0, 0], [(1 << 24) + 1, 4]).unwrap().gpu().is_none());
+    /// assert!(Window::square([0, 0], 64).unwrap().with_shift(3).gpu().is_none());
+    /// ```
+    #[must_use]
+    pub const fn gpu(&self) -> Option<GpuWindow> {
+        let pow2 = self.log2().is_some();
+        if self.shift[0] != 0 || self.shift[1] != 0 || !(pow2 || self.scaled()) {
+            return None;
+        }
+        Some(GpuWindow {
+            origin: self.origin,
+            size: [self.span[0].n, self.span[1].n],
+            log2: [log2_word(self.span[0].log2), log2_word(self.span[1].log2)],
+            inv: [self.span[0].inv, self.span[1].inv],
+        })
+    }
+}
+
+const fn log2_word(k: Option<u32>) -> u32 {
+    match k {
+        Some(k) => k,
+        None => NOT_POW2,
+    }
+}
+
+impl GpuWindow {
+    /// The window as a shader reads it: origin x, y; size x, y; log₂ of
+    /// each side ([`NOT_POW2`] where it is not a power of two); the bits of
+    /// fl₃₂(1/side) of each axis.
+    #[must_use]
+    pub const fn words(&self) -> [u32; 8] {
+        [
+            self.origin[0],
+            self.origin[1],
+            self.size[0].get(),
+            self.size[1].get(),
+            self.log2[0],
+            self.log2[1],
+            self.inv[0],
+            self.inv[1],
+        ]
+    }
+}
+
+/// A baked LDBN table in GPU form: its t² bytes (the bit-reversed entry
+/// nibbles, L_X high) packed little-endian into `W` = t²/4 words, with
+/// log₂ t and log₂ m.
+#[derive(Clone, Copy, Debug)]
+pub struct GpuTable<const W: usize> {
+    words: [u32; W],
+    t_log2: u32,
+    m_log2: u32,
+}
+
+impl<const W: usize> GpuTable<W> {
+    /// The GPU form of `ldbn`: `None` unless it is a baked table
+    /// (reversed nibbles) of t²/4 = `W` words. A `const` item, so it costs
+    /// nothing at run time.
+    #[must_use]
+    pub const fn new(ldbn: &Ldbn<'_>) -> Option<GpuTable<W>> {
+        let Entries::Reversed(e) = ldbn.entries else { return None };
+        if W == 0 || e.len() != 4 * W {
+            return None;
+        }
+        let mut words = [0u32; W];
+        let mut k = 0;
+        while k < W {
+            words[k] = u32::from_le_bytes([e[4 * k], e[4 * k + 1], e[4 * k + 2], e[4 * k + 3]]);
+            k += 1;
+        }
+        Some(GpuTable { words, t_log2: ldbn.t_log2, m_log2: ldbn.m_log2 })
+    }
+
+    /// The table words, for a storage buffer.
+    #[must_use]
+    pub const fn words(&self) -> &[u32; W] {
+        &self.words
+    }
+
+    /// log₂ t and log₂ m.
+    #[must_use]
+    pub const fn params(&self) -> [u32; 2] {
+        [self.t_log2, self.m_log2]
+    }
+
+    /// [`Ldbn::offsets`] of stratum (x, y): one word, one byte of it, and a
+    /// 32-bit bit reversal per axis (WGSL's `reverseBits`).
+    #[inline]
+    #[must_use]
+    pub const fn offsets(&self, x: u32, y: u32) -> [u32; 2] {
+        let t_mask = (1u32 << self.t_log2) - 1;
+        let b = ((y & t_mask) << self.t_log2) | (x & t_mask);
+        // W > 0 (`new`), and a power of two, so the index is in range and
+        // the compiler knows it.
+        let word = self.words[(b >> 2) as usize % W];
+        let byte = (word >> ((b & 3) * 8)) & 255;
+        let high = !((1u32 << self.m_log2) - 1);
+        [(y & high).reverse_bits() | (byte >> 4) << 28, (x & high).reverse_bits() | (byte & 15) << 28]
+    }
+
+    /// Point (i, j) of `w` in `[0, 1)²`, bit for bit [`Ldbn::point_f32`]
+    /// (indices wrap as they do there).
+    #[inline]
+    #[must_use]
+    pub const fn point_f32(&self, w: &GpuWindow, i: u32, j: u32) -> [f32; 2] {
+        let (i, j) = (i % w.size[0].get(), j % w.size[1].get());
+        let o = self.offsets(w.origin[0].wrapping_add(i), w.origin[1].wrapping_add(j));
+        [axis_f32(i, o[0], w.log2[0], w.inv[0]), axis_f32(j, o[1], w.log2[1], w.inv[1])]
+    }
+}
+
+/// Column d at offset o on one axis. A side 2^k: the exact point
+/// (d + o/2³²)/2^k truncated to a multiple of 2⁻²⁴, built as the 24-bit
+/// integer (d·2^(24−k) + ⌊o/2^(8+k)⌋) and scaled (both exact); another
+/// side: fl(fl(d + ⌊o/2⁸⌋·2⁻²⁴)·inv), kept below 1, as `Ldbn::point_f32`
+/// maps it.
+#[inline]
+const fn axis_f32(d: u32, o: u32, log2: u32, inv: u32) -> f32 {
+    const SCALE: f32 = 1.0 / 16_777_216.0;
+    if log2 < 24 {
+        ((d << (24 - log2)) | (o >> (8 + log2))) as f32 * SCALE
+    } else if log2 < NOT_POW2 {
+        (d >> (log2 - 24)) as f32 * SCALE
+    } else {
+        let v = (d as f32 + (o >> 8) as f32 * SCALE) * f32::from_bits(inv);
+        if v < BELOW_ONE {
+            v
+        } else {
+            BELOW_ONE
+        }
+    }
+}

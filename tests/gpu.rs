@@ -1,0 +1,78 @@
+#![cfg(all(feature = "ldbn-balanced", feature = "ldbn-balanced64"))]
+//! The GPU form of LDBN (u32 and f32 only) gives the bits of
+//! `Ldbn::point_f32` on every window that has one, for every baked table,
+//! at the numeric extremes; the windows without one are refused.
+
+use bluegrid::ldbn::gpu::{GpuTable, NOT_POW2};
+use bluegrid::ldbn::{Ldbn, Window};
+
+fn check<const W: usize>(name: &str, l: &Ldbn<'_>) {
+    let g = GpuTable::<W>::new(l).unwrap_or_else(|| panic!("{name}: no GPU form"));
+    let mut k = 0x9e37_79b9u32;
+    let mut next = || {
+        k ^= k << 13;
+        k ^= k >> 17;
+        k ^= k << 5;
+        k
+    };
+    let mut sides = vec![1u32, 2, 3, 5, 63, 64, 80, 1080, 1920, (1 << 24) - 1, 1 << 24, 1 << 31];
+    sides.extend((0..32).map(|e| 1u32 << e));
+    let origins = [0u32, 1, 127, 128, u32::MAX, u32::MAX - 63, 1 << 31];
+    let mut windows = 0;
+    for &sx in &sides {
+        for &sy in &sides {
+            let origin = [origins[(sx % 7) as usize], origins[(sy % 5) as usize] ^ next()];
+            let w = Window::new(origin, [sx, sy]).unwrap();
+            let Some(gw) = w.gpu() else {
+                // Only a non-power-of-two side at or above 2²⁴ with the
+                // other side not both powers of two has no GPU form.
+                assert!(!(sx.is_power_of_two() && sy.is_power_of_two()) && (sx >= 1 << 24 || sy >= 1 << 24));
+                continue;
+            };
+            windows += 1;
+            let words = gw.words();
+            assert_eq!(words[4] == NOT_POW2, !sx.is_power_of_two());
+            for _ in 0..64 {
+                // Indices inside the window, at its edges, and beyond it (wrap).
+                let (i, j) = match next() % 4 {
+                    0 => (next() % sx, next() % sy),
+                    1 => (sx - 1, sy - 1),
+                    2 => (0, sy - 1),
+                    _ => (next(), next()),
+                };
+                let (a, b) = (g.point_f32(&gw, i, j), l.point_f32(&w, i, j));
+                assert!(
+                    a[0].to_bits() == b[0].to_bits() && a[1].to_bits() == b[1].to_bits(),
+                    "{name}: window {origin:?} {sx}×{sy}, ({i}, {j}): GPU {a:?}, CPU {b:?}"
+                );
+                let o = [w.origin()[0].wrapping_add(i % sx), w.origin()[1].wrapping_add(j % sy)];
+                assert_eq!(g.offsets(o[0], o[1]), l.offsets(o[0], o[1]));
+            }
+        }
+    }
+    assert!(windows > 1500, "{name}: {windows} windows");
+}
+
+#[test]
+fn gpu_form_gives_the_cpu_bits_for_every_table() {
+    check::<4096>("ldbn-balanced", &bluegrid::ldbn::BALANCED);
+    check::<1024>("ldbn-balanced64", &bluegrid::ldbn::BALANCED64);
+    #[cfg(feature = "ldbn-step")]
+    check::<4096>("ldbn-step", &bluegrid::ldbn::STEP);
+    #[cfg(feature = "ldbn-pushpull")]
+    check::<4096>("ldbn-pushpull", &bluegrid::ldbn::PUSHPULL);
+    #[cfg(feature = "ldbn-lloydfpo")]
+    check::<4096>("ldbn-lloydfpo", &bluegrid::ldbn::LLOYDFPO);
+}
+
+#[test]
+fn windows_and_tables_without_a_gpu_form_are_refused() {
+    assert!(Window::square([0, 0], 64).unwrap().with_shift(1).gpu().is_none());
+    assert!(Window::new([0, 0], [(1 << 24) + 3, 7]).unwrap().gpu().is_none());
+    assert!(Window::new([0, 0], [1 << 30, 1080]).unwrap().gpu().is_none());
+    // The wrong word count, and a table made at run time (not reversed).
+    assert!(GpuTable::<1024>::new(&bluegrid::ldbn::BALANCED).is_none());
+    let natural = [0x00u8, 0x11, 0x11, 0x00];
+    let l = Ldbn::new(bluegrid::ldbn::Entries::Nibbles(&natural), 2, 2).unwrap();
+    assert!(GpuTable::<1>::new(&l).is_none());
+}
