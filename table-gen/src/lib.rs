@@ -16,6 +16,7 @@
 // samplers → table (ARCHITECTURE.md at the workspace root).
 pub mod analysis;
 pub mod cli;
+pub mod gpu;
 pub mod optimise;
 pub mod samplers;
 pub mod table;

@@ -6,6 +6,7 @@
 //! documented range, and an error is one line on stderr with exit code 2.
 
 pub mod frontier;
+pub mod gpu;
 pub mod measure;
 pub mod pixels;
 pub mod points;
@@ -34,6 +35,11 @@ enum Command {
     Scatter(scatter::ScatterArgs),
     /// A renderer's pixel samples, `x y` per line in image-plane coordinates.
     Pixels(pixels::PixelsArgs),
+    /// The WGSL module of an LDBN table (validated with naga).
+    Wgsl(gpu::WgslArgs),
+    /// `points` of an LDBN sampler computed on a GPU through wgpu (feature
+    /// `gpu`), bit for bit.
+    GpuPoints(gpu::GpuPointsArgs),
     /// Measure a point file (`x y` per line in [0,1)²).
     Eval(measure::EvalArgs),
     /// Push-pull blue-noise optimisation (thesis ch. 6) on the unit torus.
@@ -74,6 +80,8 @@ pub fn run<I: IntoIterator<Item = T>, T: Into<OsString> + Clone>(args: I) -> Res
         Some(Command::Points(a)) => points::run(a),
         Some(Command::Scatter(a)) => scatter::run(a),
         Some(Command::Pixels(a)) => pixels::run(a),
+        Some(Command::Wgsl(a)) => gpu::wgsl(a),
+        Some(Command::GpuPoints(a)) => gpu::gpu_points(a),
         Some(Command::Eval(a)) => measure::run(a),
         Some(Command::Pushpull(a)) => pushpull::run(a),
         Some(Command::Ldbn(a)) => tables::ldbn(a),

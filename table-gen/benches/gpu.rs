@@ -1,0 +1,42 @@
+//! LDBN on whatever GPU adapter wgpu finds, beside the CPU in the same run:
+//! 2²⁰ points of a 1024 × 1024 window at a random origin, computed into a
+//! device buffer (and waited for), with and without the copy back to the
+//! host; and `Ldbn::fill` of the same window on one CPU core.
+//!
+//! `cargo bench -p table-gen --features gpu --bench gpu`. On lavapipe the
+//! "GPU" is this machine's CPU (LLVM-compiled, all cores): a figure for the
+//! path, not for a GPU.
+
+use bluegrid::ldbn::{Window, BALANCED};
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use table_gen::gpu::run::{Gpu, LdbnKernel};
+
+fn ldbn(c: &mut Criterion) {
+    const N: u32 = 1 << 20;
+    let w = Window::random(7, [1024, 1024]).expect("a valid window");
+    let mut g = c.benchmark_group("gpu_ldbn");
+    g.throughput(Throughput::Elements(u64::from(N)));
+    match Gpu::new() {
+        Ok(gpu) => {
+            eprintln!("adapter: {}", gpu.describe());
+            let kernel = LdbnKernel::new(&gpu, "ldbn", N).expect("the kernel compiles");
+            let label = if gpu.is_cpu() { "cpu_rasteriser" } else { "gpu" };
+            g.bench_function(BenchmarkId::new(format!("{label}_compute"), N), |b| {
+                b.iter(|| kernel.run(&gpu, &w, N, 1).expect("the kernel runs"))
+            });
+            g.bench_function(BenchmarkId::new(format!("{label}_compute_and_read"), N), |b| {
+                b.iter(|| {
+                    kernel.run(&gpu, &w, N, 1).expect("the kernel runs");
+                    kernel.read(&gpu, N).expect("the points come back")
+                })
+            });
+        }
+        Err(e) => eprintln!("skipping the GPU rows: {e}"),
+    }
+    let mut out = vec![[0f32; 2]; N as usize];
+    g.bench_function(BenchmarkId::new("cpu_fill_one_core", N), |b| b.iter(|| BALANCED.fill(&w, &mut out)));
+    g.finish();
+}
+
+criterion_group!(benches, ldbn);
+criterion_main!(benches);

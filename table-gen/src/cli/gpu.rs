@@ -1,0 +1,90 @@
+//! `table-gen wgsl PROFILE [--out FILE]`: the WGSL module of an LDBN table;
+//! `table-gen gpu-points SAMPLER --n N [--seed S]`: its points computed on
+//! a GPU through wgpu, printed as `table-gen points` prints them.
+
+use crate::analysis::pointset;
+use crate::gpu::wgsl;
+use std::io::Write as _;
+use std::path::PathBuf;
+
+/// Arguments of `table-gen wgsl`.
+#[derive(clap::Args)]
+pub struct WgslArgs {
+    /// LDBN profile: ldbn, ldbn-balanced, ldbn-balanced64, ldbn-step,
+    /// ldbn-pushpull or ldbn-lloydfpo.
+    profile: String,
+    /// Write the module here instead of to stdout.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Also write the table's words, the storage buffer's bytes, here.
+    #[arg(long)]
+    words: Option<PathBuf>,
+    /// The bind group of the table's storage buffer (0..=3).
+    #[arg(long, default_value_t = 0)]
+    group: u32,
+    /// Its binding number (0..=999).
+    #[arg(long, default_value_t = 0)]
+    binding: u32,
+}
+
+/// Writes the module, validated by naga.
+pub fn wgsl(a: WgslArgs) -> Result<(), String> {
+    let mut command = format!("table-gen wgsl {}", a.profile);
+    if a.group != 0 || a.binding != 0 {
+        command += &format!(" --group {} --binding {}", a.group, a.binding);
+    }
+    let at = wgsl::Binding { group: a.group, binding: a.binding };
+    let source = wgsl::module(&a.profile, at, &command)?;
+    wgsl::validate(&source)?;
+    if let Some(path) = &a.words {
+        super::write_file(path, wgsl::table_bytes(&a.profile)?)?;
+    }
+    match a.out {
+        Some(path) => super::write_file(&path, source),
+        None => std::io::stdout().lock().write_all(source.as_bytes()).map_err(|e| e.to_string()),
+    }
+}
+
+/// Arguments of `table-gen gpu-points`.
+#[derive(clap::Args)]
+pub struct GpuPointsArgs {
+    /// Sampler with a GPU path: ldbn, ldbn-balanced, ldbn-balanced64,
+    /// ldbn-pushpull or ldbn-lloydfpo.
+    sampler: String,
+    /// Number of points, a square (the window is √N × √N strata).
+    #[arg(long, default_value_t = 1024)]
+    n: usize,
+    /// Seed: 0 is the window at the origin, any other a random origin (as
+    /// in `table-gen points`).
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+}
+
+/// Prints the GPU's points; the adapter on stderr.
+pub fn gpu_points(a: GpuPointsArgs) -> Result<(), String> {
+    if !crate::samplers::names().contains(&a.sampler.as_str()) {
+        return Err(format!("unknown sampler {:?}; see table-gen points --list", a.sampler));
+    }
+    wgsl::profile_table(&a.sampler)?;
+    let max = crate::samplers::max_points(&a.sampler);
+    let n = super::in_range("n", a.n, 1, max)?;
+    let window = crate::samplers::ldbn_window(n, a.seed)?;
+    let points = run(&a.sampler, &window, n as u32)?;
+    let pts: Vec<pointset::Point> = points.iter().map(|p| [f64::from(p[0]), f64::from(p[1])]).collect();
+    let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+    out.write_all(pointset::format_points(&pts).as_bytes()).map_err(|e| e.to_string())?;
+    out.flush().map_err(|e| e.to_string())
+}
+
+#[cfg(feature = "gpu")]
+fn run(profile: &str, window: &bluegrid::ldbn::Window, n: u32) -> Result<Vec<[f32; 2]>, String> {
+    let (points, gpu) = crate::gpu::run::points(profile, window, n)?;
+    let note = if gpu.is_cpu() { " (a CPU rasteriser, not a GPU)" } else { "" };
+    eprintln!("adapter: {}{note}", gpu.describe());
+    Ok(points)
+}
+
+#[cfg(not(feature = "gpu"))]
+fn run(_: &str, _: &bluegrid::ldbn::Window, _: u32) -> Result<Vec<[f32; 2]>, String> {
+    Err("this table-gen was built without GPU support; build it with --features gpu".into())
+}

@@ -1,0 +1,237 @@
+//! The WGSL LDBN sampler run through wgpu (Vulkan) on the first adapter:
+//! `table-gen gpu-points`, the GPU-vs-CPU tests and the GPU benchmark.
+//!
+//! Every failure (no adapter, a shader that does not compile, a buffer
+//! that cannot be made) is an error in one line, never a panic: wgpu's
+//! errors are caught with error scopes.
+
+use super::wgsl;
+use bluegrid::ldbn::Window;
+use std::borrow::Cow;
+
+/// The kernel appended to a profile's module: point q of the job is point
+/// (r mod k, r div k) of its window with r = q·mul mod 2³², k the window's
+/// width; mul = 1 is the order of `table-gen points`, an odd mul spreads n
+/// points over a window of up to 2³² strata (tests at the extremes).
+const KERNEL: &str = "
+struct Job {
+    window: LdbnWindow,
+    n: u32,
+    k: u32,
+    stride: u32,
+    mul: u32,
+}
+
+@group(0) @binding(1) var<uniform> job: Job;
+@group(0) @binding(2) var<storage, read_write> points_out: array<vec2<f32>>;
+
+@compute @workgroup_size(64)
+fn points(@builtin(global_invocation_id) gid: vec3<u32>) {
+    var q = gid.x;
+    loop {
+        if q >= job.n {
+            break;
+        }
+        let r = q * job.mul;
+        points_out[q] = ldbn_point(job.window, r % job.k, r / job.k);
+        q += job.stride;
+    }
+}
+";
+
+const GROUP: u32 = 64;
+const MAX_GROUPS: u32 = 65_535;
+
+/// A device on the first adapter wgpu finds.
+pub struct Gpu {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    info: wgpu::AdapterInfo,
+}
+
+impl Gpu {
+    /// The first adapter (Vulkan), or a one-line reason there is none.
+    pub fn new() -> Result<Gpu, String> {
+        let instance =
+            wgpu::Instance::new(&wgpu::InstanceDescriptor { backends: wgpu::Backends::VULKAN, ..Default::default() });
+        let adapter =
+            pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default())).map_err(|e| {
+                format!(
+                    "no GPU adapter ({e}); on Debian, apt-get install mesa-vulkan-drivers libvulkan1 gives lavapipe"
+                )
+            })?;
+        let info = adapter.get_info();
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("bluegrid"),
+            required_limits: adapter.limits(),
+            ..Default::default()
+        }))
+        .map_err(|e| format!("{}: no device ({e})", info.name))?;
+        Ok(Gpu { device, queue, info })
+    }
+
+    /// The adapter's name, driver and backend, in one line.
+    pub fn describe(&self) -> String {
+        let i = &self.info;
+        format!("{} ({:?}, {} {}, {:?})", i.name, i.device_type, i.driver, i.driver_info, i.backend)
+    }
+
+    /// Whether the adapter is a CPU rasteriser (lavapipe, llvmpipe).
+    pub fn is_cpu(&self) -> bool {
+        self.info.device_type == wgpu::DeviceType::Cpu
+    }
+
+    /// Runs `f` under validation and out-of-memory error scopes.
+    fn scoped<T>(&self, what: &str, f: impl FnOnce() -> T) -> Result<T, String> {
+        self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+        self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let v = f();
+        let validation = pollster::block_on(self.device.pop_error_scope());
+        let memory = pollster::block_on(self.device.pop_error_scope());
+        match validation.or(memory) {
+            None => Ok(v),
+            Some(e) => Err(format!("{what}: {}", e.to_string().replace('\n', " "))),
+        }
+    }
+}
+
+/// The compiled sampler of one LDBN profile with buffers for up to
+/// `capacity` points.
+pub struct LdbnKernel {
+    pipeline: wgpu::ComputePipeline,
+    bind: wgpu::BindGroup,
+    _table: wgpu::Buffer,
+    job: wgpu::Buffer,
+    out: wgpu::Buffer,
+    read: wgpu::Buffer,
+    capacity: u32,
+}
+
+impl LdbnKernel {
+    /// Compiles `profile`'s module (validated by naga first) with the
+    /// kernel and makes its buffers.
+    pub fn new(gpu: &Gpu, profile: &str, capacity: u32) -> Result<LdbnKernel, String> {
+        let mut source = wgsl::module(profile, wgsl::Binding::default(), &format!("table-gen gpu-points {profile}"))?;
+        let table = wgsl::table_bytes(profile)?;
+        source.push_str(KERNEL);
+        wgsl::validate(&source)?;
+        let bytes = u64::from(capacity.max(1)) * 8;
+        let max = u64::from(gpu.device.limits().max_storage_buffer_binding_size);
+        if bytes > max {
+            return Err(format!("{capacity} points need {bytes} bytes; {} binds at most {max}", gpu.info.name));
+        }
+        let d = &gpu.device;
+        gpu.scoped("the LDBN kernel does not compile", || {
+            let module = d.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(profile),
+                source: wgpu::ShaderSource::Wgsl(Cow::Owned(source)),
+            });
+            d.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: Some(profile),
+                layout: None,
+                module: &module,
+                entry_point: Some("points"),
+                compilation_options: Default::default(),
+                cache: None,
+            })
+        })
+        .and_then(|pipeline| {
+            gpu.scoped("the point buffers cannot be made", || {
+                let buffer = |label, size, usage| {
+                    d.create_buffer(&wgpu::BufferDescriptor {
+                        label: Some(label),
+                        size,
+                        usage,
+                        mapped_at_creation: false,
+                    })
+                };
+                let words =
+                    buffer("table", table.len() as u64, wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST);
+                gpu.queue.write_buffer(&words, 0, &table);
+                let job = buffer("job", 48, wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST);
+                let out = buffer("points", bytes, wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC);
+                let read = buffer("readback", bytes, wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST);
+                let bind = d.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: None,
+                    layout: &pipeline.get_bind_group_layout(0),
+                    entries: &[
+                        wgpu::BindGroupEntry { binding: 0, resource: words.as_entire_binding() },
+                        wgpu::BindGroupEntry { binding: 1, resource: job.as_entire_binding() },
+                        wgpu::BindGroupEntry { binding: 2, resource: out.as_entire_binding() },
+                    ],
+                });
+                LdbnKernel { pipeline, bind, _table: words, job, out, read, capacity }
+            })
+        })
+    }
+
+    /// Computes points 0..n of `window` into the device buffer and waits
+    /// for the GPU: point q is point (r mod k, r div k) of the window, with
+    /// r = q·`mul` (wrapping) and k its width.
+    pub fn run(&self, gpu: &Gpu, window: &Window, n: u32, mul: u32) -> Result<(), String> {
+        if n > self.capacity {
+            return Err(format!("{n} points, but the kernel holds {}", self.capacity));
+        }
+        let g = window
+            .gpu()
+            .ok_or("this window has no GPU form (shifted, or a side of 2^24 or more that is not a power of two)")?;
+        let groups = n.div_ceil(GROUP).clamp(1, MAX_GROUPS);
+        let mut job = [0u32; 12];
+        job[..8].copy_from_slice(&g.words());
+        job[8..].copy_from_slice(&[n, window.size()[0], groups * GROUP, mul]);
+        let bytes: Vec<u8> = job.iter().flat_map(|w| w.to_le_bytes()).collect();
+        gpu.scoped("the LDBN kernel failed", || {
+            gpu.queue.write_buffer(&self.job, 0, &bytes);
+            let mut enc = gpu.device.create_command_encoder(&Default::default());
+            {
+                let mut pass = enc.begin_compute_pass(&Default::default());
+                pass.set_pipeline(&self.pipeline);
+                pass.set_bind_group(0, &self.bind, &[]);
+                pass.dispatch_workgroups(groups, 1, 1);
+            }
+            gpu.queue.submit([enc.finish()]);
+        })?;
+        gpu.device.poll(wgpu::PollType::Wait).map_err(|e| format!("the GPU did not finish: {e}"))?;
+        Ok(())
+    }
+
+    /// The first `n` points of the last run, copied back from the device.
+    pub fn read(&self, gpu: &Gpu, n: u32) -> Result<Vec<[f32; 2]>, String> {
+        let n = n.min(self.capacity);
+        let bytes = u64::from(n) * 8;
+        if bytes == 0 {
+            return Ok(Vec::new());
+        }
+        gpu.scoped("the points cannot be read back", || {
+            let mut enc = gpu.device.create_command_encoder(&Default::default());
+            enc.copy_buffer_to_buffer(&self.out, 0, &self.read, 0, bytes);
+            gpu.queue.submit([enc.finish()]);
+        })?;
+        let slice = self.read.slice(..bytes);
+        let (tx, rx) = std::sync::mpsc::channel();
+        slice.map_async(wgpu::MapMode::Read, move |r| {
+            let _ = tx.send(r);
+        });
+        gpu.device.poll(wgpu::PollType::Wait).map_err(|e| format!("the GPU did not finish: {e}"))?;
+        rx.recv().map_err(|e| e.to_string())?.map_err(|e| format!("the points cannot be mapped: {e}"))?;
+        let points = {
+            let data = slice.get_mapped_range();
+            data.chunks_exact(8)
+                .map(|c| {
+                    let f = |k: usize| f32::from_le_bytes([c[k], c[k + 1], c[k + 2], c[k + 3]]);
+                    [f(0), f(4)]
+                })
+                .collect()
+        };
+        self.read.unmap();
+        Ok(points)
+    }
+}
+
+/// Points 0..n of `window` from `profile` on the GPU, and the adapter.
+pub fn points(profile: &str, window: &Window, n: u32) -> Result<(Vec<[f32; 2]>, Gpu), String> {
+    let gpu = Gpu::new()?;
+    let kernel = LdbnKernel::new(&gpu, profile, n)?;
+    kernel.run(&gpu, window, n, 1)?;
+    Ok((kernel.read(&gpu, n)?, gpu))
+}
