@@ -1,7 +1,9 @@
-//! LDBN on whatever GPU adapter wgpu finds, beside the CPU in the same run:
-//! 2²⁰ points of a 1024 × 1024 window at a random origin, computed into a
-//! device buffer (and waited for), with and without the copy back to the
-//! host; and `Ldbn::fill` of the same window on one CPU core.
+//! LDBN and ART progressive sampling on whatever GPU adapter wgpu finds,
+//! beside the CPU in the same run: 2²⁰ points of a 1024 × 1024 LDBN window
+//! at a random origin, computed into a device buffer (and waited for), with
+//! and without the copy back to the host, and `Ldbn::fill` of the same
+//! window on one CPU core; the first 2²⁰ progressive samples of an ART
+//! tile on the GPU and by `Art::fill_progressive` on one core.
 //!
 //! `cargo bench -p table-gen --features gpu --bench gpu`. On lavapipe the
 //! "GPU" is this machine's CPU (LLVM-compiled, all cores): a figure for the
@@ -9,7 +11,8 @@
 
 use bluegrid::ldbn::{Window, BALANCED};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use table_gen::gpu::run::{Gpu, LdbnKernel};
+use table_gen::gpu::run::{Gpu, Kernel};
+use table_gen::samplers::art::Loaded;
 
 fn ldbn(c: &mut Criterion) {
     const N: u32 = 1 << 20;
@@ -19,8 +22,12 @@ fn ldbn(c: &mut Criterion) {
     match Gpu::new() {
         Ok(gpu) => {
             eprintln!("adapter: {}", gpu.describe());
-            let kernel = LdbnKernel::new(&gpu, "ldbn", N).expect("the kernel compiles");
+            let kernel = Kernel::new(&gpu, "ldbn", N).expect("the kernel compiles");
+            let art = Kernel::new(&gpu, "art-progressive", N).expect("the kernel compiles");
             let label = if gpu.is_cpu() { "cpu_rasteriser" } else { "gpu" };
+            g.bench_function(BenchmarkId::new(format!("{label}_art_progressive"), N), |b| {
+                b.iter(|| art.run_art(&gpu, [3, 5], N, 1).expect("the kernel runs"))
+            });
             g.bench_function(BenchmarkId::new(format!("{label}_compute"), N), |b| {
                 b.iter(|| kernel.run(&gpu, &w, N, 1).expect("the kernel runs"))
             });
@@ -35,6 +42,11 @@ fn ldbn(c: &mut Criterion) {
     }
     let mut out = vec![[0f32; 2]; N as usize];
     g.bench_function(BenchmarkId::new("cpu_fill_one_core", N), |b| b.iter(|| BALANCED.fill(&w, &mut out)));
+    let tiles = Loaded::from_profile("lloydfpo").expect("the shipped ART table");
+    let a = tiles.tiles().expect("a valid tile set");
+    g.bench_function(BenchmarkId::new("cpu_art_fill_progressive_one_core", N), |b| {
+        b.iter(|| a.fill_progressive([3, 5], &mut out))
+    });
     g.finish();
 }
 

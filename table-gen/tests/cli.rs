@@ -260,7 +260,8 @@ fn scatter_refuses_absurd_input_and_is_the_same_set_in_any_chunks() {
 fn wgsl_and_gpu_points_refuse_what_has_no_gpu_path() {
     for args in [
         &["wgsl", "aa-fpo"][..],
-        &["wgsl", "art-progressive"],
+        &["wgsl", "art"],
+        &["wgsl", "art-adaptive"],
         &["wgsl", "ldbn-hashed"],
         &["wgsl", "nope"],
         &["wgsl", "ldbn", "--group", "4"],

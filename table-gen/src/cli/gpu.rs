@@ -10,8 +10,8 @@ use std::path::PathBuf;
 /// Arguments of `table-gen wgsl`.
 #[derive(clap::Args)]
 pub struct WgslArgs {
-    /// LDBN profile: ldbn, ldbn-balanced, ldbn-balanced64, ldbn-step,
-    /// ldbn-pushpull or ldbn-lloydfpo.
+    /// ldbn, ldbn-balanced, ldbn-balanced64, ldbn-step, ldbn-pushpull,
+    /// ldbn-lloydfpo or art-progressive.
     profile: String,
     /// Write the module here instead of to stdout.
     #[arg(long)]
@@ -49,13 +49,14 @@ pub fn wgsl(a: WgslArgs) -> Result<(), String> {
 #[derive(clap::Args)]
 pub struct GpuPointsArgs {
     /// Sampler with a GPU path: ldbn, ldbn-balanced, ldbn-balanced64,
-    /// ldbn-pushpull or ldbn-lloydfpo.
+    /// ldbn-pushpull, ldbn-lloydfpo or art-progressive.
     sampler: String,
-    /// Number of points, a square (the window is √N × √N strata).
+    /// Number of points: for LDBN a square (the window is √N × √N
+    /// strata), for art-progressive the first N samples of one tile.
     #[arg(long, default_value_t = 1024)]
     n: usize,
-    /// Seed: 0 is the window at the origin, any other a random origin (as
-    /// in `table-gen points`).
+    /// Seed: 0 is the window (or tile) at the origin, any other a random
+    /// origin (as in `table-gen points`).
     #[arg(long, default_value_t = 0)]
     seed: u64,
 }
@@ -65,26 +66,45 @@ pub fn gpu_points(a: GpuPointsArgs) -> Result<(), String> {
     if !crate::samplers::names().contains(&a.sampler.as_str()) {
         return Err(format!("unknown sampler {:?}; see table-gen points --list", a.sampler));
     }
-    wgsl::profile_table(&a.sampler)?;
+    let art = a.sampler == "art-progressive";
+    if !art {
+        wgsl::profile_table(&a.sampler)?;
+    }
     let max = crate::samplers::max_points(&a.sampler);
     let n = super::in_range("n", a.n, 1, max)?;
-    let window = crate::samplers::ldbn_window(n, a.seed)?;
-    let points = run(&a.sampler, &window, n as u32)?;
+    let source = if art {
+        Source::Tile(crate::samplers::art::origin(a.seed))
+    } else {
+        Source::Window(crate::samplers::ldbn_window(n, a.seed)?)
+    };
+    let points = run(&a.sampler, source, n as u32)?;
     let pts: Vec<pointset::Point> = points.iter().map(|p| [f64::from(p[0]), f64::from(p[1])]).collect();
     let mut out = std::io::BufWriter::new(std::io::stdout().lock());
     out.write_all(pointset::format_points(&pts).as_bytes()).map_err(|e| e.to_string())?;
     out.flush().map_err(|e| e.to_string())
 }
 
+/// What the GPU samples: an LDBN window or an ART tile.
+#[derive(Clone, Copy, Debug)]
+enum Source {
+    Window(bluegrid::ldbn::Window),
+    Tile([u32; 2]),
+}
+
 #[cfg(feature = "gpu")]
-fn run(profile: &str, window: &bluegrid::ldbn::Window, n: u32) -> Result<Vec<[f32; 2]>, String> {
-    let (points, gpu) = crate::gpu::run::points(profile, window, n)?;
+fn run(sampler: &str, source: Source, n: u32) -> Result<Vec<[f32; 2]>, String> {
+    use crate::gpu::run;
+    let source = match source {
+        Source::Window(w) => run::Source::Window(w),
+        Source::Tile(t) => run::Source::Tile(t),
+    };
+    let (points, gpu) = run::points(sampler, source, n)?;
     let note = if gpu.is_cpu() { " (a CPU rasteriser, not a GPU)" } else { "" };
     eprintln!("adapter: {}{note}", gpu.describe());
     Ok(points)
 }
 
 #[cfg(not(feature = "gpu"))]
-fn run(_: &str, _: &bluegrid::ldbn::Window, _: u32) -> Result<Vec<[f32; 2]>, String> {
+fn run(_: &str, _: Source, _: u32) -> Result<Vec<[f32; 2]>, String> {
     Err("this table-gen was built without GPU support; build it with --features gpu".into())
 }

@@ -1,4 +1,4 @@
-//! The WGSL LDBN sampler run through wgpu (Vulkan) on the first adapter:
+//! The WGSL samplers (LDBN, ART progressive) run through wgpu (Vulkan) on the first adapter:
 //! `table-gen gpu-points`, the GPU-vs-CPU tests and the GPU benchmark.
 //!
 //! Every failure (no adapter, a shader that does not compile, a buffer
@@ -9,11 +9,11 @@ use super::wgsl;
 use bluegrid::ldbn::Window;
 use std::borrow::Cow;
 
-/// The kernel appended to a profile's module: point q of the job is point
+/// The kernel appended to an LDBN module: point q of the job is point
 /// (r mod k, r div k) of its window with r = q·mul mod 2³², k the window's
 /// width; mul = 1 is the order of `table-gen points`, an odd mul spreads n
 /// points over a window of up to 2³² strata (tests at the extremes).
-const KERNEL: &str = "
+const LDBN_KERNEL: &str = "
 struct Job {
     window: LdbnWindow,
     n: u32,
@@ -21,7 +21,6 @@ struct Job {
     stride: u32,
     mul: u32,
 }
-
 @group(0) @binding(1) var<uniform> job: Job;
 @group(0) @binding(2) var<storage, read_write> points_out: array<vec2<f32>>;
 
@@ -34,6 +33,34 @@ fn points(@builtin(global_invocation_id) gid: vec3<u32>) {
         }
         let r = q * job.mul;
         points_out[q] = ldbn_point(job.window, r % job.k, r / job.k);
+        q += job.stride;
+    }
+}
+";
+
+/// The kernel appended to the ART module: point q is progressive sample
+/// q·mul mod 2³² of the job's tile (mul = 1: `table-gen points`).
+const ART_KERNEL: &str = "
+struct Job {
+    tile: vec2<u32>,
+    unused: vec2<u32>,
+    unused4: vec4<u32>,
+    n: u32,
+    k: u32,
+    stride: u32,
+    mul: u32,
+}
+@group(0) @binding(1) var<uniform> job: Job;
+@group(0) @binding(2) var<storage, read_write> points_out: array<vec2<f32>>;
+
+@compute @workgroup_size(64)
+fn points(@builtin(global_invocation_id) gid: vec3<u32>) {
+    var q = gid.x;
+    loop {
+        if q >= job.n {
+            break;
+        }
+        points_out[q] = art_progressive(job.tile, q * job.mul);
         q += job.stride;
     }
 }
@@ -95,9 +122,10 @@ impl Gpu {
     }
 }
 
-/// The compiled sampler of one LDBN profile with buffers for up to
-/// `capacity` points.
-pub struct LdbnKernel {
+/// The compiled sampler of one LDBN profile or of ART's progressive
+/// sampling, with buffers for up to `capacity` points.
+pub struct Kernel {
+    art: bool,
     pipeline: wgpu::ComputePipeline,
     bind: wgpu::BindGroup,
     _table: wgpu::Buffer,
@@ -107,13 +135,15 @@ pub struct LdbnKernel {
     capacity: u32,
 }
 
-impl LdbnKernel {
-    /// Compiles `profile`'s module (validated by naga first) with the
-    /// kernel and makes its buffers.
-    pub fn new(gpu: &Gpu, profile: &str, capacity: u32) -> Result<LdbnKernel, String> {
+impl Kernel {
+    /// Compiles `sampler`'s module (one of [`wgsl::SAMPLERS`], validated
+    /// by naga first) with its kernel and makes its buffers.
+    pub fn new(gpu: &Gpu, sampler: &str, capacity: u32) -> Result<Kernel, String> {
+        let profile = sampler;
+        let art = sampler == "art-progressive";
         let mut source = wgsl::module(profile, wgsl::Binding::default(), &format!("table-gen gpu-points {profile}"))?;
         let table = wgsl::table_bytes(profile)?;
-        source.push_str(KERNEL);
+        source.push_str(if art { ART_KERNEL } else { LDBN_KERNEL });
         wgsl::validate(&source)?;
         let bytes = u64::from(capacity.max(1)) * 8;
         let max = u64::from(gpu.device.limits().max_storage_buffer_binding_size);
@@ -121,7 +151,7 @@ impl LdbnKernel {
             return Err(format!("{capacity} points need {bytes} bytes; {} binds at most {max}", gpu.info.name));
         }
         let d = &gpu.device;
-        gpu.scoped("the LDBN kernel does not compile", || {
+        gpu.scoped("the kernel does not compile", || {
             let module = d.create_shader_module(wgpu::ShaderModuleDescriptor {
                 label: Some(profile),
                 source: wgpu::ShaderSource::Wgsl(Cow::Owned(source)),
@@ -160,27 +190,43 @@ impl LdbnKernel {
                         wgpu::BindGroupEntry { binding: 2, resource: out.as_entire_binding() },
                     ],
                 });
-                LdbnKernel { pipeline, bind, _table: words, job, out, read, capacity }
+                Kernel { art, pipeline, bind, _table: words, job, out, read, capacity }
             })
         })
     }
 
-    /// Computes points 0..n of `window` into the device buffer and waits
-    /// for the GPU: point q is point (r mod k, r div k) of the window, with
-    /// r = q·`mul` (wrapping) and k its width.
+    /// Computes points 0..n of the LDBN `window` into the device buffer
+    /// and waits for the GPU: point q is point (r mod k, r div k) of the
+    /// window, with r = q·`mul` (wrapping) and k its width.
     pub fn run(&self, gpu: &Gpu, window: &Window, n: u32, mul: u32) -> Result<(), String> {
-        if n > self.capacity {
-            return Err(format!("{n} points, but the kernel holds {}", self.capacity));
+        if self.art {
+            return Err("this kernel samples ART tiles, not LDBN windows".into());
         }
         let g = window
             .gpu()
             .ok_or("this window has no GPU form (shifted, or a side of 2^24 or more that is not a power of two)")?;
+        self.dispatch(gpu, g.words(), n, window.size()[0], mul)
+    }
+
+    /// Computes progressive samples q·`mul` (wrapping), q in 0..n, of ART
+    /// tile `tile` and waits for the GPU.
+    pub fn run_art(&self, gpu: &Gpu, tile: [u32; 2], n: u32, mul: u32) -> Result<(), String> {
+        if !self.art {
+            return Err("this kernel samples LDBN windows, not ART tiles".into());
+        }
+        self.dispatch(gpu, [tile[0], tile[1], 0, 0, 0, 0, 0, 0], n, 1, mul)
+    }
+
+    fn dispatch(&self, gpu: &Gpu, head: [u32; 8], n: u32, k: u32, mul: u32) -> Result<(), String> {
+        if n > self.capacity {
+            return Err(format!("{n} points, but the kernel holds {}", self.capacity));
+        }
         let groups = n.div_ceil(GROUP).clamp(1, MAX_GROUPS);
         let mut job = [0u32; 12];
-        job[..8].copy_from_slice(&g.words());
-        job[8..].copy_from_slice(&[n, window.size()[0], groups * GROUP, mul]);
+        job[..8].copy_from_slice(&head);
+        job[8..].copy_from_slice(&[n, k, groups * GROUP, mul]);
         let bytes: Vec<u8> = job.iter().flat_map(|w| w.to_le_bytes()).collect();
-        gpu.scoped("the LDBN kernel failed", || {
+        gpu.scoped("the kernel failed", || {
             gpu.queue.write_buffer(&self.job, 0, &bytes);
             let mut enc = gpu.device.create_command_encoder(&Default::default());
             {
@@ -228,10 +274,22 @@ impl LdbnKernel {
     }
 }
 
-/// Points 0..n of `window` from `profile` on the GPU, and the adapter.
-pub fn points(profile: &str, window: &Window, n: u32) -> Result<(Vec<[f32; 2]>, Gpu), String> {
+/// Where a GPU run takes its points from.
+#[derive(Clone, Copy, Debug)]
+pub enum Source {
+    /// Points (q mod k, q div k) of an LDBN window k strata wide.
+    Window(Window),
+    /// Progressive samples 0, 1, … of an ART top-level tile.
+    Tile([u32; 2]),
+}
+
+/// Points 0..n of `sampler` from `source` on the GPU, and the adapter.
+pub fn points(sampler: &str, source: Source, n: u32) -> Result<(Vec<[f32; 2]>, Gpu), String> {
     let gpu = Gpu::new()?;
-    let kernel = LdbnKernel::new(&gpu, profile, n)?;
-    kernel.run(&gpu, window, n, 1)?;
+    let kernel = Kernel::new(&gpu, sampler, n)?;
+    match source {
+        Source::Window(w) => kernel.run(&gpu, &w, n, 1)?,
+        Source::Tile(t) => kernel.run_art(&gpu, t, n, 1)?,
+    }
     Ok((kernel.read(&gpu, n)?, gpu))
 }
