@@ -26,6 +26,8 @@
 
 use crate::parts::thue_morse;
 
+pub mod gpu;
+
 /// Children per axis.
 const SUB: u32 = 4;
 /// Deepest level a `u32` sample index reaches: 16⁸ = 2³².
@@ -291,9 +293,28 @@ impl<'a> Art<'a> {
         self.fill_with(w, out, |a, x| a.column_id(x))
     }
 
+    /// Tile (i, j) of the window's uniform sampling, in its [0, 1)²: the
+    /// point [`Art::fill_uniform`] writes at index j·width + i (indices wrap
+    /// at the window's sides).
+    ///
+    /// ```
+    /// # #[cfg(feature = "art-lloydfpo")] {
+    /// use bluegrid::art::{ArtWindow, LLOYDFPO};
+    /// let w = ArtWindow::new([u32::MAX - 2, 9], [6, 3]).unwrap();
+    /// let mut pts = [[0.0f32; 2]; 18];
+    /// LLOYDFPO.fill_uniform(&w, &mut pts);
+    /// assert_eq!(LLOYDFPO.uniform_point(&w, 4, 2), pts[2 * 6 + 4]);
+    /// # }
+    /// ```
+    #[inline]
+    pub fn uniform_point(&self, w: &ArtWindow, i: u32, j: u32) -> [f32; 2] {
+        let [i, j] = w.grid.wrap(i, j);
+        let pair = self.pair(w.origin[0].wrapping_add(i), w.origin[1].wrapping_add(j));
+        crate::ldbn::point_f32(&w.grid, i, j, self.point(pair))
+    }
+
     #[inline]
     fn fill_with(&self, w: &ArtWindow, out: &mut [[f32; 2]], id: impl Fn(&Self, u32) -> usize) -> usize {
-        let (sx, sy) = (1.0 / w.size[0] as f64, 1.0 / w.size[1] as f64);
         let mut slots = out.iter_mut();
         let mut k = 0;
         for j in 0..w.size[1] {
@@ -301,7 +322,7 @@ impl<'a> Art<'a> {
             for i in 0..w.size[0] {
                 let Some(slot) = slots.next() else { return k };
                 let pt = self.point(row + id(self, w.origin[0].wrapping_add(i)));
-                *slot = [unit(i, pt[0], sx), unit(j, pt[1], sy)];
+                *slot = crate::ldbn::point_f32(&w.grid, i, j, pt);
                 k += 1;
             }
         }
@@ -639,7 +660,6 @@ impl<'a> PostOpt<'a> {
         if k == 0 || k > POSTOPT_COUNTS {
             return Err(ArtError::CountOutOfRange);
         }
-        let (sx, sy) = (1.0 / w.size[0] as f64, 1.0 / w.size[1] as f64);
         let mut slots = out.iter_mut();
         let mut written = 0;
         for j in 0..w.size[1] {
@@ -649,7 +669,7 @@ impl<'a> PostOpt<'a> {
                 for r in 0..k {
                     let Some(slot) = slots.next() else { return Ok(written) };
                     let [x, y] = self.location(pair, k, r).unwrap_or([0, 0]);
-                    *slot = [unit(i, (x as u32) << 16, sx), unit(j, (y as u32) << 16, sy)];
+                    *slot = crate::ldbn::point_f32(&w.grid, i, j, [(x as u32) << 16, (y as u32) << 16]);
                     written += 1;
                 }
             }
@@ -804,19 +824,15 @@ fn clean(v: f64) -> f64 {
     }
 }
 
-/// (tile index + in-tile fixed point) · scale, as f32 below 1.
-#[inline]
-fn unit(i: u32, p: u32, s: f64) -> f32 {
-    let v = ((i as f64 + fx(p)) * s) as f32;
-    v.min(1.0 - f32::EPSILON / 2.0)
-}
-
 /// A window of top-level tiles, `[x0, x0 + w) × [y0, y0 + h)`; indices wrap
 /// modulo 2³².
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ArtWindow {
     origin: [u32; 2],
     size: [u32; 2],
+    /// The same window as LDBN strata: uniform sampling maps a tile's
+    /// point into the window's [0, 1)² exactly as LDBN maps a stratum's.
+    grid: crate::ldbn::Window,
 }
 
 impl ArtWindow {
@@ -831,7 +847,35 @@ impl ArtWindow {
         if size[0] == 0 || size[1] == 0 || size[0] > 1 << 31 || size[1] > 1 << 31 {
             return Err(ArtError::EmptyWindow);
         }
-        Ok(ArtWindow { origin, size })
+        match crate::ldbn::Window::new(origin, size) {
+            Ok(grid) => Ok(ArtWindow { origin, size, grid }),
+            Err(_) => Err(ArtError::EmptyWindow),
+        }
+    }
+
+    /// The window in GPU form (eight u32 words, the layout of LDBN's):
+    /// `None` unless both sides are powers of two or both are below 2²⁴.
+    ///
+    /// ```
+    /// use bluegrid::art::ArtWindow;
+    /// assert!(ArtWindow::new([0, 0], [1920, 1080]).unwrap().gpu().is_some());
+    /// assert!(ArtWindow::new([0, 0], [(1 << 24) + 1, 2]).unwrap().gpu().is_none());
+    /// ```
+    #[must_use]
+    pub const fn gpu(&self) -> Option<crate::ldbn::gpu::GpuWindow> {
+        self.grid.gpu()
+    }
+
+    /// The origin tile.
+    #[must_use]
+    pub const fn origin(&self) -> [u32; 2] {
+        self.origin
+    }
+
+    /// Width and height in tiles.
+    #[must_use]
+    pub const fn size(&self) -> [u32; 2] {
+        self.size
     }
 
     /// Number of tiles.

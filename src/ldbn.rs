@@ -476,7 +476,7 @@ impl Window {
     /// Column and row indices taken modulo the window, so that position and
     /// stratum agree for any index.
     #[inline(always)]
-    const fn wrap(&self, i: u32, j: u32) -> [u32; 2] {
+    pub(crate) const fn wrap(&self, i: u32, j: u32) -> [u32; 2] {
         [self.span[0].wrap(i), self.span[1].wrap(j)]
     }
 
@@ -1206,8 +1206,10 @@ const fn point_fixed(window: &Window, i: u32, j: u32, o: [u32; 2]) -> [u32; 2] {
 /// whose stratum has offsets `o`: the truncated exact point, or on a
 /// [`Window::scaled`] window [`scaled_f32`] on the sides that are not
 /// powers of two.
+/// ART's uniform sampling maps its tiles with it too, so both samplers share
+/// one GPU form of the map.
 #[inline(always)]
-const fn point_f32(window: &Window, i: u32, j: u32, o: [u32; 2]) -> [f32; 2] {
+pub(crate) const fn point_f32(window: &Window, i: u32, j: u32, o: [u32; 2]) -> [f32; 2] {
     if window.scaled() {
         [window.span[0].scaled_f32(i, o[0]), window.span[1].scaled_f32(j, o[1])]
     } else {

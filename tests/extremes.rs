@@ -210,7 +210,9 @@ fn golden_hashes_at_the_extremes() {
 }
 
 /// Recorded from a release build; the debug build must give the same.
-/// (Re-recorded twice: when unshifted LDBN windows with sides that are not
-/// powers of two moved to the f32 map, only the 63 and 3 windows' hashes
-/// changed; when the ART ranking was refined, only the progressive fill's.)
-const GOLDEN: u64 = 0x7977_6dfe_b1f1_09dc;
+/// (Re-recorded three times: when unshifted LDBN windows with sides that
+/// are not powers of two moved to the f32 map, only the 63 and 3 windows'
+/// hashes changed; when the ART ranking was refined, only the progressive
+/// fill's; when ART's uniform sampling took LDBN's map (its GPU form), only
+/// the ART uniform fill's, 3a85541aefd138e9 to d49834eb324f852a.)
+const GOLDEN: u64 = 0xb040_5128_c975_aa13;

@@ -76,3 +76,80 @@ fn windows_and_tables_without_a_gpu_form_are_refused() {
     let l = Ldbn::new(bluegrid::ldbn::Entries::Nibbles(&natural), 2, 2).unwrap();
     assert!(GpuTable::<1>::new(&l).is_none());
 }
+
+#[cfg(feature = "art-lloydfpo")]
+mod art {
+    use bluegrid::art::gpu::{words_for, GpuArt};
+    use bluegrid::art::{ArtWindow, LLOYDFPO};
+
+    const W: usize = words_for(64);
+    const G: Option<GpuArt<W>> = GpuArt::new(&LLOYDFPO);
+
+    /// Progressive sampling in GPU form gives `Art::progressive`'s bits at
+    /// every kind of tile (Thue–Morse block edges, the 2³² wrap) and index
+    /// (every octave boundary, deep indices to 2³² − 1).
+    #[test]
+    fn progressive_gpu_form_gives_the_cpu_bits() {
+        let g = G.unwrap();
+        assert_eq!(g.ids_per_axis() as usize, LLOYDFPO.ids_per_axis());
+        let mut s = 0x2545_f491u32;
+        let mut next = || {
+            s ^= s << 13;
+            s ^= s >> 17;
+            s ^= s << 5;
+            s
+        };
+        let edges = [0u32, 1, 31, 32, 33, 63, 64, 1 << 31, u32::MAX - 32, u32::MAX];
+        for _ in 0..200 {
+            let tile = [edges[(next() % 10) as usize] ^ (next() & 0x3ff), edges[(next() % 10) as usize]];
+            for i in
+                (0..300).chain([255, 256, 4095, 4096, 65535, 65536, 1 << 20, u32::MAX]).chain((0..50).map(|_| next()))
+            {
+                assert_eq!(g.progressive(tile, i), LLOYDFPO.progressive(tile, i), "tile {tile:?}, index {i}");
+                assert_eq!(g.progressive_fixed(tile, i), LLOYDFPO.progressive_fixed(tile, i));
+            }
+            let x = tile[0];
+            assert_eq!(g.column_id(x) as usize, LLOYDFPO.column_id(x));
+        }
+    }
+
+    /// Uniform sampling in GPU form gives `Art::uniform_point`'s bits (and
+    /// so `Art::fill_uniform`'s) on windows at the extremes; the windows
+    /// without a GPU form are refused.
+    #[test]
+    fn uniform_gpu_form_gives_the_cpu_bits() {
+        let g = G.unwrap();
+        let max = u32::MAX;
+        let windows: [([u32; 2], [u32; 2]); 8] = [
+            ([0, 0], [8, 8]),
+            ([max - 3, 77], [1920, 1080]),
+            ([max, max], [1, 1]),
+            ([1 << 31, max - 5], [63, 65]),
+            ([7, 9], [(1 << 24) - 1, 3]),
+            ([max - 100, 0], [1 << 31, 1 << 31]),
+            ([12345, 678], [1 << 24, 2]),
+            ([0x9e37_79b9, 0x7f4a_7c15], [4096, 1 << 20]),
+        ];
+        for (origin, size) in windows {
+            let w = ArtWindow::new(origin, size).unwrap();
+            let gw = w.gpu().unwrap();
+            for k in 0..4000u32 {
+                let (i, j) = (k.wrapping_mul(0x9e37_79b1) % size[0], k.wrapping_mul(0x85eb_ca77) % size[1]);
+                assert_eq!(
+                    g.uniform_point(&gw, i, j),
+                    LLOYDFPO.uniform_point(&w, i, j),
+                    "{origin:?} {size:?} ({i}, {j})"
+                );
+            }
+            // And the fill writes the same points, row by row.
+            let mut pts = vec![[0.0f32; 2]; 256];
+            let n = LLOYDFPO.fill_uniform(&w, &mut pts);
+            for (q, p) in pts[..n].iter().enumerate() {
+                let q = q as u32;
+                assert_eq!(*p, g.uniform_point(&gw, q % size[0], q / size[0]));
+            }
+        }
+        assert!(ArtWindow::new([0, 0], [(1 << 24) + 1, 2]).unwrap().gpu().is_none());
+        assert!(GpuArt::<{ words_for(63) }>::new(&LLOYDFPO).is_none());
+    }
+}

@@ -30,8 +30,8 @@ pub const NOT_POW2: u32 = 32;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[repr(C)]
 pub struct GpuWindow {
-    origin: [u32; 2],
-    size: [NonZeroU32; 2],
+    pub(crate) origin: [u32; 2],
+    pub(crate) size: [NonZeroU32; 2],
     log2: [u32; 2],
     inv: [u32; 2],
 }
@@ -153,7 +153,17 @@ impl<const W: usize> GpuTable<W> {
     pub const fn point_f32(&self, w: &GpuWindow, i: u32, j: u32) -> [f32; 2] {
         let (i, j) = (i % w.size[0].get(), j % w.size[1].get());
         let o = self.offsets(w.origin[0].wrapping_add(i), w.origin[1].wrapping_add(j));
-        [axis_f32(i, o[0], w.log2[0], w.inv[0]), axis_f32(j, o[1], w.log2[1], w.inv[1])]
+        w.map(i, j, o)
+    }
+}
+
+impl GpuWindow {
+    /// Column i, row j (inside the window) at offsets `o`: what
+    /// `ldbn::point_f32` gives, in u32 and f32 only. ART's uniform
+    /// sampling maps its tiles with it too.
+    #[inline]
+    pub(crate) const fn map(&self, i: u32, j: u32, o: [u32; 2]) -> [f32; 2] {
+        [axis_f32(i, o[0], self.log2[0], self.inv[0]), axis_f32(j, o[1], self.log2[1], self.inv[1])]
     }
 }
 

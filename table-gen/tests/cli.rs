@@ -260,14 +260,15 @@ fn scatter_refuses_absurd_input_and_is_the_same_set_in_any_chunks() {
 fn wgsl_and_gpu_points_refuse_what_has_no_gpu_path() {
     for args in [
         &["wgsl", "aa-fpo"][..],
-        &["wgsl", "art"],
         &["wgsl", "art-adaptive"],
+        &["wgsl", "art-postopt"],
         &["wgsl", "ldbn-hashed"],
         &["wgsl", "nope"],
         &["wgsl", "ldbn", "--group", "4"],
         &["wgsl", "ldbn", "--binding", "1000"],
         &["wgsl", "ldbn", "--group", "-1"],
-        &["gpu-points", "art", "--n", "16"],
+        &["gpu-points", "art-adaptive", "--n", "16"],
+        &["gpu-points", "art-postopt", "--n", "16"],
         &["gpu-points", "aa", "--n", "16"],
         &["gpu-points", "ldbn-hashed", "--n", "16"],
         &["gpu-points", "nope"],

@@ -29,7 +29,7 @@ fn broken_modules_and_profiles_without_a_gpu_path_are_one_line_errors() {
         let e = wgsl::validate(&broken).unwrap_err();
         assert!(e.starts_with("WGSL does not") && !e.contains('\n'), "{e}");
     }
-    for name in ["ldbn-hashed", "aa", "aa-fpo", "art", "art-adaptive", "art-postopt", "sobol", ""] {
+    for name in ["ldbn-hashed", "aa", "aa-fpo", "art-adaptive", "art-postopt", "sobol", ""] {
         let e = wgsl::module(name, Binding::default(), "t").unwrap_err();
         assert!(e.contains("GPU path") && !e.contains('\n'), "{name}: {e}");
     }
@@ -47,7 +47,7 @@ fn the_buffer_holds_the_gpu_table_words() {
     assert_eq!(wgsl::table_bytes("ldbn-balanced64").unwrap(), le(g64.words()));
     // ART: the sections at the offsets the module names.
     let l = table_gen::samplers::art::Loaded::from_profile("lloydfpo").unwrap();
-    let w = wgsl::art_words(&l);
+    let w = wgsl::art_words(&l).unwrap();
     let n = l.kids.len() / 4;
     assert_eq!(w.len(), 32 + n + 4 * n * n);
     assert_eq!(w[..32], le_words(&l.column_ids)[..]);
@@ -136,4 +136,40 @@ fn the_gpu_gives_the_cpu_bits_of_art_progressive_at_the_extremes() {
         }
     }
     assert!(kernel.run(&gpu, &bluegrid::ldbn::Window::square([0, 0], 4).unwrap(), 16, 1).is_err());
+}
+
+#[cfg(feature = "gpu")]
+#[test]
+fn the_gpu_gives_the_cpu_bits_of_art_uniform_at_the_extremes() {
+    use bluegrid::art::ArtWindow;
+    use table_gen::gpu::run::{Gpu, Kernel};
+    use table_gen::samplers::art::Loaded;
+    const N: u32 = 1 << 16;
+    let gpu = Gpu::new().unwrap_or_else(|e| panic!("{e}"));
+    let l = Loaded::from_profile("lloydfpo").unwrap();
+    let a = l.tiles().unwrap();
+    let kernel = Kernel::new(&gpu, "art", N).unwrap();
+    let max = u32::MAX;
+    let windows: [([u32; 2], [u32; 2]); 7] = [
+        ([0, 0], [256, 256]),
+        ([max - 3, 77], [1920, 1080]),
+        ([max, max], [1, 1]),
+        ([1 << 31, max - 5], [63, 65]),
+        ([7, 9], [(1 << 24) - 1, 3]),
+        ([max - 100, 0], [1 << 31, 1 << 31]),
+        ([0x9e37_79b9, 0x7f4a_7c15], [4096, 1 << 20]),
+    ];
+    for (origin, size) in windows {
+        let w = ArtWindow::new(origin, size).unwrap();
+        for mul in [1u32, 0x9e37_79b1] {
+            kernel.run_art_uniform(&gpu, &w, N, mul).unwrap();
+            let got = kernel.read(&gpu, N).unwrap();
+            for (q, g) in (0..N).zip(&got) {
+                let r = q.wrapping_mul(mul);
+                let want = a.uniform_point(&w, r % size[0], r / size[0]);
+                assert_eq!(g.map(f32::to_bits), want.map(f32::to_bits), "{origin:?} {size:?}, point {q}");
+            }
+        }
+    }
+    assert!(kernel.run_art(&gpu, [0, 0], 16, 1).is_err());
 }

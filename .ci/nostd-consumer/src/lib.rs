@@ -240,6 +240,23 @@ mod art {
         n
     }
 
+    /// The GPU form (u32 and f32 only): progressive and uniform sampling,
+    /// as a shader runs them.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_art_gpu_point(w: &bluegrid::ldbn::gpu::GpuWindow, i: u32, j: u32, out: &mut [f32; 4]) -> bool {
+        use bluegrid::art::gpu::{words_for, GpuArt};
+        const G: Option<GpuArt<{ words_for(64) }>> = GpuArt::new(&LLOYDFPO);
+        match G {
+            Some(g) => {
+                let [a, b] = g.progressive([i, j], i ^ j);
+                let [c, d] = g.uniform_point(w, i, j);
+                *out = [a, b, c, d];
+                true
+            }
+            None => false,
+        }
+    }
+
     /// Adaptive sampling from a function and from an image.
     #[no_mangle]
     pub extern "C" fn bluegrid_art_adaptive(

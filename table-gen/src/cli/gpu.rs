@@ -11,7 +11,7 @@ use std::path::PathBuf;
 #[derive(clap::Args)]
 pub struct WgslArgs {
     /// ldbn, ldbn-balanced, ldbn-balanced64, ldbn-step, ldbn-pushpull,
-    /// ldbn-lloydfpo or art-progressive.
+    /// ldbn-lloydfpo, art or art-progressive (one module for both).
     profile: String,
     /// Write the module here instead of to stdout.
     #[arg(long)]
@@ -49,10 +49,11 @@ pub fn wgsl(a: WgslArgs) -> Result<(), String> {
 #[derive(clap::Args)]
 pub struct GpuPointsArgs {
     /// Sampler with a GPU path: ldbn, ldbn-balanced, ldbn-balanced64,
-    /// ldbn-pushpull, ldbn-lloydfpo or art-progressive.
+    /// ldbn-pushpull, ldbn-lloydfpo, art or art-progressive.
     sampler: String,
     /// Number of points: for LDBN a square (the window is √N × √N
-    /// strata), for art-progressive the first N samples of one tile.
+    /// strata), for art the first N tiles of a ⌈√N⌉-wide window, for
+    /// art-progressive the first N samples of one tile.
     #[arg(long, default_value_t = 1024)]
     n: usize,
     /// Seed: 0 is the window (or tile) at the origin, any other a random
@@ -66,16 +67,15 @@ pub fn gpu_points(a: GpuPointsArgs) -> Result<(), String> {
     if !crate::samplers::names().contains(&a.sampler.as_str()) {
         return Err(format!("unknown sampler {:?}; see table-gen points --list", a.sampler));
     }
-    let art = a.sampler == "art-progressive";
-    if !art {
+    if !wgsl::is_art(&a.sampler) {
         wgsl::profile_table(&a.sampler)?;
     }
     let max = crate::samplers::max_points(&a.sampler);
     let n = super::in_range("n", a.n, 1, max)?;
-    let source = if art {
-        Source::Tile(crate::samplers::art::origin(a.seed))
-    } else {
-        Source::Window(crate::samplers::ldbn_window(n, a.seed)?)
+    let source = match a.sampler.as_str() {
+        "art" => Source::ArtWindow(crate::samplers::art::uniform_window(n, a.seed)?),
+        "art-progressive" => Source::Tile(crate::samplers::art::origin(a.seed)),
+        _ => Source::Window(crate::samplers::ldbn_window(n, a.seed)?),
     };
     let points = run(&a.sampler, source, n as u32)?;
     let pts: Vec<pointset::Point> = points.iter().map(|p| [f64::from(p[0]), f64::from(p[1])]).collect();
@@ -88,6 +88,7 @@ pub fn gpu_points(a: GpuPointsArgs) -> Result<(), String> {
 #[derive(Clone, Copy, Debug)]
 enum Source {
     Window(bluegrid::ldbn::Window),
+    ArtWindow(bluegrid::art::ArtWindow),
     Tile([u32; 2]),
 }
 
@@ -97,6 +98,7 @@ fn run(sampler: &str, source: Source, n: u32) -> Result<Vec<[f32; 2]>, String> {
     let source = match source {
         Source::Window(w) => run::Source::Window(w),
         Source::Tile(t) => run::Source::Tile(t),
+        Source::ArtWindow(w) => run::Source::ArtWindow(w),
     };
     let (points, gpu) = run::points(sampler, source, n)?;
     let note = if gpu.is_cpu() { " (a CPU rasteriser, not a GPU)" } else { "" };

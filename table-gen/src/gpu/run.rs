@@ -6,6 +6,7 @@
 //! errors are caught with error scopes.
 
 use super::wgsl;
+use bluegrid::art::ArtWindow;
 use bluegrid::ldbn::Window;
 use std::borrow::Cow;
 
@@ -38,8 +39,36 @@ fn points(@builtin(global_invocation_id) gid: vec3<u32>) {
 }
 ";
 
-/// The kernel appended to the ART module: point q is progressive sample
-/// q·mul mod 2³² of the job's tile (mul = 1: `table-gen points`).
+/// The uniform kernel appended to the ART module: point q is tile
+/// (r mod k, r div k) of the job's window, r = q·mul mod 2³², as for LDBN.
+const ART_UNIFORM_KERNEL: &str = "
+struct Job {
+    window: ArtWindow,
+    n: u32,
+    k: u32,
+    stride: u32,
+    mul: u32,
+}
+@group(0) @binding(1) var<uniform> job: Job;
+@group(0) @binding(2) var<storage, read_write> points_out: array<vec2<f32>>;
+
+@compute @workgroup_size(64)
+fn points(@builtin(global_invocation_id) gid: vec3<u32>) {
+    var q = gid.x;
+    loop {
+        if q >= job.n {
+            break;
+        }
+        let r = q * job.mul;
+        points_out[q] = art_uniform(job.window, r % job.k, r / job.k);
+        q += job.stride;
+    }
+}
+";
+
+/// The progressive kernel appended to the ART module: point q is
+/// progressive sample q·mul mod 2³² of the job's tile (mul = 1: `table-gen
+/// points`).
 const ART_KERNEL: &str = "
 struct Job {
     tile: vec2<u32>,
@@ -125,7 +154,7 @@ impl Gpu {
 /// The compiled sampler of one LDBN profile or of ART's progressive
 /// sampling, with buffers for up to `capacity` points.
 pub struct Kernel {
-    art: bool,
+    kind: Kind,
     pipeline: wgpu::ComputePipeline,
     bind: wgpu::BindGroup,
     _table: wgpu::Buffer,
@@ -140,10 +169,18 @@ impl Kernel {
     /// by naga first) with its kernel and makes its buffers.
     pub fn new(gpu: &Gpu, sampler: &str, capacity: u32) -> Result<Kernel, String> {
         let profile = sampler;
-        let art = sampler == "art-progressive";
+        let kind = match sampler {
+            "art" => Kind::ArtUniform,
+            "art-progressive" => Kind::ArtProgressive,
+            _ => Kind::Ldbn,
+        };
         let mut source = wgsl::module(profile, wgsl::Binding::default(), &format!("table-gen gpu-points {profile}"))?;
         let table = wgsl::table_bytes(profile)?;
-        source.push_str(if art { ART_KERNEL } else { LDBN_KERNEL });
+        source.push_str(match kind {
+            Kind::Ldbn => LDBN_KERNEL,
+            Kind::ArtUniform => ART_UNIFORM_KERNEL,
+            Kind::ArtProgressive => ART_KERNEL,
+        });
         wgsl::validate(&source)?;
         let bytes = u64::from(capacity.max(1)) * 8;
         let max = u64::from(gpu.device.limits().max_storage_buffer_binding_size);
@@ -190,7 +227,7 @@ impl Kernel {
                         wgpu::BindGroupEntry { binding: 2, resource: out.as_entire_binding() },
                     ],
                 });
-                Kernel { art, pipeline, bind, _table: words, job, out, read, capacity }
+                Kernel { kind, pipeline, bind, _table: words, job, out, read, capacity }
             })
         })
     }
@@ -199,7 +236,7 @@ impl Kernel {
     /// and waits for the GPU: point q is point (r mod k, r div k) of the
     /// window, with r = q·`mul` (wrapping) and k its width.
     pub fn run(&self, gpu: &Gpu, window: &Window, n: u32, mul: u32) -> Result<(), String> {
-        if self.art {
+        if self.kind != Kind::Ldbn {
             return Err("this kernel samples ART tiles, not LDBN windows".into());
         }
         let g = window
@@ -211,10 +248,21 @@ impl Kernel {
     /// Computes progressive samples q·`mul` (wrapping), q in 0..n, of ART
     /// tile `tile` and waits for the GPU.
     pub fn run_art(&self, gpu: &Gpu, tile: [u32; 2], n: u32, mul: u32) -> Result<(), String> {
-        if !self.art {
-            return Err("this kernel samples LDBN windows, not ART tiles".into());
+        if self.kind != Kind::ArtProgressive {
+            return Err("this kernel is not ART's progressive sampling".into());
         }
         self.dispatch(gpu, [tile[0], tile[1], 0, 0, 0, 0, 0, 0], n, 1, mul)
+    }
+
+    /// Computes ART's uniform sampling of `window` as [`Kernel::run`] does
+    /// LDBN's: point q is tile (r mod k, r div k), r = q·`mul` (wrapping).
+    pub fn run_art_uniform(&self, gpu: &Gpu, window: &ArtWindow, n: u32, mul: u32) -> Result<(), String> {
+        if self.kind != Kind::ArtUniform {
+            return Err("this kernel is not ART's uniform sampling".into());
+        }
+        let g =
+            window.gpu().ok_or("this window has no GPU form (a side of 2^24 or more that is not a power of two)")?;
+        self.dispatch(gpu, g.words(), n, window.size()[0], mul)
     }
 
     fn dispatch(&self, gpu: &Gpu, head: [u32; 8], n: u32, k: u32, mul: u32) -> Result<(), String> {
@@ -274,9 +322,19 @@ impl Kernel {
     }
 }
 
+/// Which kernel a [`Kernel`] runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    Ldbn,
+    ArtUniform,
+    ArtProgressive,
+}
+
 /// Where a GPU run takes its points from.
 #[derive(Clone, Copy, Debug)]
 pub enum Source {
+    /// Tiles (q mod k, q div k) of an ART window k tiles wide.
+    ArtWindow(ArtWindow),
     /// Points (q mod k, q div k) of an LDBN window k strata wide.
     Window(Window),
     /// Progressive samples 0, 1, … of an ART top-level tile.
@@ -290,6 +348,7 @@ pub fn points(sampler: &str, source: Source, n: u32) -> Result<(Vec<[f32; 2]>, G
     match source {
         Source::Window(w) => kernel.run(&gpu, &w, n, 1)?,
         Source::Tile(t) => kernel.run_art(&gpu, t, n, 1)?,
+        Source::ArtWindow(w) => kernel.run_art_uniform(&gpu, &w, n, 1)?,
     }
     Ok((kernel.read(&gpu, n)?, gpu))
 }

@@ -22,10 +22,24 @@ use std::fmt::Write as _;
 pub const PROFILES: [&str; 6] =
     ["ldbn", "ldbn-balanced", "ldbn-balanced64", "ldbn-step", "ldbn-pushpull", "ldbn-lloydfpo"];
 
-/// Every name `table-gen wgsl` takes: the LDBN profiles and ART's
-/// progressive sampler (the shipped `art-lloydfpo` tile set).
-pub const SAMPLERS: [&str; 7] =
-    ["ldbn", "ldbn-balanced", "ldbn-balanced64", "ldbn-step", "ldbn-pushpull", "ldbn-lloydfpo", "art-progressive"];
+/// Every name `table-gen wgsl` takes: the LDBN profiles and ART's uniform
+/// and progressive samplers (the shipped `art-lloydfpo` tile set).
+pub const SAMPLERS: [&str; 8] = [
+    "ldbn",
+    "ldbn-balanced",
+    "ldbn-balanced64",
+    "ldbn-step",
+    "ldbn-pushpull",
+    "ldbn-lloydfpo",
+    "art",
+    "art-progressive",
+];
+
+/// Whether `sampler` is one of ART's two GPU samplers (one module serves
+/// both).
+pub fn is_art(sampler: &str) -> bool {
+    sampler == "art" || sampler == "art-progressive"
+}
 
 /// The table of an LDBN profile with a GPU form, or why there is none.
 pub fn profile_table(name: &str) -> Result<Ldbn<'static>, String> {
@@ -40,9 +54,11 @@ pub fn profile_table(name: &str) -> Result<Ldbn<'static>, String> {
         _ if name == "aa" || name.starts_with("aa-") => {
             return Err(format!("{name} has no GPU path yet (AA Patterns run in u64 fixed point)"))
         }
-        "art-progressive" => return Err("art-progressive is not an LDBN table".into()),
-        _ if name.starts_with("art") => {
-            return Err(format!("{name} has no GPU path yet (it maps its tiles through f64; art-progressive has one)"))
+        _ if is_art(name) => return Err(format!("{name} is not an LDBN table")),
+        "art-adaptive" | "art-postopt" => {
+            return Err(format!(
+                "{name} has no GPU path yet (it walks a density in f64; art and art-progressive have one)"
+            ))
         }
         _ => return Err(format!("no GPU path for {name:?}; profiles with one: {}", PROFILES.join(", "))),
     })
@@ -71,27 +87,23 @@ pub const MAX_BINDING: u32 = 1000;
 
 /// The table's words as the storage buffer holds them (little-endian).
 pub fn table_bytes(sampler: &str) -> Result<Vec<u8>, String> {
-    let words = if sampler == "art-progressive" {
-        art_words(&crate::samplers::art::Loaded::from_profile("lloydfpo")?)
+    let words = if is_art(sampler) {
+        art_words(&crate::samplers::art::Loaded::from_profile("lloydfpo")?)?
     } else {
         table_words(&profile_table(sampler)?)?.0
     };
     Ok(words.iter().flat_map(|w| w.to_le_bytes()).collect())
 }
 
-/// An ART tile set's storage buffer, in u32 words: the 128 column-ID
-/// bytes (32 words), the N×4 child-ID bytes (N words), the N² point pairs
-/// (2N² words), and the N² child orders as (low, high) word pairs (2N²
-/// words). Bytes pack low byte first.
-pub fn art_words(l: &crate::samplers::art::Loaded) -> Vec<u32> {
-    let bytes = |b: &[u8]| -> Vec<u32> {
-        b.chunks(4).map(|c| c.iter().rev().fold(0u32, |w, &x| (w << 8) | u32::from(x))).collect()
-    };
-    let mut w = bytes(&l.column_ids);
-    w.extend(bytes(&l.kids));
-    w.extend(&l.points);
-    w.extend(l.order.iter().flat_map(|o| [*o as u32, (*o >> 32) as u32]));
-    w
+/// An ART tile set's storage buffer, in u32 words: its
+/// [`bluegrid::art::gpu::GpuArt`] (the shipped tile sets have 64 IDs per
+/// axis).
+pub fn art_words(l: &crate::samplers::art::Loaded) -> Result<Vec<u32>, String> {
+    use bluegrid::art::gpu::{words_for, GpuArt};
+    let a = l.tiles()?;
+    GpuArt::<{ words_for(64) }>::new(&a)
+        .map(|g| g.words().to_vec())
+        .ok_or_else(|| format!("no GPU form for a tile set of {} IDs per axis (it is built for 64)", a.ids_per_axis()))
 }
 
 /// Where a module binds its table: `@group(group) @binding(binding)`.
@@ -112,10 +124,9 @@ pub fn module(sampler: &str, at: Binding, command: &str) -> Result<String, Strin
             at.group, at.binding
         ));
     }
-    if sampler == "art-progressive" {
+    if is_art(sampler) {
         let l = crate::samplers::art::Loaded::from_profile("lloydfpo")?;
-        l.tiles()?;
-        return Ok(art_module(&l, at, command));
+        return art_module(&l, at, command);
     }
     ldbn_module(sampler, at, command)
 }
@@ -153,10 +164,6 @@ fn ldbn_module(profile: &str, at: Binding, command: &str) -> Result<String, Stri
 
 const LDBN_T_LOG2: u32 = {t_log2}u;
 const LDBN_M_LOG2: u32 = {m_log2}u;
-// The `log2` of a side that is not a power of two.
-const LDBN_NOT_POW2: u32 = {NOT_POW2}u;
-// The largest f32 below 1.
-const LDBN_BELOW_ONE: f32 = 0x1.fffffep-1f;
 
 struct LdbnWindow {{
     origin: vec2<u32>,
@@ -182,20 +189,6 @@ fn ldbn_offsets(x: u32, y: u32) -> vec2<u32> {{
     );
 }}
 
-// Column d at offset o on one axis: exact 24-bit fixed point for a side
-// 2^k (k < 32), else (d + o / 2^32) * fl(1 / side), kept below 1.
-fn ldbn_axis(d: u32, o: u32, log2: u32, inv: u32) -> f32 {{
-    let scale = 0x1p-24f;
-    if log2 < 24u {{
-        return f32((d << (24u - log2)) | (o >> (8u + log2))) * scale;
-    }}
-    if log2 < LDBN_NOT_POW2 {{
-        return f32(d >> (log2 - 24u)) * scale;
-    }}
-    let v = (f32(d) + f32(o >> 8u) * scale) * bitcast<f32>(inv);
-    return select(LDBN_BELOW_ONE, v, v < LDBN_BELOW_ONE);
-}}
-
 // Point (i, j) of the window in [0, 1)^2 (indices wrap at the sides).
 fn ldbn_point(w: LdbnWindow, i: u32, j: u32) -> vec2<f32> {{
     let ii = i % w.size.x;
@@ -212,27 +205,32 @@ fn ldbn_point(w: LdbnWindow, i: u32, j: u32) -> vec2<f32> {{
         group = at.group,
         binding = at.binding,
     );
+    s.push_str(&axis_fn("ldbn"));
     Ok(s)
 }
 
-/// ART's progressive sampler (Algorithm 5.2) for the tile set `l`,
-/// mirroring `Art::progressive`: u32 throughout, the u64 child orders read
-/// as two words, and the f32 conversion of `parts::to_f32`.
-fn art_module(l: &crate::samplers::art::Loaded, at: Binding, command: &str) -> String {
+/// ART's uniform and progressive samplers (Algorithm 5.2) for the tile set
+/// `l`, mirroring `GpuArt`: u32 throughout, the u64 child orders read as
+/// two words, and LDBN's exact f32 maps.
+fn art_module(l: &crate::samplers::art::Loaded, at: Binding, command: &str) -> Result<String, String> {
     let n = l.kids.len() / 4;
-    let words = art_words(l);
+    let words = art_words(l)?;
     let (kids, points) = (32, 32 + n);
     let order = points + 2 * n * n;
-    format!(
+    let mut s = format!(
         "\
 // Generated by `{command}` (bluegrid {version}); do not edit.
 //
-// ART progressive sampling (thesis Algorithm 5.2) of the shipped tile set
-// `art-lloydfpo` ({n} IDs per axis): sample i of top-level tile (x, y) of
-// the infinite Thue–Morse tiling, as `bluegrid::art::Art::progressive`
-// computes it, bit for bit:
-//   let p: vec2<f32> = art_progressive(vec2<u32>(x, y), i);   // in [0, 1)^2
-// Samples 0..16^k of a tile are its depth-k octave (one per 4^k x 4^k cell).
+// ART (thesis ch. 5) on the shipped tile set `art-lloydfpo` ({n} IDs per
+// axis), as `bluegrid::art::gpu::GpuArt` computes it, bit for bit:
+//   let p = art_progressive(vec2<u32>(x, y), i);   // in [0, 1)^2
+// is sample i of top-level tile (x, y) of the infinite Thue–Morse tiling
+// (Algorithm 5.2; samples 0..16^k of a tile are its depth-k octave), and
+//   let q = art_uniform(window, i, j);             // in [0, 1)^2
+// is tile (i, j) of a window's uniform sampling (one sample per tile),
+// mapped into the window's unit square. `window` holds the eight u32 words
+// of the Rust `ArtWindow::gpu().words()`, made on the CPU (see the LDBN
+// module: the same layout and the same exact map).
 //
 // The table is the storage buffer `art_table` at @group({group})
 // @binding({binding}): {total} u32 words ({bytes} bytes, the file that
@@ -295,12 +293,55 @@ fn art_progressive_fixed(tile: vec2<u32>, index: u32) -> vec2<u32> {{
 fn art_progressive(tile: vec2<u32>, index: u32) -> vec2<f32> {{
     return vec2<f32>(art_progressive_fixed(tile, index) >> vec2<u32>(8u)) * 0x1p-24f;
 }}
+
+struct ArtWindow {{
+    origin: vec2<u32>,
+    size: vec2<u32>,
+    log2: vec2<u32>,
+    inv: vec2<u32>,
+}}
+
+// Tile (i, j) of the window's uniform sampling (indices wrap at the sides).
+fn art_uniform(w: ArtWindow, i: u32, j: u32) -> vec2<f32> {{
+    let ii = i % w.size.x;
+    let jj = j % w.size.y;
+    let pair = art_column_id(w.origin.y + jj) * ART_N + art_column_id(w.origin.x + ii);
+    let p = vec2<u32>(art_table[ART_POINTS + 2u * pair], art_table[ART_POINTS + 2u * pair + 1u]);
+    return vec2<f32>(art_axis(ii, p.x, w.log2.x, w.inv.x), art_axis(jj, p.y, w.log2.y, w.inv.y));
+}}
 ",
         version = env!("CARGO_PKG_VERSION"),
         total = words.len(),
         bytes = words.len() * 4,
         group = at.group,
         binding = at.binding,
+    );
+    s.push_str(&axis_fn("art"));
+    Ok(s)
+}
+
+/// The exact map of column d at 0.32 offset o of a window side, as
+/// `GpuWindow` maps it: exact 24-bit fixed point for a side 2^k (k < 32),
+/// else (d + o/2³²)·fl(1/side), kept below 1. One text for both modules.
+fn axis_fn(prefix: &str) -> String {
+    format!(
+        "
+// Column d at offset o on one axis: exact 24-bit fixed point for a side
+// 2^k (k < 32), else (d + o / 2^32) * fl(1 / side), kept below 1 (log2 is
+// {NOT_POW2} for a side that is not a power of two).
+fn {prefix}_axis(d: u32, o: u32, log2: u32, inv: u32) -> f32 {{
+    let scale = 0x1p-24f;
+    if log2 < 24u {{
+        return f32((d << (24u - log2)) | (o >> (8u + log2))) * scale;
+    }}
+    if log2 < {NOT_POW2}u {{
+        return f32(d >> (log2 - 24u)) * scale;
+    }}
+    let v = (f32(d) + f32(o >> 8u) * scale) * bitcast<f32>(inv);
+    let below_one = 0x1.fffffep-1f;
+    return select(below_one, v, v < below_one);
+}}
+"
     )
 }
 

@@ -17,12 +17,18 @@ pub fn origin(seed: u64) -> [u32; 2] {
 /// `n` uniform samples: the first n tiles, row by row, of a window ⌈√n⌉
 /// tiles wide and just tall enough (exactly square when n is).
 pub fn uniform_points(a: &Art<'_>, n: usize, seed: u64) -> Result<Vec<Point>, String> {
-    let k = ((n as f64).sqrt().ceil() as u32).max(1);
-    let rows = (n.div_ceil(k as usize) as u32).max(1);
-    let w = ArtWindow::new(origin(seed), [k, rows]).map_err(|e| e.to_string())?;
+    let w = uniform_window(n, seed)?;
     let mut out = vec![[0.0f32; 2]; n];
     a.fill_uniform(&w, &mut out);
     Ok(out.iter().map(|p| [p[0] as f64, p[1] as f64]).collect())
+}
+
+/// The window of [`uniform_points`]: ⌈√n⌉ tiles wide, as many rows as n
+/// needs, at the seed's origin.
+pub fn uniform_window(n: usize, seed: u64) -> Result<ArtWindow, String> {
+    let k = ((n as f64).sqrt().ceil() as u32).max(1);
+    let rows = (n.div_ceil(k as usize) as u32).max(1);
+    ArtWindow::new(origin(seed), [k, rows]).map_err(|e| e.to_string())
 }
 
 /// The first `n` progressive samples of the top tile the seed picks.
