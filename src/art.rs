@@ -315,18 +315,7 @@ impl<'a> Art<'a> {
 
     #[inline]
     fn fill_with(&self, w: &ArtWindow, out: &mut [[f32; 2]], id: impl Fn(&Self, u32) -> usize) -> usize {
-        let mut slots = out.iter_mut();
-        let mut k = 0;
-        for j in 0..w.size[1] {
-            let row = id(self, w.origin[1].wrapping_add(j)) * self.n;
-            for i in 0..w.size[0] {
-                let Some(slot) = slots.next() else { return k };
-                let pt = self.point(row + id(self, w.origin[0].wrapping_add(i)));
-                *slot = crate::ldbn::point_f32(&w.grid, i, j, pt);
-                k += 1;
-            }
-        }
-        k
+        crate::ldbn::fill_offsets(&w.grid, out, |x, y| self.point(id(self, y) * self.n + id(self, x)))
     }
 
     /// Sample `i` of top-level tile `tile` (Algorithm 5.2), in the tile's

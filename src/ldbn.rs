@@ -1268,6 +1268,14 @@ fn fill_with<X: Map, Y: Map>(
     })
 }
 
+/// The window's points row by row, with the offsets of each stratum from
+/// `offsets(x, y)`: [`point_f32`] of every point, with the axis maps chosen
+/// once. ART's uniform fill is this with its tiles' points as offsets.
+#[inline]
+pub(crate) fn fill_offsets(window: &Window, out: &mut [[f32; 2]], offsets: impl Fn(u32, u32) -> [u32; 2]) -> usize {
+    with_maps!(window, |mx, my| fill_with(window, out, mx, my, offsets))
+}
+
 /// 16 points of one aligned block of a row: table bytes `ent`, the x base
 /// of the block's first column, the row's x offsets `row`, the y base and
 /// the y offsets of the 16 columns less φ(L_X). Returns the x base after

@@ -3,12 +3,14 @@
 //! at a random origin, computed into a device buffer (and waited for), with
 //! and without the copy back to the host, and `Ldbn::fill` of the same
 //! window on one CPU core; the first 2²⁰ progressive samples of an ART
-//! tile on the GPU and by `Art::fill_progressive` on one core.
+//! tile on the GPU and by `Art::fill_progressive` on one core; ART's
+//! uniform sampling of a 1024 × 1024-tile window, GPU and one core.
 //!
 //! `cargo bench -p table-gen --features gpu --bench gpu`. On lavapipe the
 //! "GPU" is this machine's CPU (LLVM-compiled, all cores): a figure for the
 //! path, not for a GPU.
 
+use bluegrid::art::ArtWindow;
 use bluegrid::ldbn::{Window, BALANCED};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use table_gen::gpu::run::{Gpu, Kernel};
@@ -17,7 +19,8 @@ use table_gen::samplers::art::Loaded;
 fn ldbn(c: &mut Criterion) {
     const N: u32 = 1 << 20;
     let w = Window::random(7, [1024, 1024]).expect("a valid window");
-    let mut g = c.benchmark_group("gpu_ldbn");
+    let aw = ArtWindow::new(w.origin(), [1024, 1024]).expect("a valid window");
+    let mut g = c.benchmark_group("gpu");
     g.throughput(Throughput::Elements(u64::from(N)));
     match Gpu::new() {
         Ok(gpu) => {
@@ -28,10 +31,14 @@ fn ldbn(c: &mut Criterion) {
             g.bench_function(BenchmarkId::new(format!("{label}_art_progressive"), N), |b| {
                 b.iter(|| art.run_art(&gpu, [3, 5], N, 1).expect("the kernel runs"))
             });
-            g.bench_function(BenchmarkId::new(format!("{label}_compute"), N), |b| {
+            let uniform = Kernel::new(&gpu, "art", N).expect("the kernel compiles");
+            g.bench_function(BenchmarkId::new(format!("{label}_art_uniform"), N), |b| {
+                b.iter(|| uniform.run_art_uniform(&gpu, &aw, N, 1).expect("the kernel runs"))
+            });
+            g.bench_function(BenchmarkId::new(format!("{label}_ldbn"), N), |b| {
                 b.iter(|| kernel.run(&gpu, &w, N, 1).expect("the kernel runs"))
             });
-            g.bench_function(BenchmarkId::new(format!("{label}_compute_and_read"), N), |b| {
+            g.bench_function(BenchmarkId::new(format!("{label}_ldbn_and_read_back"), N), |b| {
                 b.iter(|| {
                     kernel.run(&gpu, &w, N, 1).expect("the kernel runs");
                     kernel.read(&gpu, N).expect("the points come back")
@@ -41,11 +48,14 @@ fn ldbn(c: &mut Criterion) {
         Err(e) => eprintln!("skipping the GPU rows: {e}"),
     }
     let mut out = vec![[0f32; 2]; N as usize];
-    g.bench_function(BenchmarkId::new("cpu_fill_one_core", N), |b| b.iter(|| BALANCED.fill(&w, &mut out)));
+    g.bench_function(BenchmarkId::new("cpu_ldbn_fill_one_core", N), |b| b.iter(|| BALANCED.fill(&w, &mut out)));
     let tiles = Loaded::from_profile("lloydfpo").expect("the shipped ART table");
     let a = tiles.tiles().expect("a valid tile set");
     g.bench_function(BenchmarkId::new("cpu_art_fill_progressive_one_core", N), |b| {
         b.iter(|| a.fill_progressive([3, 5], &mut out))
+    });
+    g.bench_function(BenchmarkId::new("cpu_art_fill_uniform_one_core", N), |b| {
+        b.iter(|| a.fill_uniform(&aw, &mut out))
     });
     g.finish();
 }
