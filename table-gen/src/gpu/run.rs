@@ -10,90 +10,40 @@ use bluegrid::art::ArtWindow;
 use bluegrid::ldbn::Window;
 use std::borrow::Cow;
 
-/// The kernel appended to an LDBN module: point q of the job is point
-/// (r mod k, r div k) of its window with r = q·mul mod 2³², k the window's
-/// width; mul = 1 is the order of `table-gen points`, an odd mul spreads n
-/// points over a window of up to 2³² strata (tests at the extremes).
-const LDBN_KERNEL: &str = "
-struct Job {
-    window: LdbnWindow,
+/// The compute kernel appended to a module: `head` is the job's first 32
+/// bytes (a window struct, or a tile and padding), `point` the WGSL of
+/// point q with r = q·mul mod 2³². For windows, point q is stratum or tile
+/// (r mod k, r div k), k the window's width; mul = 1 is the order of
+/// `table-gen points`, an odd mul spreads n points over a window of up to
+/// 2³² cells (the tests at the extremes).
+fn kernel(head: &str, point: &str) -> String {
+    format!(
+        "
+struct Job {{
+{head}
     n: u32,
     k: u32,
     stride: u32,
     mul: u32,
-}
+}}
 @group(0) @binding(1) var<uniform> job: Job;
 @group(0) @binding(2) var<storage, read_write> points_out: array<vec2<f32>>;
 
 @compute @workgroup_size(64)
-fn points(@builtin(global_invocation_id) gid: vec3<u32>) {
+fn points(@builtin(global_invocation_id) gid: vec3<u32>) {{
     var q = gid.x;
-    loop {
-        if q >= job.n {
+    loop {{
+        if q >= job.n {{
             break;
-        }
+        }}
         let r = q * job.mul;
-        points_out[q] = ldbn_point(job.window, r % job.k, r / job.k);
+        points_out[q] = {point};
         q += job.stride;
-    }
+    }}
+}}
+"
+    )
 }
-";
-
-/// The uniform kernel appended to the ART module: point q is tile
-/// (r mod k, r div k) of the job's window, r = q·mul mod 2³², as for LDBN.
-const ART_UNIFORM_KERNEL: &str = "
-struct Job {
-    window: ArtWindow,
-    n: u32,
-    k: u32,
-    stride: u32,
-    mul: u32,
-}
-@group(0) @binding(1) var<uniform> job: Job;
-@group(0) @binding(2) var<storage, read_write> points_out: array<vec2<f32>>;
-
-@compute @workgroup_size(64)
-fn points(@builtin(global_invocation_id) gid: vec3<u32>) {
-    var q = gid.x;
-    loop {
-        if q >= job.n {
-            break;
-        }
-        let r = q * job.mul;
-        points_out[q] = art_uniform(job.window, r % job.k, r / job.k);
-        q += job.stride;
-    }
-}
-";
-
-/// The progressive kernel appended to the ART module: point q is
-/// progressive sample q·mul mod 2³² of the job's tile (mul = 1: `table-gen
-/// points`).
-const ART_KERNEL: &str = "
-struct Job {
-    tile: vec2<u32>,
-    unused: vec2<u32>,
-    unused4: vec4<u32>,
-    n: u32,
-    k: u32,
-    stride: u32,
-    mul: u32,
-}
-@group(0) @binding(1) var<uniform> job: Job;
-@group(0) @binding(2) var<storage, read_write> points_out: array<vec2<f32>>;
-
-@compute @workgroup_size(64)
-fn points(@builtin(global_invocation_id) gid: vec3<u32>) {
-    var q = gid.x;
-    loop {
-        if q >= job.n {
-            break;
-        }
-        points_out[q] = art_progressive(job.tile, q * job.mul);
-        q += job.stride;
-    }
-}
-";
 
 const GROUP: u32 = 64;
 const MAX_GROUPS: u32 = 65_535;
@@ -176,10 +126,13 @@ impl Kernel {
         };
         let mut source = wgsl::module(profile, wgsl::Binding::default(), &format!("table-gen gpu-points {profile}"))?;
         let table = wgsl::table_bytes(profile)?;
-        source.push_str(match kind {
-            Kind::Ldbn => LDBN_KERNEL,
-            Kind::ArtUniform => ART_UNIFORM_KERNEL,
-            Kind::ArtProgressive => ART_KERNEL,
+        source.push_str(&match kind {
+            Kind::Ldbn => kernel("    window: LdbnWindow,", "ldbn_point(job.window, r % job.k, r / job.k)"),
+            Kind::ArtUniform => kernel("    window: ArtWindow,", "art_uniform(job.window, r % job.k, r / job.k)"),
+            Kind::ArtProgressive => kernel(
+                "    tile: vec2<u32>,\n    unused: vec2<u32>,\n    unused4: vec4<u32>,",
+                "art_progressive(job.tile, r)",
+            ),
         });
         wgsl::validate(&source)?;
         let bytes = u64::from(capacity.max(1)) * 8;

@@ -165,13 +165,7 @@ fn ldbn_module(profile: &str, at: Binding, command: &str) -> Result<String, Stri
 const LDBN_T_LOG2: u32 = {t_log2}u;
 const LDBN_M_LOG2: u32 = {m_log2}u;
 
-struct LdbnWindow {{
-    origin: vec2<u32>,
-    size: vec2<u32>,
-    log2: vec2<u32>,
-    inv: vec2<u32>,
-}}
-
+{window}
 fn ldbn_word(k: u32) -> u32 {{
     return ldbn_table[k];
 }}
@@ -204,6 +198,7 @@ fn ldbn_point(w: LdbnWindow, i: u32, j: u32) -> vec2<f32> {{
         n_bytes = words.len() * 4,
         group = at.group,
         binding = at.binding,
+        window = window_struct("LdbnWindow"),
     );
     s.push_str(&axis_fn("ldbn"));
     Ok(s)
@@ -294,13 +289,7 @@ fn art_progressive(tile: vec2<u32>, index: u32) -> vec2<f32> {{
     return vec2<f32>(art_progressive_fixed(tile, index) >> vec2<u32>(8u)) * 0x1p-24f;
 }}
 
-struct ArtWindow {{
-    origin: vec2<u32>,
-    size: vec2<u32>,
-    log2: vec2<u32>,
-    inv: vec2<u32>,
-}}
-
+{window}
 // Tile (i, j) of the window's uniform sampling (indices wrap at the sides).
 fn art_uniform(w: ArtWindow, i: u32, j: u32) -> vec2<f32> {{
     let ii = i % w.size.x;
@@ -315,9 +304,24 @@ fn art_uniform(w: ArtWindow, i: u32, j: u32) -> vec2<f32> {{
         bytes = words.len() * 4,
         group = at.group,
         binding = at.binding,
+        window = window_struct("ArtWindow"),
     );
     s.push_str(&axis_fn("art"));
     Ok(s)
+}
+
+/// The window struct, in the layout of `GpuWindow::words` (LDBN's and
+/// ART's windows are the same eight words).
+fn window_struct(name: &str) -> String {
+    format!(
+        "struct {name} {{
+    origin: vec2<u32>,
+    size: vec2<u32>,
+    log2: vec2<u32>,
+    inv: vec2<u32>,
+}}
+"
+    )
 }
 
 /// The exact map of column d at 0.32 offset o of a window side, as
