@@ -3,7 +3,7 @@
 //! a GPU through wgpu, printed as `table-gen points` prints them.
 
 use crate::analysis::pointset;
-use crate::gpu::wgsl;
+use crate::gpu::{wgsl, Source};
 use std::io::Write as _;
 use std::path::PathBuf;
 
@@ -84,23 +84,9 @@ pub fn gpu_points(a: GpuPointsArgs) -> Result<(), String> {
     out.flush().map_err(|e| e.to_string())
 }
 
-/// What the GPU samples: an LDBN window or an ART tile.
-#[derive(Clone, Copy, Debug)]
-enum Source {
-    Window(bluegrid::ldbn::Window),
-    ArtWindow(bluegrid::art::ArtWindow),
-    Tile([u32; 2]),
-}
-
 #[cfg(feature = "gpu")]
 fn run(sampler: &str, source: Source, n: u32) -> Result<Vec<[f32; 2]>, String> {
-    use crate::gpu::run;
-    let source = match source {
-        Source::Window(w) => run::Source::Window(w),
-        Source::Tile(t) => run::Source::Tile(t),
-        Source::ArtWindow(w) => run::Source::ArtWindow(w),
-    };
-    let (points, gpu) = run::points(sampler, source, n)?;
+    let (points, gpu) = crate::gpu::run::points(sampler, source, n)?;
     let note = if gpu.is_cpu() { " (a CPU rasteriser, not a GPU)" } else { "" };
     eprintln!("adapter: {}{note}", gpu.describe());
     Ok(points)

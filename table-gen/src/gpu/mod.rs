@@ -4,3 +4,14 @@
 #[cfg(feature = "gpu")]
 pub mod run;
 pub mod wgsl;
+
+/// Where a GPU run takes its points from.
+#[derive(Clone, Copy, Debug)]
+pub enum Source {
+    /// Points (q mod k, q div k) of an LDBN window k strata wide.
+    Window(bluegrid::ldbn::Window),
+    /// Tiles (q mod k, q div k) of an ART window k tiles wide.
+    ArtWindow(bluegrid::art::ArtWindow),
+    /// Progressive samples 0, 1, … of an ART top-level tile.
+    Tile([u32; 2]),
+}

@@ -5,7 +5,7 @@
 //! that cannot be made) is an error in one line, never a panic: wgpu's
 //! errors are caught with error scopes.
 
-use super::wgsl;
+use super::{wgsl, Source};
 use bluegrid::art::ArtWindow;
 use bluegrid::ldbn::Window;
 use std::borrow::Cow;
@@ -281,17 +281,6 @@ enum Kind {
     Ldbn,
     ArtUniform,
     ArtProgressive,
-}
-
-/// Where a GPU run takes its points from.
-#[derive(Clone, Copy, Debug)]
-pub enum Source {
-    /// Tiles (q mod k, q div k) of an ART window k tiles wide.
-    ArtWindow(ArtWindow),
-    /// Points (q mod k, q div k) of an LDBN window k strata wide.
-    Window(Window),
-    /// Progressive samples 0, 1, … of an ART top-level tile.
-    Tile([u32; 2]),
 }
 
 /// Points 0..n of `sampler` from `source` on the GPU, and the adapter.
