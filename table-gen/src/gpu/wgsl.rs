@@ -1,11 +1,13 @@
-//! WGSL modules of the LDBN tables: `table-gen wgsl PROFILE`.
+//! WGSL modules of the LDBN tables and of ART's tile set: `table-gen wgsl
+//! PROFILE`.
 //!
-//! A module holds the table's storage-buffer binding (t²/4 u32 words: the
-//! words of [`bluegrid::ldbn::gpu::GpuTable::words`], also written by
-//! `table-gen wgsl --words`), the window struct in the layout of
-//! [`bluegrid::ldbn::gpu::GpuWindow::words`], and
-//! functions that mirror `GpuTable::offsets` and `GpuTable::point_f32`
-//! operation for operation. Every integer conversion to f32 in them is
+//! An LDBN module holds the table's storage-buffer binding (t²/4 u32
+//! words: the words of [`bluegrid::ldbn::gpu::GpuTable::words`], also
+//! written by `table-gen wgsl --words`), the window struct in the layout
+//! of [`bluegrid::ldbn::gpu::GpuWindow::words`], and functions that mirror
+//! `GpuTable::offsets` and `GpuTable::point_f32` operation for operation.
+//! The ART module does the same for [`bluegrid::art::gpu::GpuArt`]'s words
+//! and its `progressive` and `uniform_point`. Every integer conversion to f32 in them is
 //! exact and every f32 operation is an addition or a multiplication, which
 //! WGSL and Vulkan round correctly, so the GPU gives the CPU's bits.
 //!
