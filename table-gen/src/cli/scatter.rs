@@ -5,7 +5,6 @@
 //! (C × C) as a streaming world would: the same set for any C.
 
 use super::in_range;
-use bluegrid::ldbn::{Ldbn, BALANCED, BALANCED64, LLOYDFPO, PUSHPULL, STEP};
 use bluegrid::scatter::{Pattern, Scatter, WorldRect};
 use std::io::Write as _;
 
@@ -28,17 +27,6 @@ pub const SAMPLERS: &[&str] = &[
     "aa-fpo128",
     "art",
 ];
-
-fn ldbn(name: &str) -> Option<Ldbn<'static>> {
-    Some(match name {
-        "ldbn" | "ldbn-balanced" => BALANCED,
-        "ldbn-balanced64" => BALANCED64,
-        "ldbn-step" => STEP,
-        "ldbn-pushpull" => PUSHPULL,
-        "ldbn-lloydfpo" => LLOYDFPO,
-        _ => return None,
-    })
-}
 
 /// Arguments of `table-gen scatter`.
 #[derive(clap::Args)]
@@ -64,7 +52,7 @@ pub fn run(a: ScatterArgs) -> Result<(), String> {
     if !SAMPLERS.contains(&a.sampler.as_str()) {
         return Err(format!("scatter knows {}; got {:?}", SAMPLERS.join(", "), a.sampler));
     }
-    match ldbn(&a.sampler) {
+    match crate::samplers::ldbn_table(&a.sampler) {
         Some(l) => scatter(&a, Pattern::from(&l)),
         None if a.sampler == "art" => {
             // ART and AA tables are read from tables/ at run time (table-gen

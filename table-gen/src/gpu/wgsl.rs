@@ -45,24 +45,19 @@ pub fn is_art(sampler: &str) -> bool {
 
 /// The table of an LDBN profile with a GPU form, or why there is none.
 pub fn profile_table(name: &str) -> Result<Ldbn<'static>, String> {
-    use bluegrid::ldbn::{BALANCED, BALANCED64, LLOYDFPO, PUSHPULL, STEP};
-    Ok(match name {
-        "ldbn" | "ldbn-balanced" => BALANCED,
-        "ldbn-balanced64" => BALANCED64,
-        "ldbn-step" => STEP,
-        "ldbn-pushpull" => PUSHPULL,
-        "ldbn-lloydfpo" => LLOYDFPO,
-        "ldbn-hashed" => return Err("ldbn-hashed has no GPU path (its entries are hashed in 64-bit arithmetic)".into()),
+    if let Some(t) = crate::samplers::ldbn_table(name) {
+        return Ok(t);
+    }
+    Err(match name {
+        "ldbn-hashed" => "ldbn-hashed has no GPU path (its entries are hashed in 64-bit arithmetic)".into(),
         _ if name == "aa" || name.starts_with("aa-") => {
-            return Err(format!("{name} has no GPU path yet (AA Patterns run in u64 fixed point)"))
+            format!("{name} has no GPU path yet (AA Patterns run in u64 fixed point)")
         }
-        _ if is_art(name) => return Err(format!("{name} is not an LDBN table")),
+        _ if is_art(name) => format!("{name} is not an LDBN table"),
         "art-adaptive" | "art-postopt" => {
-            return Err(format!(
-                "{name} has no GPU path yet (it walks a density in f64; art and art-progressive have one)"
-            ))
+            format!("{name} has no GPU path yet (it walks a density in f64; art and art-progressive have one)")
         }
-        _ => return Err(format!("no GPU path for {name:?}; profiles with one: {}", PROFILES.join(", "))),
+        _ => format!("no GPU path for {name:?}; profiles with one: {}", PROFILES.join(", ")),
     })
 }
 

@@ -9,7 +9,7 @@ pub mod ldbn;
 use crate::analysis::peers;
 use crate::analysis::pointset::Point;
 use crate::optimise::{init, Optimiser, PushPull};
-use bluegrid::ldbn::{LdbnHashed, Window, BALANCED, BALANCED64, LLOYDFPO, PUSHPULL};
+use bluegrid::ldbn::{Ldbn, LdbnHashed, Window, BALANCED, BALANCED64, LLOYDFPO, PUSHPULL, STEP};
 
 /// Names accepted by `table-gen points` and listed in the report.
 pub fn names() -> Vec<&'static str> {
@@ -89,21 +89,32 @@ pub fn ldbn_window(n: usize, seed: u64) -> Result<Window, String> {
     w.map_err(|e| e.to_string())
 }
 
+/// The baked LDBN table of a sampler name (`ldbn` is the default table),
+/// or `None` for a name without one: the one map `points`, `scatter`,
+/// `wgsl` and `gpu-points` share.
+pub fn ldbn_table(name: &str) -> Option<Ldbn<'static>> {
+    Some(match name {
+        "ldbn" | "ldbn-balanced" => BALANCED,
+        "ldbn-balanced64" => BALANCED64,
+        "ldbn-step" => STEP,
+        "ldbn-pushpull" => PUSHPULL,
+        "ldbn-lloydfpo" => LLOYDFPO,
+        _ => return None,
+    })
+}
+
 fn ldbn_points(sampler: &str, n: usize, seed: u64) -> Result<Vec<Point>, String> {
     let w = ldbn_window(n, seed)?;
     let k = w.size()[0];
-    let hashed = LdbnHashed::new(16, seed as u32).map_err(|e| e.to_string())?;
-    let point = |i: u32, j: u32| -> [f32; 2] {
-        match sampler {
-            "ldbn-pushpull" => PUSHPULL.point_f32(&w, i, j),
-            "ldbn-lloydfpo" => LLOYDFPO.point_f32(&w, i, j),
-            "ldbn-balanced64" => BALANCED64.point_f32(&w, i, j),
-            "ldbn-hashed" => hashed.point_f32(&w, i, j),
-            // `ldbn` is the default table.
-            _ => BALANCED.point_f32(&w, i, j),
+    let at = |q: u32| (q % k, q / k);
+    let points: Vec<[f32; 2]> = match ldbn_table(sampler) {
+        Some(t) => (0..n as u32).map(at).map(|(i, j)| t.point_f32(&w, i, j)).collect(),
+        None => {
+            let hashed = LdbnHashed::new(16, seed as u32).map_err(|e| e.to_string())?;
+            (0..n as u32).map(at).map(|(i, j)| hashed.point_f32(&w, i, j)).collect()
         }
     };
-    Ok((0..n as u32).map(|q| point(q % k, q / k)).map(|p| [p[0] as f64, p[1] as f64]).collect())
+    Ok(points.iter().map(|p| [p[0] as f64, p[1] as f64]).collect())
 }
 
 /// Push-pull with its defaults (rf 0.85, rc 0.67, ∆max 0.0386) from a
