@@ -280,3 +280,42 @@ fn uniform_windows_wrap_and_stay_inside() {
         assert!(p[0] >= i / 40.0 && p[0] < (i + 1.0) / 40.0 && p[1] >= j / 30.0 && p[1] < (j + 1.0) / 30.0, "{k}");
     }
 }
+
+/// Uniform sampling maps a tile's point into the window as LDBN maps a
+/// stratum's: on every side the f32 point lies within 2⁻²⁴ (the truncation)
+/// plus two f32 steps of the exact (i + p/2³²)/side, is below 1, and keeps
+/// tile order along each axis; on power-of-two sides it is the exact
+/// point truncated, bit for bit.
+#[test]
+fn uniform_points_are_within_two_f32_steps_of_the_exact_point() {
+    let step = |v: f32| f32::from_bits(v.to_bits() + 1) as f64 - v as f64;
+    let mut worst = 0.0f64;
+    for size in [[1u32, 1], [8, 8], [3, 61], [63, 65], [1920, 1080], [(1 << 24) - 1, 3], [1 << 31, 1 << 20]] {
+        let w = ArtWindow::new([u32::MAX - 7, 1 << 31], size).unwrap();
+        let mut last = -1.0f32;
+        for k in 0..3000u32 {
+            let (i, j) = (k.min(size[0] - 1), k.wrapping_mul(0x9e37_79b1) % size[1]);
+            let p = LLOYDFPO.uniform_point(&w, i, j);
+            let pair = LLOYDFPO.pair(w.origin()[0].wrapping_add(i), w.origin()[1].wrapping_add(j));
+            let o = LLOYDFPO.point(pair);
+            for (axis, (d, n)) in [(i, size[0]), (j, size[1])].into_iter().enumerate() {
+                let exact = (d as f64 + o[axis] as f64 / 4_294_967_296.0) / n as f64;
+                let v = p[axis];
+                assert!((0.0..1.0).contains(&v), "{size:?}: {v}");
+                if n.is_power_of_two() {
+                    let truncated = (exact * 16_777_216.0).floor() / 16_777_216.0;
+                    assert_eq!(v as f64, truncated, "{size:?} axis {axis}, tile {d}");
+                } else {
+                    let err = ((v as f64 - exact).abs() - 1.0 / 16_777_216.0) / step(exact as f32);
+                    worst = worst.max(err);
+                    assert!(err <= 2.0, "{size:?} axis {axis}, tile {d}: {v} is {err} steps from {exact}");
+                }
+            }
+            if k < size[0] {
+                assert!(p[0] >= last, "{size:?}: tile {i} before tile {}", i.saturating_sub(1));
+                last = p[0];
+            }
+        }
+    }
+    assert!(worst > 0.0, "the rounding is seen: worst {worst}");
+}
