@@ -35,6 +35,8 @@
 //! # }
 //! ```
 
+pub mod gpu;
+
 /// Fractional bits of a stored displacement: `i16` in units of 2⁻¹² grid
 /// steps, so a displacement is below 8 grid steps in each axis.
 pub const FRAC_BITS: u32 = 12;
@@ -564,12 +566,7 @@ impl<'a> Aa<'a> {
     /// short buffer costs the rows it reaches, not the whole window (see
     /// [`Aa::for_each_while`]).
     pub fn fill_unit_f32(&self, w: &AaWindow, out: &mut [[f32; 2]]) -> usize {
-        // One multiply per coordinate by 1/width shrunk by 2⁻²²: the three
-        // roundings (integer to f32, the scale, the product) stay within
-        // 3·2⁻²⁴ relative, so rel < width·2¹² maps below 1.0 without a clamp.
-        // The shrink moves points by under 2.4·10⁻⁷ of the window.
-        let scale = |side: u64| (1.0 / (side as f64 * ONE) * (1.0 - 1.0 / 4_194_304.0)) as f32;
-        let s = [scale(w.size[0]), scale(w.size[1])];
+        let s = [unit_scale_f32(w.size[0]), unit_scale_f32(w.size[1])];
         let mut slots = out.iter_mut();
         let mut i = 0;
         self.for_each_while(w, |p| match slots.next() {
@@ -595,12 +592,11 @@ impl<'a> Aa<'a> {
     /// # }
     /// ```
     pub fn fill_unit_f64(&self, w: &AaWindow, out: &mut [[f64; 2]]) -> usize {
-        let s = [1.0 / ((w.size[0] as f64) * ONE), 1.0 / ((w.size[1] as f64) * ONE)];
         let mut slots = out.iter_mut();
         let mut i = 0;
         self.for_each_while(w, |p| match slots.next() {
             Some(o) => {
-                *o = [p.rel[0] as f64 * s[0], p.rel[1] as f64 * s[1]];
+                *o = w.unit_f64(p.rel);
                 i += 1;
                 true
             }
@@ -608,6 +604,15 @@ impl<'a> Aa<'a> {
         });
         i
     }
+}
+
+/// The f32 scale of [`Aa::fill_unit_f32`] for a window side: 1/width shrunk
+/// by 2⁻²², so one multiply per coordinate maps rel < width·2¹² below 1.0
+/// without a clamp (the three roundings, integer to f32, the scale and the
+/// product, stay within 3·2⁻²⁴ relative). The shrink moves points by under
+/// 2.4·10⁻⁷ of the window.
+const fn unit_scale_f32(side: u64) -> f32 {
+    (1.0 / (side as f64 * ONE) * (1.0 - 1.0 / 4_194_304.0)) as f32
 }
 
 /// Per-row constants of a scan.
@@ -717,6 +722,22 @@ impl AaWindow {
     /// Width and height in grid steps.
     pub const fn size(&self) -> [u64; 2] {
         self.size
+    }
+
+    /// A position relative to the origin ([`AaPoint::rel`]) in the
+    /// window's [0, 1)², as [`Aa::fill_unit_f64`] writes it: for hosts
+    /// that map positions a GPU computed ([`gpu::GpuAa::window_rel`]).
+    ///
+    /// ```
+    /// use bluegrid::aa::AaWindow;
+    /// let w = AaWindow::new([0, 0], [2, 4]).unwrap();
+    /// assert_eq!(w.unit_f64([4096, 4096]), [0.5, 0.25]);
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn unit_f64(&self, rel: [i64; 2]) -> [f64; 2] {
+        let s = [1.0 / ((self.size[0] as f64) * ONE), 1.0 / ((self.size[1] as f64) * ONE)];
+        [rel[0] as f64 * s[0], rel[1] as f64 * s[1]]
     }
 }
 

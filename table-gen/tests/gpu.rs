@@ -1,8 +1,9 @@
-//! The WGSL modules of the LDBN tables and of ART's progressive sampling:
-//! each validates with naga, and a broken one or a sampler without a GPU
-//! path is a one-line error. With feature `gpu` (CI installs lavapipe),
-//! the modules run through wgpu give the bits of `Ldbn::point_f32` and
-//! `Art::progressive` at the numeric extremes.
+//! The WGSL modules of the LDBN tables, of ART's tile set and of the AA
+//! Patterns: each validates with naga, and a broken one or a sampler
+//! without a GPU path is a one-line error. With feature `gpu` (CI installs
+//! lavapipe), the modules run through wgpu give the bits of
+//! `Ldbn::point_f32`, `Art::progressive`, `Art::uniform_point` and AA's
+//! `for_each` and `fill_unit_f32` at the numeric extremes.
 
 use bluegrid::ldbn::gpu::GpuTable;
 use bluegrid::ldbn::{BALANCED, BALANCED64};
@@ -29,7 +30,7 @@ fn broken_modules_and_profiles_without_a_gpu_path_are_one_line_errors() {
         let e = wgsl::validate(&broken).unwrap_err();
         assert!(e.starts_with("WGSL does not") && !e.contains('\n'), "{e}");
     }
-    for name in ["ldbn-hashed", "aa", "aa-fpo", "art-adaptive", "art-postopt", "sobol", ""] {
+    for name in ["ldbn-hashed", "art-adaptive", "art-postopt", "sobol", ""] {
         let e = wgsl::module(name, Binding::default(), "t").unwrap_err();
         assert!(e.contains("GPU path") && !e.contains('\n'), "{name}: {e}");
     }
@@ -59,6 +60,22 @@ fn the_buffer_holds_the_gpu_table_words() {
         let t = wgsl::profile_table(p).unwrap().table_size() as usize;
         assert_eq!(wgsl::table_bytes(p).unwrap().len(), t * t, "{p}: one byte per stratum");
     }
+    // AA: the sections at the offsets the module names.
+    let l = table_gen::samplers::aa::Loaded::from_profile("fpo").unwrap();
+    let w = le_words(&wgsl::table_bytes("aa-fpo").unwrap());
+    let (nb, n) = (l.bucket_base.len(), l.thresholds.len() + 1);
+    assert_eq!(w.len(), 3 * nb + n * n);
+    for b in [0, 1, nb / 2, nb - 1] {
+        assert_eq!(w[3 * b], u32::from(l.bucket_base[b]));
+        assert_eq!(u64::from(w[3 * b + 1]) | u64::from(w[3 * b + 2]) << 32, l.bucket_thr[b]);
+    }
+    for k in [0, 1, n + 2, n * n - 1] {
+        assert_eq!(w[3 * nb + k] as u16 as i16, l.displacements[2 * k]);
+        assert_eq!((w[3 * nb + k] >> 16) as u16 as i16, l.displacements[2 * k + 1]);
+    }
+    let m = wgsl::module("aa-fpo", Binding::default(), "t").unwrap();
+    assert!(m.contains(&format!("const AA_DISPLACEMENTS: u32 = {}u;", 3 * nb)));
+    assert!(m.contains(&format!("const AA_ALPHA_HALF: vec2<u32> = vec2<u32>({}u, {}u);", l.a as u32, l.a >> 32)));
 }
 
 fn le_words(b: &[u8]) -> Vec<u32> {
@@ -172,4 +189,62 @@ fn the_gpu_gives_the_cpu_bits_of_art_uniform_at_the_extremes() {
         }
     }
     assert!(kernel.run_art(&gpu, [0, 0], 16, 1).is_err());
+}
+
+#[cfg(feature = "gpu")]
+#[test]
+fn the_gpu_gives_the_cpu_samples_of_aa_at_the_extremes() {
+    use bluegrid::aa::gpu::GPU_MAX_SIDE;
+    use bluegrid::aa::{AaWindow, HEADROOM};
+    use table_gen::gpu::run::{Gpu, Kernel};
+    let gpu = Gpu::new().unwrap_or_else(|e| panic!("{e}"));
+    let (lo, hi) = (i64::MIN + HEADROOM, i64::MAX - HEADROOM);
+    // The i64 limits, the 2³² word boundary, a side past f32's 24 bits of
+    // position (5,000 steps), and the largest side in bands of rows (the
+    // kernel holds 2¹⁶ slots: by random access, 4.7 M slots in 73 runs,
+    // each part of a row), and a window of more samples than the kernel
+    // holds (the row walk's bands of row segments).
+    let windows: [([i64; 2], [u64; 2]); 8] = [
+        ([-(1 << 40), 1 << 40], [1024, 1024]),
+        ([0, 0], [64, 48]),
+        ([lo, lo], [17, 33]),
+        ([hi - 300, hi - 7], [300, 7]),
+        ([-(1 << 32) - 40, (1 << 32) - 3], [100, 100]),
+        ([(1 << 31) - 2, -(1 << 31) - 1], [1, 1]),
+        ([-5_000_000_017, 3], [5000, 3]),
+        ([hi - GPU_MAX_SIDE as i64, lo], [GPU_MAX_SIDE, 2]),
+    ];
+    for name in table_gen::samplers::AA_SAMPLERS {
+        let kernel = Kernel::new(&gpu, name, 1 << 16).unwrap_or_else(|e| panic!("{name}: {e}"));
+        table_gen::samplers::with_aa(name, |aa| {
+            for (origin, size) in windows {
+                let w = AaWindow::new(origin, size).unwrap();
+                // The row walk and random access give the same list.
+                let got = kernel.run_aa(&gpu, &w).unwrap();
+                assert_eq!(kernel.run_aa_grid(&gpu, &w).unwrap(), got, "{name}: {origin:?} {size:?}");
+                let mut rel = Vec::new();
+                aa.for_each(&w, |p| rel.push(p.rel));
+                let mut unit = vec![[0.0f32; 2]; rel.len()];
+                aa.fill_unit_f32(&w, &mut unit);
+                assert_eq!(got.len(), rel.len(), "{name}: {origin:?} {size:?}");
+                assert!(size != [1024, 1024] || rel.len() > 1 << 16, "{name}: one band only");
+                for (k, (g, (r, u))) in got.iter().zip(rel.iter().zip(&unit)).enumerate() {
+                    assert_eq!([i64::from(g.0[0]), i64::from(g.0[1])], *r, "{name}: {origin:?} {size:?}, sample {k}");
+                    assert_eq!(g.1.map(f32::to_bits), u.map(f32::to_bits), "{name}: {origin:?} {size:?}, sample {k}");
+                }
+            }
+            Ok(())
+        })
+        .unwrap();
+    }
+    let kernel = Kernel::new(&gpu, "aa-fpo", 1 << 10).unwrap();
+    // A window without a GPU form, a row segment with more samples than
+    // the kernel holds, and the other samplers' calls: errors, not panics.
+    assert!(kernel.run_aa(&gpu, &AaWindow::new([0, 0], [GPU_MAX_SIDE + 1, 1]).unwrap()).is_err());
+    assert!(kernel.run_aa_grid(&gpu, &AaWindow::new([0, 0], [1, GPU_MAX_SIDE + 1]).unwrap()).is_err());
+    let tiny = Kernel::new(&gpu, "aa-fpo", 8).unwrap();
+    let e = tiny.run_aa(&gpu, &AaWindow::new([0, 0], [4096, 64]).unwrap()).unwrap_err();
+    assert!(e.contains("a row segment holds"), "{e}");
+    assert!(kernel.run_art(&gpu, [0, 0], 16, 1).is_err());
+    assert!(kernel.read(&gpu, 16).is_err());
 }

@@ -210,6 +210,26 @@ mod aa {
             Err(_) => -1,
         }
     }
+
+    /// The GPU form (u32 and f32 only), as a shader runs it: random access
+    /// at a grid point given as (low, high) words, and scan point (gx, gy)
+    /// of a window.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_aa_gpu_point(
+        x: &[u32; 2],
+        y: &[u32; 2],
+        w: &bluegrid::aa::gpu::GpuAaWindow,
+        g: &[u32; 2],
+        out: &mut [f32; 4],
+    ) -> bool {
+        use bluegrid::aa::gpu::{words_for, GpuAa};
+        const G: Option<GpuAa<{ words_for(&A) }>> = GpuAa::new(&A);
+        let Some(g_) = G else { return false };
+        let Some(d) = g_.sample(*x, *y) else { return false };
+        let Some(p) = g_.window_point(w, g[0], g[1]) else { return false };
+        *out = [d[0] as f32, d[1] as f32, p[0], p[1]];
+        true
+    }
 }
 
 #[cfg(feature = "art")]

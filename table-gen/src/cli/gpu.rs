@@ -1,4 +1,5 @@
-//! `table-gen wgsl PROFILE [--out FILE]`: the WGSL module of an LDBN table;
+//! `table-gen wgsl PROFILE [--out FILE]`: the WGSL module of an LDBN table,
+//! of ART's tile set or of an AA pattern;
 //! `table-gen gpu-points SAMPLER --n N [--seed S]`: its points computed on
 //! a GPU through wgpu, printed as `table-gen points` prints them.
 
@@ -11,7 +12,8 @@ use std::path::PathBuf;
 #[derive(clap::Args)]
 pub struct WgslArgs {
     /// ldbn, ldbn-balanced, ldbn-balanced64, ldbn-step, ldbn-pushpull,
-    /// ldbn-lloydfpo, art or art-progressive (one module for both).
+    /// ldbn-lloydfpo, art or art-progressive (one module for both), aa or
+    /// any aa-* profile.
     profile: String,
     /// Write the module here instead of to stdout.
     #[arg(long)]
@@ -49,11 +51,12 @@ pub fn wgsl(a: WgslArgs) -> Result<(), String> {
 #[derive(clap::Args)]
 pub struct GpuPointsArgs {
     /// Sampler with a GPU path: ldbn, ldbn-balanced, ldbn-balanced64,
-    /// ldbn-pushpull, ldbn-lloydfpo, art or art-progressive.
+    /// ldbn-pushpull, ldbn-lloydfpo, art, art-progressive, aa or any aa-*.
     sampler: String,
     /// Number of points: for LDBN a square (the window is √N × √N
     /// strata), for art the first N tiles of a ⌈√N⌉-wide window, for
-    /// art-progressive the first N samples of one tile.
+    /// art-progressive the first N samples of one tile, for AA every
+    /// sample of the square window expected to hold N.
     #[arg(long, default_value_t = 1024)]
     n: usize,
     /// Seed: 0 is the window (or tile) at the origin, any other a random
@@ -67,7 +70,7 @@ pub fn gpu_points(a: GpuPointsArgs) -> Result<(), String> {
     if !crate::samplers::names().contains(&a.sampler.as_str()) {
         return Err(format!("unknown sampler {:?}; see table-gen points --list", a.sampler));
     }
-    if !wgsl::is_art(&a.sampler) {
+    if !wgsl::is_art(&a.sampler) && !wgsl::is_aa(&a.sampler) {
         wgsl::profile_table(&a.sampler)?;
     }
     let max = crate::samplers::max_points(&a.sampler);
@@ -75,17 +78,19 @@ pub fn gpu_points(a: GpuPointsArgs) -> Result<(), String> {
     let source = match a.sampler.as_str() {
         "art" => Source::ArtWindow(crate::samplers::art::uniform_window(n, a.seed)?),
         "art-progressive" => Source::Tile(crate::samplers::art::origin(a.seed)),
+        s if wgsl::is_aa(s) => {
+            Source::AaWindow(crate::samplers::with_aa(s, |aa| crate::samplers::aa_window(aa, n, a.seed))?)
+        }
         _ => Source::Window(crate::samplers::ldbn_window(n, a.seed)?),
     };
-    let points = run(&a.sampler, source, n as u32)?;
-    let pts: Vec<pointset::Point> = points.iter().map(|p| [f64::from(p[0]), f64::from(p[1])]).collect();
+    let pts: Vec<pointset::Point> = run(&a.sampler, source, n as u32)?;
     let mut out = std::io::BufWriter::new(std::io::stdout().lock());
     out.write_all(pointset::format_points(&pts).as_bytes()).map_err(|e| e.to_string())?;
     out.flush().map_err(|e| e.to_string())
 }
 
 #[cfg(feature = "gpu")]
-fn run(sampler: &str, source: Source, n: u32) -> Result<Vec<[f32; 2]>, String> {
+fn run(sampler: &str, source: Source, n: u32) -> Result<Vec<pointset::Point>, String> {
     let (points, gpu) = crate::gpu::run::points(sampler, source, n)?;
     let note = if gpu.is_cpu() { " (a CPU rasteriser, not a GPU)" } else { "" };
     eprintln!("adapter: {}{note}", gpu.describe());
@@ -93,6 +98,6 @@ fn run(sampler: &str, source: Source, n: u32) -> Result<Vec<[f32; 2]>, String> {
 }
 
 #[cfg(not(feature = "gpu"))]
-fn run(_: &str, _: Source, _: u32) -> Result<Vec<[f32; 2]>, String> {
+fn run(_: &str, _: Source, _: u32) -> Result<Vec<pointset::Point>, String> {
     Err("this table-gen was built without GPU support; build it with --features gpu".into())
 }

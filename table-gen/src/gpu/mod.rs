@@ -14,4 +14,6 @@ pub enum Source {
     ArtWindow(bluegrid::art::ArtWindow),
     /// Progressive samples 0, 1, … of an ART top-level tile.
     Tile([u32; 2]),
+    /// Every sample of an AA window, in scan order.
+    AaWindow(bluegrid::aa::AaWindow),
 }

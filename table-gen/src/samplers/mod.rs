@@ -63,21 +63,27 @@ pub fn aa_origin(seed: u64) -> [i64; 2] {
     [r(1), r(2)]
 }
 
-/// About `n` points of an AA sampler: the square window whose expected
-/// count is `n` (side ⌈√(n/t²)⌉), holding exactly what it holds.
-fn aa_points(name: &str, n: usize, seed: u64) -> Result<Vec<Point>, String> {
-    let origin = aa_origin(seed);
+/// Runs `f` on the AA pattern of sampler `name`: `aa` is the plain
+/// pattern at the default α, `aa-PROFILE` the table in `tables/`.
+pub fn with_aa<T>(name: &str, f: impl FnOnce(&bluegrid::aa::Aa<'_>) -> Result<T, String>) -> Result<T, String> {
     match name.strip_prefix("aa-") {
-        Some(profile) => {
-            let l = crate::samplers::aa::Loaded::from_profile(profile)?;
-            crate::samplers::aa::window_points(&l.pattern()?, n, origin)
+        Some(profile) => f(&crate::samplers::aa::Loaded::from_profile(profile)?.pattern()?),
+        None if name == "aa" => {
+            f(&bluegrid::aa::Aa::vanilla(crate::samplers::aa::default_alpha_half()).map_err(|e| e.to_string())?)
         }
-        None => {
-            let plain =
-                bluegrid::aa::Aa::vanilla(crate::samplers::aa::default_alpha_half()).map_err(|e| e.to_string())?;
-            crate::samplers::aa::window_points(&plain, n, origin)
-        }
+        None => Err(format!("{name:?} is not an AA sampler; those are {}", AA_SAMPLERS.join(", "))),
     }
+}
+
+/// The window an AA sampler's `n` points come from: the square whose
+/// expected count is `n` (side ⌈√(n/t²)⌉) at [`aa_origin`] of the seed.
+pub fn aa_window(aa: &bluegrid::aa::Aa<'_>, n: usize, seed: u64) -> Result<bluegrid::aa::AaWindow, String> {
+    bluegrid::aa::AaWindow::for_count(aa_origin(seed), n as u64, aa.density()).map_err(|e| e.to_string())
+}
+
+/// About `n` points of an AA sampler: everything [`aa_window`] holds.
+fn aa_points(name: &str, n: usize, seed: u64) -> Result<Vec<Point>, String> {
+    with_aa(name, |aa| crate::samplers::aa::window_points(aa, n, aa_origin(seed)))
 }
 
 /// The window an LDBN sampler uses for `n` points and a seed: seed 0 is the
