@@ -65,6 +65,30 @@ fn gpu_form_gives_the_cpu_bits_for_every_table() {
     check::<4096>("ldbn-lloydfpo", &bluegrid::ldbn::LLOYDFPO);
 }
 
+/// The table-free sampler's GPU form gives its CPU bits too, for any seed.
+#[test]
+fn hashed_gpu_form_gives_the_cpu_bits() {
+    let max = u32::MAX;
+    for seed in [0, 7, max] {
+        for m in [1, 16, 1 << 31] {
+            let h = bluegrid::ldbn::LdbnHashed::new(m, seed).unwrap();
+            for (origin, size) in [
+                ([0, 0], [64, 64]),
+                ([max - 3, 7], [1920, 1080]),
+                ([max, max], [1 << 31, 4]),
+                ([1 << 31, 0], [(1 << 24) - 1, 5]),
+            ] {
+                let w = Window::new(origin, size).unwrap();
+                let g = w.gpu().unwrap();
+                for q in 0..4096u32 {
+                    let (i, j) = (q.wrapping_mul(0x9e37_79b1) % size[0], q.wrapping_mul(0x85eb_ca77) % size[1]);
+                    assert_eq!(h.gpu_point_f32(&g, i, j), h.point_f32(&w, i, j), "seed {seed}, m {m}, {origin:?}");
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn windows_and_tables_without_a_gpu_form_are_refused() {
     assert!(Window::square([0, 0], 64).unwrap().with_shift(1).gpu().is_none());

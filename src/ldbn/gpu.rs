@@ -19,7 +19,7 @@
 //! # }
 //! ```
 
-use super::{Entries, Ldbn, Window, BELOW_ONE};
+use super::{Entries, Ldbn, LdbnHashed, Window, BELOW_ONE};
 use core::num::NonZeroU32;
 
 /// The `log2` word of an axis whose side is not a power of two.
@@ -154,6 +154,27 @@ impl<const W: usize> GpuTable<W> {
         let (i, j) = (i % w.size[0].get(), j % w.size[1].get());
         let o = self.offsets(w.origin[0].wrapping_add(i), w.origin[1].wrapping_add(j));
         w.map(i, j, o)
+    }
+}
+
+impl LdbnHashed {
+    /// [`LdbnHashed::point_f32`] on the GPU form of its window, bit for
+    /// bit: the hashed offsets are u32 arithmetic already (a 32-bit hash,
+    /// an odd-multiplier bijection, two bit reversals), and the map is
+    /// [`GpuTable::point_f32`]'s. No table at all: what a shader with no
+    /// storage buffer to spare calls.
+    ///
+    /// ```
+    /// use bluegrid::ldbn::{LdbnHashed, Window};
+    /// let h = LdbnHashed::new(16, 7).unwrap();
+    /// let w = Window::new([u32::MAX - 2, 5], [1920, 1080]).unwrap();
+    /// assert_eq!(h.gpu_point_f32(&w.gpu().unwrap(), 3, 1079), h.point_f32(&w, 3, 1079));
+    /// ```
+    #[inline]
+    #[must_use]
+    pub const fn gpu_point_f32(&self, w: &GpuWindow, i: u32, j: u32) -> [f32; 2] {
+        let (i, j) = (i % w.size[0].get(), j % w.size[1].get());
+        w.map(i, j, self.offsets(w.origin[0].wrapping_add(i), w.origin[1].wrapping_add(j)))
     }
 }
 

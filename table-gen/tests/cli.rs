@@ -261,7 +261,6 @@ fn wgsl_and_gpu_points_refuse_what_has_no_gpu_path() {
     for args in [
         &["wgsl", "art-adaptive"][..],
         &["wgsl", "art-postopt"],
-        &["wgsl", "ldbn-hashed"],
         &["wgsl", "nope"],
         &["wgsl", "ldbn", "--group", "4"],
         &["wgsl", "ldbn", "--binding", "1000"],
@@ -270,7 +269,7 @@ fn wgsl_and_gpu_points_refuse_what_has_no_gpu_path() {
         &["gpu-points", "art-postopt", "--n", "16"],
         &["gpu-points", "aa", "--n", "0"],
         &["gpu-points", "aa-nope", "--n", "16"],
-        &["gpu-points", "ldbn-hashed", "--n", "16"],
+        &["wgsl", "ldbn-hashed", "--words", "/tmp/never-written.bin"],
         &["gpu-points", "nope"],
         &["gpu-points", "ldbn", "--n", "17"],
         &["gpu-points", "ldbn", "--n", "0"],

@@ -107,6 +107,18 @@ mod ldbn {
         }
     }
 
+    /// The table-free sampler's GPU form.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_ldbn_hashed_gpu_point(w: &bluegrid::ldbn::gpu::GpuWindow, seed: u32, i: u32, j: u32, out: &mut [f32; 2]) -> bool {
+        match bluegrid::ldbn::LdbnHashed::new(16, seed) {
+            Ok(h) => {
+                *out = h.gpu_point_f32(w, i, j);
+                true
+            }
+            Err(_) => false,
+        }
+    }
+
     /// The same in f64 and in fixed point.
     #[no_mangle]
     pub extern "C" fn bluegrid_ldbn_point_exact(x: u32, y: u32, size: u32, i: u32, j: u32, out: &mut [f64; 2]) -> u64 {

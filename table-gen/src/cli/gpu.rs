@@ -12,8 +12,8 @@ use std::path::PathBuf;
 #[derive(clap::Args)]
 pub struct WgslArgs {
     /// ldbn, ldbn-balanced, ldbn-balanced64, ldbn-step, ldbn-pushpull,
-    /// ldbn-lloydfpo, art or art-progressive (one module for both), aa or
-    /// any aa-* profile.
+    /// ldbn-lloydfpo, ldbn-hashed (no table), art or art-progressive (one
+    /// module for both), aa or any aa-* profile.
     profile: String,
     /// Write the module here instead of to stdout.
     #[arg(long)]
@@ -39,6 +39,9 @@ pub fn wgsl(a: WgslArgs) -> Result<(), String> {
     let source = wgsl::module(&a.profile, at, &command)?;
     wgsl::validate(&source)?;
     if let Some(path) = &a.words {
+        if a.profile == wgsl::HASHED {
+            return Err(format!("{} has no table: --words has nothing to write", wgsl::HASHED));
+        }
         super::write_file(path, wgsl::table_bytes(&a.profile)?)?;
     }
     match a.out {
@@ -51,7 +54,8 @@ pub fn wgsl(a: WgslArgs) -> Result<(), String> {
 #[derive(clap::Args)]
 pub struct GpuPointsArgs {
     /// Sampler with a GPU path: ldbn, ldbn-balanced, ldbn-balanced64,
-    /// ldbn-pushpull, ldbn-lloydfpo, art, art-progressive, aa or any aa-*.
+    /// ldbn-pushpull, ldbn-lloydfpo, ldbn-hashed, art, art-progressive, aa
+    /// or any aa-*.
     sampler: String,
     /// Number of points: for LDBN a square (the window is √N × √N
     /// strata), for art the first N tiles of a ⌈√N⌉-wide window, for
@@ -70,7 +74,7 @@ pub fn gpu_points(a: GpuPointsArgs) -> Result<(), String> {
     if !crate::samplers::names().contains(&a.sampler.as_str()) {
         return Err(format!("unknown sampler {:?}; see table-gen points --list", a.sampler));
     }
-    if !wgsl::is_art(&a.sampler) && !wgsl::is_aa(&a.sampler) {
+    if !wgsl::is_art(&a.sampler) && !wgsl::is_aa(&a.sampler) && a.sampler != wgsl::HASHED {
         wgsl::profile_table(&a.sampler)?;
     }
     let max = crate::samplers::max_points(&a.sampler);
@@ -78,6 +82,7 @@ pub fn gpu_points(a: GpuPointsArgs) -> Result<(), String> {
     let source = match a.sampler.as_str() {
         "art" => Source::ArtWindow(crate::samplers::art::uniform_window(n, a.seed)?),
         "art-progressive" => Source::Tile(crate::samplers::art::origin(a.seed)),
+        wgsl::HASHED => Source::Hashed(crate::samplers::ldbn_window(n, a.seed)?, a.seed as u32),
         s if wgsl::is_aa(s) => {
             Source::AaWindow(crate::samplers::with_aa(s, |aa| crate::samplers::aa_window(aa, n, a.seed))?)
         }

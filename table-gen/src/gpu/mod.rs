@@ -10,6 +10,8 @@ pub mod wgsl;
 pub enum Source {
     /// Points (q mod k, q div k) of an LDBN window k strata wide.
     Window(bluegrid::ldbn::Window),
+    /// The same for `ldbn-hashed`, with its hash seed.
+    Hashed(bluegrid::ldbn::Window, u32),
     /// Tiles (q mod k, q div k) of an ART window k tiles wide.
     ArtWindow(bluegrid::art::ArtWindow),
     /// Progressive samples 0, 1, … of an ART top-level tile.

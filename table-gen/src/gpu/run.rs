@@ -1,4 +1,4 @@
-//! The WGSL samplers (LDBN, ART uniform and progressive, AA) run through wgpu (Vulkan) on the first adapter:
+//! The WGSL samplers (LDBN with and without a table, ART uniform and progressive, AA) run through wgpu (Vulkan) on the first adapter:
 //! `table-gen gpu-points`, the GPU-vs-CPU tests and the GPU benchmark.
 //!
 //! Every failure (no adapter, a shader that does not compile, a buffer
@@ -26,6 +26,7 @@ struct Job {{
     k: u32,
     stride: u32,
     mul: u32,
+    seed: u32,
 }}
 @group(0) @binding(1) var<uniform> job: Job;
 @group(0) @binding(2) var<storage, read_write> points_out: array<vec2<f32>>;
@@ -158,7 +159,8 @@ pub type AaHit = ([i32; 2], [f32; 2]);
 
 const GROUP: u32 = 64;
 /// Words of a job's uniform buffer: the 8-word head, n, k, the stride,
-/// mul and AA's first column, padded to 16 bytes.
+/// mul and a last word (AA's first column, ldbn-hashed's seed), padded to
+/// 16 bytes.
 const JOB_WORDS: usize = 16;
 const MAX_GROUPS: u32 = 65_535;
 
@@ -257,6 +259,7 @@ impl Kernel {
         let kind = match sampler {
             "art" => Kind::ArtUniform,
             "art-progressive" => Kind::ArtProgressive,
+            wgsl::HASHED => Kind::LdbnHashed,
             _ if wgsl::is_aa(sampler) => Kind::Aa,
             _ => Kind::Ldbn,
         };
@@ -264,6 +267,9 @@ impl Kernel {
         let table = wgsl::table_bytes(profile)?;
         source.push_str(&match kind {
             Kind::Ldbn => kernel("    window: LdbnWindow,", "ldbn_point(job.window, r % job.k, r / job.k)"),
+            Kind::LdbnHashed => {
+                kernel("    window: LdbnWindow,", "ldbn_hashed_point(job.window, job.seed, r % job.k, r / job.k)")
+            }
             Kind::ArtUniform => kernel("    window: ArtWindow,", "art_uniform(job.window, r % job.k, r / job.k)"),
             Kind::ArtProgressive => kernel(
                 "    tile: vec2<u32>,\n    unused: vec2<u32>,\n    unused4: vec4<u32>,",
@@ -326,7 +332,9 @@ impl Kernel {
                 d.create_buffer(&wgpu::BufferDescriptor { label: Some(label), size, usage, mapped_at_creation: false })
             };
             use wgpu::BufferUsages as U;
-            let words = buffer("table", table.len() as u64, U::STORAGE | U::COPY_DST);
+            // The table-free sampler binds no table (and a buffer may not
+            // be empty).
+            let words = buffer("table", table.len().max(4) as u64, U::STORAGE | U::COPY_DST);
             gpu.queue.write_buffer(&words, 0, &table);
             let job = buffer("job", 4 * JOB_WORDS as u64, U::UNIFORM | U::COPY_DST);
             let out = buffer("points", bytes, U::STORAGE | U::COPY_SRC);
@@ -342,6 +350,9 @@ impl Kernel {
                 wgpu::BindGroupEntry { binding: 1, resource: job.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: 2, resource: out.as_entire_binding() },
             ];
+            if kind == Kind::LdbnHashed {
+                entries.remove(0);
+            }
             if let Some(a) = &aa {
                 entries.push(wgpu::BindGroupEntry { binding: 3, resource: a.rows.as_entire_binding() });
             }
@@ -359,12 +370,28 @@ impl Kernel {
     /// window, with r = q·`mul` (wrapping) and k its width.
     pub fn run(&self, gpu: &Gpu, window: &Window, n: u32, mul: u32) -> Result<(), String> {
         if self.kind != Kind::Ldbn {
-            return Err("this kernel samples ART tiles, not LDBN windows".into());
+            return Err("this kernel is not a tabled LDBN sampler's".into());
         }
+        self.run_window(gpu, window, n, mul, 0)
+    }
+
+    /// [`Kernel::run`] for the table-free `ldbn-hashed` with hash seed
+    /// `seed`.
+    pub fn run_hashed(&self, gpu: &Gpu, window: &Window, seed: u32, n: u32, mul: u32) -> Result<(), String> {
+        if self.kind != Kind::LdbnHashed {
+            return Err("this kernel is not ldbn-hashed's".into());
+        }
+        self.run_window(gpu, window, n, mul, seed)
+    }
+
+    fn run_window(&self, gpu: &Gpu, window: &Window, n: u32, mul: u32, seed: u32) -> Result<(), String> {
         let g = window
             .gpu()
             .ok_or("this window has no GPU form (shifted, or a side of 2^24 or more that is not a power of two)")?;
-        self.dispatch(gpu, g.words(), n, window.size()[0], mul)
+        if n > self.capacity {
+            return Err(format!("{n} points, but the kernel holds {}", self.capacity));
+        }
+        self.dispatch_with(gpu, &self.pipeline, g.words(), [n, window.size()[0], mul, seed])
     }
 
     /// Computes progressive samples q·`mul` (wrapping), q in 0..n, of ART
@@ -462,7 +489,8 @@ impl Kernel {
     }
 
     /// Runs `pipeline` on n invocations; the job is `head`, n, k, the
-    /// stride, `mul` (AA: the first row) and `col0` (AA: the first column).
+    /// stride, `mul` (AA: the first row) and `col0` (AA: the first column
+    /// or segment width; ldbn-hashed: the seed).
     fn dispatch_with(
         &self,
         gpu: &Gpu,
@@ -548,6 +576,7 @@ fn hit(slot: &[u8]) -> AaHit {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Kind {
     Ldbn,
+    LdbnHashed,
     ArtUniform,
     ArtProgressive,
     Aa,
@@ -577,6 +606,7 @@ pub fn points(sampler: &str, source: Source, n: u32) -> Result<(Vec<[f64; 2]>, G
             kernel.run_aa(&gpu, &w)?.iter().map(|(r, _)| w.unit_f64([i64::from(r[0]), i64::from(r[1])])).collect()
         }
         Source::Window(w) => lookups(&gpu, sampler, n, |k| k.run(&gpu, &w, n, 1))?,
+        Source::Hashed(w, seed) => lookups(&gpu, sampler, n, |k| k.run_hashed(&gpu, &w, seed, n, 1))?,
         Source::Tile(t) => lookups(&gpu, sampler, n, |k| k.run_art(&gpu, t, n, 1))?,
         Source::ArtWindow(w) => lookups(&gpu, sampler, n, |k| k.run_art_uniform(&gpu, &w, n, 1))?,
     };

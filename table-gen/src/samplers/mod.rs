@@ -109,6 +109,11 @@ pub fn ldbn_table(name: &str) -> Option<Ldbn<'static>> {
     })
 }
 
+/// `ldbn-hashed` of a seed: chunks of 16, the seed's low 32 bits hashed.
+pub fn ldbn_hashed(seed: u64) -> Result<LdbnHashed, String> {
+    LdbnHashed::new(16, seed as u32).map_err(|e| e.to_string())
+}
+
 fn ldbn_points(sampler: &str, n: usize, seed: u64) -> Result<Vec<Point>, String> {
     let w = ldbn_window(n, seed)?;
     let k = w.size()[0];
@@ -116,7 +121,7 @@ fn ldbn_points(sampler: &str, n: usize, seed: u64) -> Result<Vec<Point>, String>
     let points: Vec<[f32; 2]> = match ldbn_table(sampler) {
         Some(t) => (0..n as u32).map(at).map(|(i, j)| t.point_f32(&w, i, j)).collect(),
         None => {
-            let hashed = LdbnHashed::new(16, seed as u32).map_err(|e| e.to_string())?;
+            let hashed = ldbn_hashed(seed)?;
             (0..n as u32).map(at).map(|(i, j)| hashed.point_f32(&w, i, j)).collect()
         }
     };
