@@ -58,9 +58,17 @@ mod ldbn {
     /// Points of a world rectangle at a guaranteed spacing, as a game
     /// streaming chunks would ask for them.
     #[no_mangle]
-    pub extern "C" fn bluegrid_scatter_ldbn(rect: &[f64; 4], spacing: f64, seed: u64, out: *mut [f64; 2], len: usize) -> i64 {
+    pub extern "C" fn bluegrid_scatter_ldbn(
+        rect: &[f64; 4],
+        spacing: f64,
+        seed: u64,
+        out: *mut [f64; 2],
+        len: usize,
+    ) -> i64 {
         use bluegrid::scatter::{Scatter, WorldRect};
-        let (Ok(s), Ok(r)) = (Scatter::with_spacing(&L, spacing, seed), WorldRect::new([rect[0], rect[1]], [rect[2], rect[3]])) else {
+        let (Ok(s), Ok(r)) =
+            (Scatter::with_spacing(&L, spacing, seed), WorldRect::new([rect[0], rect[1]], [rect[2], rect[3]]))
+        else {
             return -1;
         };
         match s.fill(&r, buffer(out, len)) {
@@ -71,7 +79,14 @@ mod ldbn {
 
     /// A renderer's pixel sample (2D and 1D), as a shader would call it.
     #[no_mangle]
-    pub extern "C" fn bluegrid_pixel_sample(size: &[u32; 2], spp: u32, px: &[u32; 2], i: u32, pair: u32, out: &mut [f32; 3]) -> bool {
+    pub extern "C" fn bluegrid_pixel_sample(
+        size: &[u32; 2],
+        spp: u32,
+        px: &[u32; 2],
+        i: u32,
+        pair: u32,
+        out: &mut [f32; 3],
+    ) -> bool {
         let Ok(s) = bluegrid::pixel::PixelSampler::new(&L, *size, spp, 7) else { return false };
         match (s.with_frame(pair as u64).sample_2d(*px, i, pair), s.sample_1d(*px, i, pair)) {
             (Ok([u, v]), Ok(w)) => {
@@ -92,7 +107,12 @@ mod ldbn {
 
     /// The GPU form (u32 and f32 only), as a shader runs it.
     #[no_mangle]
-    pub extern "C" fn bluegrid_ldbn_gpu_point(w: &bluegrid::ldbn::gpu::GpuWindow, i: u32, j: u32, out: &mut [f32; 2]) -> bool {
+    pub extern "C" fn bluegrid_ldbn_gpu_point(
+        w: &bluegrid::ldbn::gpu::GpuWindow,
+        i: u32,
+        j: u32,
+        out: &mut [f32; 2],
+    ) -> bool {
         use bluegrid::ldbn::gpu::GpuTable;
         #[cfg(any(feature = "ldbn", not(feature = "ldbn-balanced64")))]
         const G: Option<GpuTable<4096>> = GpuTable::new(&L);
@@ -109,7 +129,13 @@ mod ldbn {
 
     /// The table-free sampler's GPU form.
     #[no_mangle]
-    pub extern "C" fn bluegrid_ldbn_hashed_gpu_point(w: &bluegrid::ldbn::gpu::GpuWindow, seed: u32, i: u32, j: u32, out: &mut [f32; 2]) -> bool {
+    pub extern "C" fn bluegrid_ldbn_hashed_gpu_point(
+        w: &bluegrid::ldbn::gpu::GpuWindow,
+        seed: u32,
+        i: u32,
+        j: u32,
+        out: &mut [f32; 2],
+    ) -> bool {
         match bluegrid::ldbn::LdbnHashed::new(16, seed) {
             Ok(h) => {
                 *out = h.gpu_point_f32(w, i, j);
@@ -130,7 +156,14 @@ mod ldbn {
 
     /// The batched fill into a caller's buffer of any length.
     #[no_mangle]
-    pub extern "C" fn bluegrid_ldbn_fill(x: u32, y: u32, size: u32, shift: u64, out: *mut [f32; 2], len: usize) -> usize {
+    pub extern "C" fn bluegrid_ldbn_fill(
+        x: u32,
+        y: u32,
+        size: u32,
+        shift: u64,
+        out: *mut [f32; 2],
+        len: usize,
+    ) -> usize {
         let Some(w) = window(x, y, size, shift) else { return 0 };
         L.fill(&w, buffer(out, len))
     }
@@ -204,9 +237,17 @@ mod aa {
     /// The plain pattern for any α: the constructor's checks at run time.
     /// AA Patterns scattered over a world rectangle at a guaranteed spacing.
     #[no_mangle]
-    pub extern "C" fn bluegrid_scatter_aa(rect: &[f64; 4], spacing: f64, seed: u64, out: *mut [f64; 2], len: usize) -> i64 {
+    pub extern "C" fn bluegrid_scatter_aa(
+        rect: &[f64; 4],
+        spacing: f64,
+        seed: u64,
+        out: *mut [f64; 2],
+        len: usize,
+    ) -> i64 {
         use bluegrid::scatter::{Scatter, WorldRect};
-        let (Ok(s), Ok(r)) = (Scatter::with_spacing(&A, spacing, seed), WorldRect::new([rect[0], rect[1]], [rect[2], rect[3]])) else {
+        let (Ok(s), Ok(r)) =
+            (Scatter::with_spacing(&A, spacing, seed), WorldRect::new([rect[0], rect[1]], [rect[2], rect[3]]))
+        else {
             return -1;
         };
         match s.fill(&r, buffer(out, len)) {
@@ -251,7 +292,15 @@ mod art {
 
     /// Uniform sampling, aperiodic and periodic.
     #[no_mangle]
-    pub extern "C" fn bluegrid_art_uniform(x: u32, y: u32, w: u32, h: u32, periodic: bool, out: *mut [f32; 2], len: usize) -> usize {
+    pub extern "C" fn bluegrid_art_uniform(
+        x: u32,
+        y: u32,
+        w: u32,
+        h: u32,
+        periodic: bool,
+        out: *mut [f32; 2],
+        len: usize,
+    ) -> usize {
         let Ok(win) = ArtWindow::new([x, y], [w, h]) else { return 0 };
         if periodic {
             LLOYDFPO.fill_uniform_periodic(&win, buffer(out, len))
@@ -275,7 +324,12 @@ mod art {
     /// The GPU form (u32 and f32 only): progressive and uniform sampling,
     /// as a shader runs them.
     #[no_mangle]
-    pub extern "C" fn bluegrid_art_gpu_point(w: &bluegrid::ldbn::gpu::GpuWindow, i: u32, j: u32, out: &mut [f32; 4]) -> bool {
+    pub extern "C" fn bluegrid_art_gpu_point(
+        w: &bluegrid::ldbn::gpu::GpuWindow,
+        i: u32,
+        j: u32,
+        out: &mut [f32; 4],
+    ) -> bool {
         use bluegrid::art::gpu::{words_for, GpuArt};
         const G: Option<GpuArt<{ words_for(64) }>> = GpuArt::new(&LLOYDFPO);
         match G {
