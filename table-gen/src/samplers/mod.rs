@@ -20,6 +20,7 @@ pub fn names() -> Vec<&'static str> {
         "ldbn",
         "ldbn-balanced",
         "ldbn-balanced64",
+        "ldbn-step",
         "ldbn-pushpull",
         "ldbn-lloydfpo",
         "ldbn-hashed",
