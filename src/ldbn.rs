@@ -181,7 +181,7 @@ const REV8: [u8; 256] = {
 /// rev₃₂(y)·2³² + rev₃₂(x), about half the work of two 32-bit reversals
 /// where the target has no bit-reverse instruction.
 #[inline(always)]
-const fn reverse_pair(x: u32, y: u32) -> [u32; 2] {
+pub(crate) const fn reverse_pair(x: u32, y: u32) -> [u32; 2] {
     let r = (((x as u64) << 32) | y as u64).reverse_bits();
     [(r >> 32) as u32, r as u32]
 }

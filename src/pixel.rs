@@ -242,8 +242,30 @@ impl<'a> PixelSampler<'a> {
     #[inline(always)]
     const fn fixed_2d(&self, pixel: [u32; 2], index: u32, pair: u32) -> [u32; 2] {
         match self.shipped {
+            // Samples ≥ 1 at up to 256 spp: both lookups on the table bytes.
+            Some(table) if index > 0 && self.levels <= 4 => {
+                let [x, y] = pixel;
+                let h = self.origin(pair);
+                let (cx0, cy0) = ((h as u32).wrapping_add(x), ((h >> 32) as u32).wrapping_add(y));
+                match self.levels {
+                    1 => later_shipped::<1>(table, x, y, cx0, cy0, index, h),
+                    2 => later_shipped::<2>(table, x, y, cx0, cy0, index, h),
+                    3 => later_shipped::<3>(table, x, y, cx0, cy0, index, h),
+                    _ => later_shipped::<4>(table, x, y, cx0, cy0, index, h),
+                }
+            }
             Some(table) => self.fixed_2d_with(&Ldbn::shipped(table), pixel, index, pair),
             None => self.fixed_2d_with(&self.ldbn, pixel, index, pair),
+        }
+    }
+
+    /// The mixed window origin of `pair`.
+    #[inline(always)]
+    const fn origin(&self, pair: u32) -> u64 {
+        if (pair as usize) < CACHED_PAIRS {
+            self.mixed[pair as usize]
+        } else {
+            pair_origin(self.seed, pair)
         }
     }
 
@@ -252,7 +274,7 @@ impl<'a> PixelSampler<'a> {
     const fn fixed_2d_with(&self, ldbn: &Ldbn<'a>, [x, y]: [u32; 2], index: u32, pair: u32) -> [u32; 2] {
         // One mix per window: the pair's coarse origin, and (index ≥ 1) the
         // fine one mixed from it.
-        let h = if (pair as usize) < CACHED_PAIRS { self.mixed[pair as usize] } else { pair_origin(self.seed, pair) };
+        let h = self.origin(pair);
         // Bits 7…0 never reach the f32 (to_f32 keeps 24 bits, and the fine
         // offsets are shifted right by l ≥ 1 below the l cell bits).
         let (cx0, cy0) = ((h as u32).wrapping_add(x), ((h >> 32) as u32).wrapping_add(y));
@@ -317,6 +339,40 @@ impl<'a> PixelSampler<'a> {
         let h = splitmix64(key ^ (((pixel[1] as u64) << 32) | pixel[0] as u64));
         Ok(to_f32(index.reverse_bits() ^ h as u32))
     }
+}
+
+/// [`PixelSampler::later`] on the shipped table shape (t = 128, m = 16) at
+/// L ≤ 4 levels, in scalars: sample 0's sub-cell and index's digits are
+/// both the top L bits of the nibbles of a byte (the table's, and
+/// [`DIGITS`]'), so one XOR of bytes gives the sub-cell, and the fine
+/// lookup is [`Ldbn::offsets_top`]'s, inlined. Same bits (tested against
+/// the general path).
+#[inline(always)]
+const fn later_shipped<const L: u32>(
+    table: &[u8; 1 << 14],
+    x: u32,
+    y: u32,
+    cx0: u32,
+    cy0: u32,
+    index: u32,
+    h: u64,
+) -> [u32; 2] {
+    // index < 4^L ≤ 256: its digits are DIGITS of its low byte.
+    let c = table[stratum(cx0, cy0)] as u32 ^ DIGITS[(index & 255) as usize] as u32;
+    let (cx, cy) = ((c & 0xff) >> (8 - L), (c & 15) >> (4 - L));
+    let f = h.rotate_left(29) ^ FINE;
+    let (fx, fy) = ((f as u32).wrapping_add((x << L) | cx), ((f >> 32) as u32).wrapping_add((y << L) | cy));
+    let b = table[stratum(fx, fy)] as u32;
+    let r = crate::ldbn::reverse_pair(fx & !15, fy & !15);
+    let (ox, oy) = (r[0] | ((b >> 4) << 28), r[1] | (b << 28));
+    [(cx << (32 - L)) | (ox >> L), (cy << (32 - L)) | (oy >> L)]
+}
+
+/// The byte of stratum (x, y) in a t = 128 table (below 2¹⁴, so no bounds
+/// check).
+#[inline(always)]
+const fn stratum(x: u32, y: u32) -> usize {
+    (((y & 127) << 7) | (x & 127)) as usize
 }
 
 #[cfg(test)]
