@@ -114,3 +114,15 @@ pub const fn splitmix64(mut z: u64) -> u64 {
     z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
     z ^ (z >> 31)
 }
+
+/// Word `k` of a GPU form's fixed-size table, 0 past its end. Every index
+/// the GPU forms compute is in range by construction; the test makes that
+/// visible to the compiler, so there is no panic path.
+#[inline]
+pub(crate) const fn gpu_word<const W: usize>(words: &[u32; W], k: u32) -> u32 {
+    if (k as usize) < W {
+        words[k as usize]
+    } else {
+        0
+    }
+}

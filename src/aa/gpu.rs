@@ -139,13 +139,7 @@ impl<const W: usize> GpuAa<W> {
 
     #[inline]
     const fn word(&self, k: u32) -> u32 {
-        // Every index below is in range by construction; the test makes
-        // that visible to the compiler, so there is no panic path.
-        if (k as usize) < W {
-            self.words[k as usize]
-        } else {
-            0
-        }
+        crate::parts::gpu_word(&self.words, k)
     }
 
     /// [`Aa::indices`] of grid point (x, y), each coordinate the (low,
