@@ -103,6 +103,7 @@ fn main() {
                 format!("aa --profile {base}{}", if ids.is_empty() { String::new() } else { format!(" --ids {ids}") })
             }
             format::SamplerKind::Art if name == "postopt" => "art-postopt".to_string(),
+            format::SamplerKind::Art if name == "multiclass" => "art-multiclass".to_string(),
             format::SamplerKind::Art => "art".to_string(),
         };
         format!("cargo run --release -p table-gen -- {args}")

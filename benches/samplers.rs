@@ -205,6 +205,26 @@ fn batched(c: &mut Criterion) {
             black_box(&buf);
         })
     });
+    // Multi-class ART (feature art-multiclass): 4 classes over 32×32 tiles,
+    // the same 4096 samples, into a buffer (class = index mod 4) and one
+    // class alone over 64×64 tiles.
+    #[cfg(feature = "art-multiclass")]
+    {
+        let mw = ArtWindow::new([1 << 20, 77], [32, 32]).unwrap();
+        g.throughput(Throughput::Elements(BATCH as u64));
+        g.bench_function(BenchmarkId::new("art_multiclass_4_classes", BATCH), |b| {
+            b.iter(|| {
+                art::MULTICLASS.fill(black_box(&mw), 4, &mut buf).unwrap();
+                black_box(&buf);
+            })
+        });
+        g.bench_function(BenchmarkId::new("art_multiclass_one_class_of_3", BATCH), |b| {
+            b.iter(|| {
+                art::MULTICLASS.fill_class(black_box(&tw), 3, 1, &mut buf).unwrap();
+                black_box(&buf);
+            })
+        });
+    }
     // Post-optimised ART (feature art-postopt): the same 4096 samples as
     // 32×32 tiles at 4 per tile, and the stipple density with
     // post-optimised leaves.

@@ -10,6 +10,7 @@ pub fn check(table: &Table) -> Result<(), String> {
         SamplerKind::Ldbn => check_ldbn(table),
         SamplerKind::Aa => check_aa(table),
         SamplerKind::Art if table.header.profile == "postopt" => check_art_postopt(table),
+        SamplerKind::Art if table.header.profile == "multiclass" => check_art_multiclass(table),
         SamplerKind::Art => check_art(table),
     }
 }
@@ -194,6 +195,30 @@ pub fn check_art_postopt(table: &Table) -> Result<(), String> {
     let loc = values(table, "locations", ElemType::U16)?;
     if loc.len() as i64 != n * n * 120 * 2 {
         return Err(format!("`locations` must hold {n}²·120 (x, y) pairs"));
+    }
+    Ok(())
+}
+
+/// Multi-class ART (`art-multiclass`): the 32×4 column-ID table of `ids`
+/// IDs, and `locations` holding, per ID pair, the K (x, y) pairs of u16 of
+/// each K = 2…`classes` in turn.
+pub fn check_art_multiclass(table: &Table) -> Result<(), String> {
+    let n = param(table, "ids")?;
+    if !(1..=255).contains(&n) {
+        return Err(format!("ids = {n} must be in 1..=255"));
+    }
+    let k = param(table, "classes")?;
+    if !(2..=8).contains(&k) {
+        return Err(format!("classes = {k} must be in 2..=8"));
+    }
+    let col = values(table, "column_ids", ElemType::U8)?;
+    if col.len() != 128 || col.iter().any(|&c| c >= n as u64 && c != 255) {
+        return Err("`column_ids` must hold 32×4 IDs below `ids` (255 for combinations that never occur)".into());
+    }
+    let slots = k * (k + 1) / 2 - 1;
+    let loc = values(table, "locations", ElemType::U16)?;
+    if loc.len() as i64 != n * n * slots * 2 {
+        return Err(format!("`locations` must hold {n}²·{slots} (x, y) pairs"));
     }
     Ok(())
 }

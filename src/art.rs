@@ -60,6 +60,9 @@ pub enum ArtError {
     /// A sample count per tile outside what a post-optimised table holds
     /// (1 to [`POSTOPT_COUNTS`]), or a total that no window reaches.
     CountOutOfRange,
+    /// A class count a multi-class table does not hold
+    /// ([`MultiClass::classes`]), or a class not below the count.
+    ClassOutOfRange,
 }
 
 impl core::fmt::Display for ArtError {
@@ -74,6 +77,9 @@ impl core::fmt::Display for ArtError {
             ArtError::TooDense => "the density's bound asks for more than 2^24 samples in one tile",
             ArtError::CountOutOfRange => {
                 "post-optimised ART holds 1 to 15 samples per tile, in windows of at most 2^31 tiles per side"
+            }
+            ArtError::ClassOutOfRange => {
+                "the multi-class table does not hold that many classes, or the class is not below the count"
             }
         })
     }
@@ -134,12 +140,8 @@ impl<'a> Art<'a> {
             }
             i += 1;
         }
-        i = 0;
-        while i < 128 {
-            if t.column_ids[i] as usize >= n && t.column_ids[i] != u8::MAX {
-                return Err(ArtError::BadId);
-            }
-            i += 1;
+        if let Err(e) = column_ids_valid(t.column_ids, n) {
+            return Err(e);
         }
         let mut p = 0;
         while p < n * n {
@@ -199,14 +201,7 @@ impl<'a> Art<'a> {
     /// parities and a lookup. Positions wrap modulo 2³².
     #[inline]
     pub fn column_id(&self, x: u32) -> usize {
-        let q = x >> 5;
-        let p = 2 * thue_morse(q.wrapping_sub(1) & (u32::MAX >> 5)) + thue_morse(q);
-        let id = self.t.column_ids.get((4 * (x & 31) + p) as usize).copied().unwrap_or(0) as usize;
-        if id < self.n {
-            id
-        } else {
-            0
-        }
+        column_id_in(self.t.column_ids, self.n, x)
     }
 
     /// Period of the periodic variant, in tiles (96 for the shipped table).
@@ -539,6 +534,36 @@ impl<'a> Art<'a> {
     }
 }
 
+/// The ID of column `x` by the 32×4 table of §5.3 (`[x mod 32][2·T(q−1) +
+/// T(q)]`, q = x/32): two parities and a lookup; 0 for an entry that
+/// names no ID below `n` (combinations that never occur).
+#[inline]
+fn column_id_in(table: &[u8], n: usize, x: u32) -> usize {
+    let q = x >> 5;
+    let p = 2 * thue_morse(q.wrapping_sub(1) & (u32::MAX >> 5)) + thue_morse(q);
+    let id = table.get((4 * (x & 31) + p) as usize).copied().unwrap_or(0) as usize;
+    if id < n {
+        id
+    } else {
+        0
+    }
+}
+
+/// Checks a 32×4 column-ID table: every entry an ID below `n`, or 255.
+const fn column_ids_valid(table: &[u8], n: usize) -> Result<(), ArtError> {
+    if table.len() != 128 {
+        return Err(ArtError::WrongLength);
+    }
+    let mut i = 0;
+    while i < 128 {
+        if table[i] as usize >= n && table[i] != u8::MAX {
+            return Err(ArtError::BadId);
+        }
+        i += 1;
+    }
+    Ok(())
+}
+
 /// Samples per tile a post-optimised table has locations for: 1 to 15
 /// (m − 1 for 4×4 subdivision; 16 is the next octave).
 pub const POSTOPT_COUNTS: u32 = 15;
@@ -810,6 +835,185 @@ fn clean(v: f64) -> f64 {
         0.0
     } else {
         v
+    }
+}
+
+/// Multi-class ART (thesis §5.4.2): K samples per tile, one of each class
+/// 0…K−1, such that every class alone and all K together are blue noise,
+/// for sampling where a few independent sample sets share one domain
+/// (area lights: one class per light, or per frame). A flat tiling of
+/// 15-letter Thue–Morse IDs (44 per axis), optimised on the 48×48 torus for
+/// each K of [`MultiClass::classes`]; locations are 16-bit fixed point in
+/// the tile. Table `art-multiclass` (feature `art-multiclass`, 70 KB, off
+/// by default).
+///
+/// ```
+/// # #[cfg(feature = "art-multiclass")] {
+/// use bluegrid::art::{ArtError, ArtWindow, MULTICLASS};
+/// // Three classes over 37×37 tiles: 4,107 samples, each with its class.
+/// let w = ArtWindow::new([0, 0], [37, 37]).unwrap();
+/// let mut per_class = [0usize; 3];
+/// let n = MULTICLASS.for_each(&w, 3, |p, class| {
+///     assert!(p[0] < 1.0 && p[1] < 1.0);
+///     per_class[class as usize] += 1;
+/// });
+/// assert_eq!(n, Ok(4107));
+/// assert_eq!(per_class, [1369; 3]);
+/// assert_eq!(MULTICLASS.for_each(&w, 9, |_, _| ()), Err(ArtError::ClassOutOfRange));
+/// # }
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct MultiClass<'a> {
+    column_ids: &'a [u8],
+    loc: &'a [u16],
+    n: usize,
+    max_classes: u32,
+}
+
+/// First location slot of K classes: K = 2 starts at 0, then 2, 5, 9, …
+const fn multiclass_slot(k: u32) -> usize {
+    (k * (k - 1) / 2 - 1) as usize
+}
+
+impl<'a> MultiClass<'a> {
+    /// Most classes a multi-class table may hold.
+    pub const MAX_CLASSES: u32 = 8;
+
+    /// The tables of `table-gen art-multiclass`: the 32×4 column-ID table of
+    /// `ids` IDs per axis, and `locations` (`[pair][slot][x, y]`, the K
+    /// locations of each K = 2…`max_classes` in turn, 16-bit fixed point).
+    pub const fn new(
+        column_ids: &'a [u8],
+        ids: usize,
+        max_classes: u32,
+        locations: &'a [u16],
+    ) -> Result<MultiClass<'a>, ArtError> {
+        if ids == 0 || ids > 255 || max_classes < 2 || max_classes > Self::MAX_CLASSES {
+            return Err(ArtError::WrongLength);
+        }
+        if let Err(e) = column_ids_valid(column_ids, ids) {
+            return Err(e);
+        }
+        if locations.len() != ids * ids * multiclass_slot(max_classes + 1) * 2 {
+            return Err(ArtError::WrongLength);
+        }
+        Ok(MultiClass { column_ids, loc: locations, n: ids, max_classes })
+    }
+
+    /// The class counts K the table holds (2 to 4 for the shipped table).
+    pub const fn classes(&self) -> core::ops::RangeInclusive<u32> {
+        2..=self.max_classes
+    }
+
+    /// IDs per axis (44 for the shipped table).
+    pub const fn ids_per_axis(&self) -> usize {
+        self.n
+    }
+
+    /// Bytes of tables read.
+    pub const fn table_bytes(&self) -> usize {
+        self.column_ids.len() + 2 * self.loc.len()
+    }
+
+    /// The ID of column (or row) `x` of the tiling, O(1) as
+    /// [`Art::column_id`]. Positions wrap modulo 2³².
+    #[inline]
+    pub fn column_id(&self, x: u32) -> usize {
+        column_id_in(self.column_ids, self.n, x)
+    }
+
+    /// The location of `class` among `k` classes in a tile with ID pair
+    /// `pair` (`row · N + col`), in the tile's [0, 1)² as 16-bit fixed
+    /// point; `None` unless k is in [`MultiClass::classes`], class < k and
+    /// the pair exists.
+    #[inline]
+    pub fn location(&self, pair: usize, k: u32, class: u32) -> Option<[u16; 2]> {
+        if k < 2 || k > self.max_classes || class >= k || pair >= self.n * self.n {
+            return None;
+        }
+        let at = pair * multiclass_slot(self.max_classes + 1) + multiclass_slot(k) + class as usize;
+        match self.loc.get(2 * at..2 * at + 2) {
+            Some(&[x, y]) => Some([x, y]),
+            _ => None,
+        }
+    }
+
+    fn check(&self, k: u32) -> Result<(), ArtError> {
+        if self.classes().contains(&k) {
+            Ok(())
+        } else {
+            Err(ArtError::ClassOutOfRange)
+        }
+    }
+
+    /// Every sample of the window's tiles at `k` classes: tiles row by row,
+    /// each tile's classes 0…k−1 in turn, as (position in the window's
+    /// [0, 1)², x by its width and y by its height; class). Returns how
+    /// many it emitted, the window's tiles times k.
+    pub fn for_each(&self, w: &ArtWindow, k: u32, mut f: impl FnMut([f32; 2], u32)) -> Result<u64, ArtError> {
+        self.check(k)?;
+        for j in 0..w.size[1] {
+            let row = self.column_id(w.origin[1].wrapping_add(j)) * self.n;
+            for i in 0..w.size[0] {
+                let pair = row + self.column_id(w.origin[0].wrapping_add(i));
+                for c in 0..k {
+                    f(self.point(w, pair, i, j, k, c), c);
+                }
+            }
+        }
+        Ok(w.tiles().saturating_mul(k as u64))
+    }
+
+    #[inline]
+    fn point(&self, w: &ArtWindow, pair: usize, i: u32, j: u32, k: u32, class: u32) -> [f32; 2] {
+        let [x, y] = self.location(pair, k, class).unwrap_or([0, 0]);
+        crate::ldbn::point_f32(&w.grid, i, j, [(x as u32) << 16, (y as u32) << 16])
+    }
+
+    /// As [`MultiClass::for_each`] into a buffer: sample s has class
+    /// s mod k. Returns how many were written (it stops when `out` is full).
+    ///
+    /// ```
+    /// # #[cfg(feature = "art-multiclass")] {
+    /// use bluegrid::art::{ArtWindow, MULTICLASS};
+    /// let w = ArtWindow::new([u32::MAX - 3, 9], [8, 8]).unwrap();
+    /// let mut pts = [[0.0f32; 2]; 8 * 8 * 4];
+    /// assert_eq!(MULTICLASS.fill(&w, 4, &mut pts), Ok(256));
+    /// let mut class2 = [[0.0f32; 2]; 64];
+    /// assert_eq!(MULTICLASS.fill_class(&w, 4, 2, &mut class2), Ok(64));
+    /// assert_eq!(class2[5], pts[4 * 5 + 2]);
+    /// # }
+    /// ```
+    pub fn fill(&self, w: &ArtWindow, k: u32, out: &mut [[f32; 2]]) -> Result<usize, ArtError> {
+        self.check(k)?;
+        let mut slots = out.iter_mut();
+        let mut written = 0;
+        for j in 0..w.size[1] {
+            let row = self.column_id(w.origin[1].wrapping_add(j)) * self.n;
+            for i in 0..w.size[0] {
+                let pair = row + self.column_id(w.origin[0].wrapping_add(i));
+                for c in 0..k {
+                    let Some(slot) = slots.next() else { return Ok(written) };
+                    *slot = self.point(w, pair, i, j, k, c);
+                    written += 1;
+                }
+            }
+        }
+        Ok(written)
+    }
+
+    /// The samples of one class among `k`: one per tile, row by row (what
+    /// [`MultiClass::fill`] writes at every k-th slot from `class`).
+    pub fn fill_class(&self, w: &ArtWindow, k: u32, class: u32, out: &mut [[f32; 2]]) -> Result<usize, ArtError> {
+        self.check(k)?;
+        if class >= k {
+            return Err(ArtError::ClassOutOfRange);
+        }
+        Ok(crate::ldbn::fill_offsets(&w.grid, out, |x, y| {
+            let pair = self.column_id(y) * self.n + self.column_id(x);
+            let [u, v] = self.location(pair, k, class).unwrap_or([0, 0]);
+            [(u as u32) << 16, (v as u32) << 16]
+        }))
     }
 }
 
@@ -1118,4 +1322,20 @@ table_profile!(
     POSTOPT: PostOpt<'static>,
     art_postopt,
     "Post-optimised ART (§5.6.2) over `LLOYDFPO`: own locations for 1 to 15 samples per tile (table `tables/art-postopt.bin`, feature `art-postopt`, which enables `art-lloydfpo`)."
+);
+
+// Unused when the multi-class table is not enabled.
+#[allow(unused_macros)]
+macro_rules! multiclass_from_tables {
+    ($t:ident) => {
+        MultiClass::new(&$t::COLUMN_IDS, $t::IDS as usize, $t::CLASSES as u32, &$t::LOCATIONS)
+    };
+}
+
+table_profile!(
+    multiclass_from_tables,
+    "art-multiclass",
+    MULTICLASS: MultiClass<'static>,
+    art_multiclass,
+    "Multi-class ART (§5.4.2): 2 to 4 classes over 44×44 ID pairs (table `tables/art-multiclass.bin`, feature `art-multiclass`)."
 );

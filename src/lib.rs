@@ -74,8 +74,9 @@
 //! Each baked table is a Cargo feature named `<sampler>-<profile>`
 //! (`ldbn-balanced`, `ldbn-balanced64`, `ldbn-step`, `ldbn-pushpull`,
 //! `ldbn-lloydfpo`, `aa-pushpull`, `aa-fpo`, `aa-step`, `art-lloydfpo` by
-//! default; `aa-fpo16`, `aa-fpo32`, `aa-fpo128` and `art-postopt`, the
-//! 1.9 MB post-optimised ART of §5.6.2, on request). With
+//! default; `aa-fpo16`, `aa-fpo32`, `aa-fpo128`, `art-postopt`, the
+//! 1.9 MB post-optimised ART of §5.6.2, and `art-multiclass`, the 70 KB
+//! multi-class ART of §5.4.2, on request). With
 //! `default-features = false` and one feature, a build
 //! carries exactly that table; [`tables::COMPILED_TABLES`] lists them.
 //!

@@ -370,13 +370,129 @@ fn multiclass_optimisation_makes_each_class_and_the_union_blue_noise() {
         }
         v
     };
-    let start = optimise_multiclass(&env, 2, 0, 4, |_, _| {}).unwrap();
-    let done = optimise_multiclass(&env, 2, 30, 4, |_, _| {}).unwrap();
+    let start = optimise_multiclass(&env, 2, 0, 4, None, |_, _| {}).unwrap().0;
+    let done = optimise_multiclass(&env, 2, 30, 4, None, |_, _| {}).unwrap().0;
     assert!(done.loc.iter().all(|u| (0.0..1.0).contains(&u[0]) && (0.0..1.0).contains(&u[1])));
     for class in [Some(0), Some(1), None] {
         let (a, b) =
             (Quality::of(&torus(&start, class), true).unwrap(), Quality::of(&torus(&done, class), true).unwrap());
         assert!(b.dmin > a.dmin + 0.2 && b.nu_eff > a.nu_eff + 0.2, "{class:?}: {a:?} -> {b:?}");
     }
-    assert_eq!(done, optimise_multiclass(&env, 2, 30, 4, |_, _| {}).unwrap());
+    assert_eq!(done, optimise_multiclass(&env, 2, 30, 4, None, |_, _| {}).unwrap().0);
+}
+
+/// The spacing repair (`repair_multiclass`) on the small torus, measured
+/// independently on the torus: after it, no two samples of a class are
+/// closer than the class target and no two samples at all closer than the
+/// union target (it reports no miss); a sample that met both targets before
+/// it never moved (here the guarded sweeps suffice); and the whole run,
+/// encoded, is the same bytes twice.
+#[test]
+fn the_multiclass_repair_meets_its_targets_and_moves_only_what_missed() {
+    use table_gen::samplers::art::{
+        encode_multiclass, optimise_multiclass, repair_multiclass, Environment, MultiClassSet, RepairTargets,
+    };
+    const R: f64 = 1.074_569_931_823_542;
+    let env = Environment::new(3, 12).unwrap();
+    let p = 12usize;
+    // For each sample: its nearest same-class and any-class distance on the
+    // torus, in tiles.
+    let nearest = |set: &MultiClassSet| -> Vec<[f64; 2]> {
+        let pos = |x: usize, y: usize, c: usize| {
+            let u = set.loc[env.pair(env.col[x % p], env.col[y % p]) * set.k + c];
+            [x as f64 + u[0], y as f64 + u[1]]
+        };
+        let mut out = vec![[f64::INFINITY; 2]; set.loc.len()];
+        for y in 0..p {
+            for x in 0..p {
+                for c in 0..set.k {
+                    let a = pos(x, y, c);
+                    let g = env.pair(env.col[x], env.col[y]) * set.k + c;
+                    for (dx, dy) in (0..9).map(|i| (i % 3, i / 3)) {
+                        for c2 in 0..set.k {
+                            if dx == 1 && dy == 1 && c2 == c {
+                                continue;
+                            }
+                            let b = pos(x + p + dx - 1, y + p + dy - 1, c2);
+                            let b = [b[0] - p as f64, b[1] - p as f64];
+                            let d = ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt();
+                            out[g][1] = out[g][1].min(d);
+                            if c2 == c {
+                                out[g][0] = out[g][0].min(d);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        out
+    };
+    let t = RepairTargets { class: 0.7, union: 0.6 };
+    for k in 2..=4usize {
+        let (before, _) = optimise_multiclass(&env, k, 3, 5, None, |_, _| {}).unwrap();
+        let ok = |d: [f64; 2]| d[0] >= t.class * R && d[1] >= t.union * R / (k as f64).sqrt();
+        let pre = nearest(&before);
+        let missed_before = pre.iter().filter(|&&d| !ok(d)).count();
+        assert!(missed_before > 0, "k = {k}: the start must need a repair for the test to mean anything");
+        let mut after = before.clone();
+        let missed = repair_multiclass(&env, &mut after, t, 20, 9);
+        let post = nearest(&after);
+        assert_eq!(missed, post.iter().filter(|&&d| !ok(d)).count(), "k = {k}: the reported misses");
+        assert_eq!(missed, 0, "k = {k}: {missed_before} samples missed before, {missed} after");
+        for (g, &d) in pre.iter().enumerate() {
+            if ok(d) {
+                assert_eq!(before.loc[g], after.loc[g], "k = {k}: sample {g} kept its targets and must stay");
+            }
+        }
+    }
+    let run = || {
+        let sets: Vec<MultiClassSet> =
+            (2..=4).map(|k| optimise_multiclass(&env, k, 4, 2, Some(t), |_, _| {}).unwrap().0).collect();
+        encode_multiclass(&env, &sets, 4, 2, Some(t)).unwrap()
+    };
+    assert_eq!(run(), run(), "same seed, same table bytes");
+}
+
+/// The shipped multi-class table meets issue 14's goals for K = 3 at about
+/// 4,096 points (37×37 tiles), in the plane, at origins near 0, the middle
+/// and the 2³² wrap: every class ν_eff ≥ 0.80 and dmin ≥ 0.55, the union
+/// ν_eff ≥ 0.75; every class of K = 2 and 4 is blue noise too (ν_eff ≥ 0.80).
+#[test]
+fn shipped_multiclass_table_meets_the_goals() {
+    use table_gen::samplers::art::{multiclass_points, multiclass_quality, MultiClassTables};
+    let tables = MultiClassTables::shipped().unwrap();
+    let mc = tables.sampler().unwrap();
+    assert_eq!(mc.classes(), 2..=4);
+    for seed in [0u64, 3, 0x9e37_79b9] {
+        for k in mc.classes() {
+            let pts = multiclass_points(&mc, 4096, k, seed).unwrap();
+            assert!(pts.len().abs_diff(4096) * 50 <= 4096, "k = {k}: {} samples", pts.len());
+            let (union, per) = multiclass_quality(&pts, k).unwrap();
+            for (c, q) in per.iter().enumerate() {
+                assert!(q.nu_eff >= 0.80, "seed {seed} k = {k} class {c}: {q:?}");
+                if k == 3 {
+                    assert!(q.dmin >= 0.55, "seed {seed} class {c}: {q:?}");
+                }
+            }
+            if k == 3 {
+                assert!(union.nu_eff >= 0.75, "seed {seed}: union {union:?}");
+            }
+        }
+    }
+}
+
+/// `table-gen art-multiclass` reproduces the shipped table byte for byte
+/// (about 2 minutes), so not in CI; run with `--ignored`.
+#[test]
+#[ignore]
+fn regenerating_the_multiclass_table_is_bit_for_bit() {
+    use table_gen::samplers::art::*;
+    let env = Environment::new(MULTICLASS_ID_BITS, MULTICLASS_PERIOD).unwrap();
+    let sets: Vec<MultiClassSet> = CLASS_COUNTS
+        .iter()
+        .map(|&k| optimise_multiclass(&env, k, MULTICLASS_ITERATIONS, 1, Some(REPAIR), |_, _| {}).unwrap().0)
+        .collect();
+    let bytes = encode_multiclass(&env, &sets, MULTICLASS_ITERATIONS, 1, Some(REPAIR)).unwrap();
+    let shipped = std::fs::read(format!("{}/../tables/art-multiclass.bin", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    assert!(bytes == shipped, "`table-gen art-multiclass` no longer reproduces tables/art-multiclass.bin");
 }

@@ -83,6 +83,33 @@ fn points_refuses_absurd_counts_for_every_sampler() {
     assert!(r.stderr.contains("961") && r.stderr.contains("1024"), "{}", r.stderr);
 }
 
+/// `points art-multiclass` prints `x y class`: about N samples over a
+/// square of tiles, every class equally often, in the unit square; class
+/// counts the table does not hold and `--classes` elsewhere are refused.
+#[test]
+fn points_art_multiclass_prints_each_sample_with_its_class() {
+    // (Small outputs: `run` reads stdout only once the process exits.)
+    for (args, lines, k) in [(&["--n", "600"][..], 588usize, 3usize), (&["--n", "100", "--classes", "2"], 98, 2)] {
+        let mut a = vec!["points", "art-multiclass"];
+        a.extend(args);
+        let r = run(&a, Duration::from_secs(10));
+        assert_eq!(r.code, Some(0), "{}", r.stderr);
+        let mut per = vec![0usize; k];
+        for line in r.stdout.lines() {
+            let f: Vec<&str> = line.split(' ').collect();
+            assert_eq!(f.len(), 3, "{line:?}");
+            let (x, y, c): (f64, f64, usize) = (f[0].parse().unwrap(), f[1].parse().unwrap(), f[2].parse().unwrap());
+            assert!((0.0..1.0).contains(&x) && (0.0..1.0).contains(&y), "{line:?}");
+            per[c] += 1;
+        }
+        assert_eq!(per, vec![lines / k; k], "{args:?}");
+    }
+    for k in ["0", "1", "5", "-1", "NaN"] {
+        refused(&["points", "art-multiclass", "--classes", k]);
+    }
+    refused(&["points", "art", "--classes", "3"]);
+}
+
 #[test]
 fn pushpull_refuses_absurd_parameters() {
     let out = format!("{}/p.txt", scratch("pushpull"));
@@ -134,6 +161,12 @@ fn table_builders_refuse_absurd_parameters() {
         &["aa", "--profile", "bogus"],
         &["art", "--iterations", "1000000000"],
         &["art", "--ids-bits", "1000"],
+        &["art-multiclass", "--iterations", "1000000"],
+        &["art-multiclass", "--class-target", "1"],
+        &["art-multiclass", "--class-target", "-1"],
+        &["art-multiclass", "--class-target", "NaN"],
+        &["art-multiclass", "--union-target", "inf"],
+        &["art-multiclass", "--union-target", "1e12"],
     ] {
         let mut a = args.to_vec();
         a.extend(["--out-dir", d]);
@@ -261,12 +294,14 @@ fn wgsl_and_gpu_points_refuse_what_has_no_gpu_path() {
     for args in [
         &["wgsl", "art-adaptive"][..],
         &["wgsl", "art-postopt"],
+        &["wgsl", "art-multiclass"],
         &["wgsl", "nope"],
         &["wgsl", "ldbn", "--group", "4"],
         &["wgsl", "ldbn", "--binding", "1000"],
         &["wgsl", "ldbn", "--group", "-1"],
         &["gpu-points", "art-adaptive", "--n", "16"],
         &["gpu-points", "art-postopt", "--n", "16"],
+        &["gpu-points", "art-multiclass", "--n", "16"],
         &["gpu-points", "aa", "--n", "0"],
         &["gpu-points", "aa-nope", "--n", "16"],
         &["wgsl", "ldbn-hashed", "--words", "/tmp/never-written.bin"],

@@ -19,6 +19,7 @@ const _: () = assert!(
             + cfg!(feature = "aa") as usize
             + cfg!(feature = "aa-fpo") as usize
             + cfg!(feature = "art") as usize
+            + cfg!(feature = "art-multiclass") as usize
 );
 
 /// A caller's buffer, as C passes it; empty for a null pointer.
@@ -282,6 +283,40 @@ mod aa {
         let Some(p) = g_.window_point(w, g[0], g[1]) else { return false };
         *out = [d[0] as f32, d[1] as f32, p[0], p[1]];
         true
+    }
+}
+
+#[cfg(feature = "art-multiclass")]
+mod art_multiclass {
+    use super::buffer;
+    use bluegrid::art::{ArtWindow, MULTICLASS};
+
+    /// Multi-class sampling: all k classes into a buffer, one class alone,
+    /// and the callback that reports classes (its count of class 0 is
+    /// returned when `class` is k).
+    #[no_mangle]
+    #[allow(clippy::too_many_arguments)]
+    pub extern "C" fn bluegrid_art_multiclass(
+        x: u32,
+        y: u32,
+        w: u32,
+        h: u32,
+        k: u32,
+        class: u32,
+        out: *mut [f32; 2],
+        len: usize,
+    ) -> usize {
+        let Ok(win) = ArtWindow::new([x, y], [w, h]) else { return 0 };
+        let buf = buffer(out, len);
+        if class == k {
+            let mut zero = 0usize;
+            return match MULTICLASS.for_each(&win, k, |_, c| zero += (c == 0) as usize) {
+                Ok(_) => zero,
+                Err(_) => 0,
+            };
+        }
+        let r = if class < k { MULTICLASS.fill_class(&win, k, class, buf) } else { MULTICLASS.fill(&win, k, buf) };
+        r.unwrap_or(0)
     }
 }
 

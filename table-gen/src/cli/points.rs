@@ -25,6 +25,10 @@ pub struct PointsArgs {
     /// is N; the count is then about N).
     #[arg(long, default_value = "ramp")]
     density: String,
+    /// Classes of `art-multiclass` (2..=4; default 3): prints `x y class`,
+    /// about N samples over a square of tiles.
+    #[arg(long)]
+    classes: Option<u32>,
 }
 
 /// Prints the points (or the sampler list).
@@ -34,8 +38,24 @@ pub fn run(a: PointsArgs) -> Result<(), String> {
         return Ok(());
     }
     let name = a.sampler.unwrap_or_default();
-    let pts = samplers::generate_with(&name, a.n, a.seed, &a.density)?;
+    let text = if name == "art-multiclass" {
+        let max = samplers::max_points(&name);
+        if a.n == 0 || a.n > max {
+            return Err(format!("--n must be in 1..={max} for {name}, got {}", a.n));
+        }
+        let k = a.classes.unwrap_or(samplers::MULTICLASS_DEFAULT);
+        let mut s = String::new();
+        for (p, c) in samplers::multiclass_points(a.n, k, a.seed)? {
+            use std::fmt::Write as _;
+            let _ = writeln!(s, "{} {} {c}", p[0], p[1]);
+        }
+        s
+    } else if a.classes.is_some() {
+        return Err(format!("--classes applies to art-multiclass only, not {name}"));
+    } else {
+        pointset::format_points(&samplers::generate_with(&name, a.n, a.seed, &a.density)?)
+    };
     let mut out = std::io::BufWriter::new(std::io::stdout().lock());
-    out.write_all(pointset::format_points(&pts).as_bytes()).map_err(|e| e.to_string())?;
+    out.write_all(text.as_bytes()).map_err(|e| e.to_string())?;
     out.flush().map_err(|e| e.to_string())
 }

@@ -121,9 +121,23 @@ pub struct ArtMulticlassArgs {
     /// all classes (at most 1000).
     #[arg(long, default_value_t = crate::samplers::art::MULTICLASS_ITERATIONS)]
     iterations: usize,
+    /// Same-class spacing the final repair aims for, in units of one
+    /// class's r_max (0..1; 0 turns the repair off).
+    #[arg(long, default_value_t = crate::samplers::art::REPAIR.class)]
+    class_target: f64,
+    /// Spacing between any two samples the repair aims for, in units of the
+    /// union's r_max (0..1).
+    #[arg(long, default_value_t = crate::samplers::art::REPAIR.union)]
+    union_target: f64,
     /// Seed.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// Output folder.
+    #[arg(long, default_value = "tables")]
+    out_dir: PathBuf,
+    /// Measure and print, do not write the table.
+    #[arg(long)]
+    dry_run: bool,
 }
 
 /// Arguments of `table-gen ldbn-trade`.
@@ -329,42 +343,60 @@ pub fn art_postopt(a: ArtPostoptArgs) -> Result<(), String> {
 }
 
 /// `table-gen art-multiclass`: multi-class ART (§5.4.2) for 2, 3 and 4
-/// classes, optimised and measured (per class and union, about 4,096
-/// points). It writes no table yet: the runtime for it is not built.
+/// classes, optimised, repaired, measured (per class and union, about
+/// 4,096 points, from the encoded table) and written to
+/// `tables/art-multiclass.bin`.
 pub fn art_multiclass(a: ArtMulticlassArgs) -> Result<(), String> {
     use crate::samplers::art;
-    let ArtMulticlassArgs { iterations, seed } = a;
+    let ArtMulticlassArgs { iterations, class_target, union_target, seed, out_dir, dry_run } = a;
     in_range("iterations", iterations, 0, 1000)?;
+    for (name, v) in [("class-target", class_target), ("union-target", union_target)] {
+        if !(0.0..1.0).contains(&v) {
+            return Err(format!("--{name} must be in [0, 1), got {v}"));
+        }
+    }
+    let targets = (class_target > 0.0 || union_target > 0.0)
+        .then_some(art::RepairTargets { class: class_target, union: union_target });
     let env = art::Environment::new(art::MULTICLASS_ID_BITS, art::MULTICLASS_PERIOD)?;
-    let table = art::column_id_table(&env.ids)?;
-    let column = |x: u32| art::column_id_fast(&table, x) as usize;
     let bar = bar(
         (iterations * art::CLASS_COUNTS.len()) as u64,
         "{bar:30} {pos}/{len} iterations (2, 3, 4 classes): Lloyd–FPO per class, then over all [{elapsed}]",
     );
     let t = std::time::Instant::now();
-    let mut sets = Vec::new();
+    let (mut sets, mut missed) = (Vec::new(), Vec::new());
     for (n, &k) in art::CLASS_COUNTS.iter().enumerate() {
-        sets.push(art::optimise_multiclass(&env, k, iterations, seed, |i, _| {
+        let (set, m) = art::optimise_multiclass(&env, k, iterations, seed, targets, |i, _| {
             bar.set_position((n * iterations + i) as u64)
-        })?);
+        })?;
+        sets.push(set);
+        missed.push(m.to_string());
     }
     bar.finish_and_clear();
     eprintln!("{} IDs per axis, {} iterations in {:.1} s", env.per_axis(), iterations, t.elapsed().as_secs_f64());
-    for set in &sets {
-        let side = ((4096.0 / set.k as f64).sqrt().round() as u32).max(1);
-        let pts = art::multiclass_window(column, env.per_axis(), set, side, [0, 0]);
-        let all: Vec<_> = pts.iter().map(|p| p.0).collect();
-        let u = eval::Quality::of(&all, false)?;
-        let mut line =
-            format!("K = {}: {} points, union nu_eff/dmin {:.3}/{:.3}; classes", set.k, all.len(), u.nu_eff, u.dmin);
-        for c in 0..set.k {
-            let one: Vec<_> = pts.iter().filter(|p| p.1 == c).map(|p| p.0).collect();
-            let q = eval::Quality::of(&one, false)?;
-            line += &format!(" {:.3}/{:.3}", q.nu_eff, q.dmin);
-        }
-        eprintln!("{line}");
+    if let Some(t) = targets {
+        eprintln!(
+            "repair to {:.2} (class) / {:.2} (union) r_max: {} samples still miss a target (K = 2, 3, 4)",
+            t.class,
+            t.union,
+            missed.join(", ")
+        );
     }
+    let bytes = art::encode_multiclass(&env, &sets, iterations, seed, targets)?;
+    let tables = art::MultiClassTables::from_bytes(&bytes)?;
+    let mc = tables.sampler()?;
+    eprintln!("{} bytes of tables; nu_eff/dmin in the plane, about 4,096 points at the origin:", mc.table_bytes());
+    for k in mc.classes() {
+        let pts = art::multiclass_points(&mc, 4096, k, 0)?;
+        let (u, per) = art::multiclass_quality(&pts, k)?;
+        let classes: Vec<String> = per.iter().map(|q| format!("{:.3}/{:.3}", q.nu_eff, q.dmin)).collect();
+        eprintln!("K = {k}: {} points, union {:.3}/{:.3}; classes {}", pts.len(), u.nu_eff, u.dmin, classes.join(" "));
+    }
+    if dry_run {
+        return Ok(());
+    }
+    let path = out_dir.join("art-multiclass.bin");
+    write_file(&path, bytes)?;
+    println!("wrote {}", path.display());
     Ok(())
 }
 

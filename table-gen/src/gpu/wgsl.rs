@@ -74,6 +74,9 @@ pub fn profile_table(name: &str) -> Result<Ldbn<'static>, String> {
         "art-adaptive" | "art-postopt" => {
             format!("{name} has no GPU path yet (it walks a density in f64; art and art-progressive have one)")
         }
+        "art-multiclass" => {
+            format!("{name} has no GPU path yet (its 16-bit class locations have no module; art has one)")
+        }
         _ => format!("no GPU path for {name:?}; profiles with one: {}", PROFILES.join(", ")),
     })
 }

@@ -26,7 +26,7 @@ pub fn names() -> Vec<&'static str> {
         "ldbn-hashed",
     ]);
     v.extend(AA_SAMPLERS);
-    v.extend(["art", "art-progressive", "art-adaptive", "art-postopt"]);
+    v.extend(["art", "art-progressive", "art-adaptive", "art-postopt", "art-multiclass"]);
     v
 }
 
@@ -42,8 +42,25 @@ fn art_points(name: &str, n: usize, seed: u64, density: &str) -> Result<Vec<Poin
             let post = bluegrid::art::PostOpt::new(a, &loc).map_err(|e| e.to_string())?;
             crate::samplers::art::postopt_points(&post, n, seed)
         }
+        "art-multiclass" => Ok(multiclass_points(n, MULTICLASS_DEFAULT, seed)?.into_iter().map(|p| p.0).collect()),
         _ => crate::samplers::art::adaptive_points(&a, n, seed, crate::samplers::art::DensityKind::parse(density)?),
     }
+}
+
+/// Classes of `art-multiclass` where a caller names none (the K).
+pub const MULTICLASS_DEFAULT: u32 = 3;
+
+/// About `n` samples of multi-class ART with `k` classes (a square window
+/// of round(√(n/k)) tiles at the seed's origin), each with its class.
+pub fn multiclass_points(n: usize, k: u32, seed: u64) -> Result<Vec<(Point, u32)>, String> {
+    let tables = crate::samplers::art::MultiClassTables::shipped()?;
+    let mc = tables.sampler()?;
+    if !mc.classes().contains(&k) {
+        let r = mc.classes();
+        let (lo, hi) = (*r.start(), *r.end());
+        return Err(format!("--classes must be in {lo}..={hi} for art-multiclass, got {k}"));
+    }
+    crate::samplers::art::multiclass_points(&mc, n, k, seed)
 }
 
 /// AA Patterns: the plain pattern and one sampler per table in `tables/`.
@@ -208,7 +225,9 @@ pub fn generate_with(name: &str, n: usize, seed: u64, density: &str) -> Result<V
         "fast-poisson" => fast_poisson_points(n, seed),
         _ if name == "ldbn" || name.starts_with("ldbn-") => ldbn_points(name, n, seed),
         _ if name == "aa" || name.starts_with("aa-") => aa_points(name, n, seed),
-        "art" | "art-progressive" | "art-adaptive" | "art-postopt" => art_points(name, n, seed, density),
+        "art" | "art-progressive" | "art-adaptive" | "art-postopt" | "art-multiclass" => {
+            art_points(name, n, seed, density)
+        }
         _ => peers::generate(name, n, seed),
     }
 }

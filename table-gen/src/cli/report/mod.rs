@@ -291,6 +291,11 @@ pub fn run(opts: &ReportOptions, show_progress: bool) -> Result<PathBuf, String>
         crate::samplers::art::study_markdown(opts.seed.max(3), opts.full, Some(&opts.out.join("art-ranking.png")))?
     );
     let art = art + &crate::samplers::art::postopt_markdown(opts.seed.max(3), Some(&opts.out.join("art-postopt.png")))?;
+    let art = art
+        + &crate::samplers::art::multiclass_markdown(
+            opts.seed.max(3),
+            Some(&opts.out.join("art-multiclass-classes.png")),
+        )?;
     section("ART study", &mut t);
     bar.finish_and_clear();
 
