@@ -1009,10 +1009,14 @@ impl<'a> MultiClass<'a> {
         if class >= k {
             return Err(ArtError::ClassOutOfRange);
         }
+        // k and class are checked: per point only the pair's slot remains.
+        let (stride, first) = (multiclass_slot(self.max_classes + 1), multiclass_slot(k) + class as usize);
         Ok(crate::ldbn::fill_offsets(&w.grid, out, |x, y| {
-            let pair = self.column_id(y) * self.n + self.column_id(x);
-            let [u, v] = self.location(pair, k, class).unwrap_or([0, 0]);
-            [(u as u32) << 16, (v as u32) << 16]
+            let at = 2 * ((self.column_id(y) * self.n + self.column_id(x)) * stride + first);
+            match self.loc.get(at..at + 2) {
+                Some(&[u, v]) => [(u as u32) << 16, (v as u32) << 16],
+                _ => [0, 0],
+            }
         }))
     }
 }
