@@ -847,6 +847,13 @@ fn clean(v: f64) -> f64 {
 /// the tile. Table `art-multiclass` (feature `art-multiclass`, 70 KB, off
 /// by default).
 ///
+/// Spacing: the table's repair gives samples of one class at least
+/// 0.70 r_max between them and any two samples 0.60 r_max (r_max of one
+/// sample per tile, and of K per tile), on the torus that holds every 3×3
+/// neighbourhood of tiles the plane can produce. After the 16-bit rounding
+/// `tests/art_multiclass.rs` checks 0.69 and 0.59 over 48×48 tiles at five
+/// extreme origins, the 2³² wrap among them.
+///
 /// ```
 /// # #[cfg(feature = "art-multiclass")] {
 /// use bluegrid::art::{ArtError, ArtWindow, MULTICLASS};

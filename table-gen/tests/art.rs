@@ -243,7 +243,8 @@ fn a_table_whose_child_orders_are_not_permutations_fails_the_check() {
 fn post_optimisation_improves_every_count_on_a_small_torus() {
     use table_gen::analysis::eval::Quality;
     use table_gen::samplers::art::{
-        optimise, pack_order, post_optimise, progressive_start, slot, Coherence, Environment, COHERENCE, COUNTS, SLOTS,
+        optimise, pack_order, post_optimise, progressive_start, repair_postopt, slot, Coherence, Environment,
+        COHERENCE, COUNTS, SLOTS,
     };
     let env = Environment::new(3, 12).unwrap();
     let t = optimise(env.clone(), 3, 2, 5, |_, _| {}).unwrap();
@@ -286,13 +287,26 @@ fn post_optimisation_improves_every_count_on_a_small_torus() {
     };
     let loose = post_optimise(&env, &t.points, &order, 6, Coherence { sigma: 1.0, blend: 0.0 }, 9, |_, _| {}).unwrap();
     assert!(spread(&post.loc) < spread(&loose.loc), "coherence should keep locations closer across counts");
+    // The spacing repair: every count reaches 0.70 r_max on the torus, one
+    // per tile stays uniform ART, and the spectra stay where they were.
+    let mut repaired = post.clone();
+    assert_eq!(repair_postopt(&env, &mut repaired, 0.70, 9), 0);
+    assert_ne!(repaired, post, "the small torus must need a repair for this to mean anything");
+    for p in 0..t.points.len() {
+        assert_eq!(repaired.loc[p * SLOTS + slot(1, 0)], post.loc[p * SLOTS + slot(1, 0)]);
+    }
+    for k in 2..=COUNTS {
+        let (a, b) =
+            (Quality::of(&torus(&post.loc, k), true).unwrap(), Quality::of(&torus(&repaired.loc, k), true).unwrap());
+        assert!(b.dmin >= 0.699 && b.nu_eff > a.nu_eff - 0.05, "k = {k}: {a:?} -> {b:?}");
+    }
 }
 
 /// The shipped post-optimised table against issue 14's goal: ν_eff ≥ 0.80
 /// and dmin ≥ 0.60 at 1,000, 2,000, 3,000 and 10,000 samples (through
-/// `PostOpt::plan`, within 2%; mean of 8 origins), and ν_eff ≥ 0.80 at
-/// every count per tile, 0.15 above progressive; it belongs to the shipped
-/// tile set.
+/// `PostOpt::plan`, within 2%), here dmin ≥ 0.65 at each of 8 origins; and
+/// at every count per tile ν_eff ≥ 0.80, 0.15 above progressive, with
+/// dmin ≥ 0.65; it belongs to the shipped tile set.
 #[test]
 fn shipped_post_optimised_table_meets_the_goals() {
     use table_gen::analysis::eval::Quality;
@@ -304,18 +318,16 @@ fn shipped_post_optimised_table_meets_the_goals() {
     let mut other = l.clone();
     other.checksum ^= 1;
     assert!(load_postopt(&other).unwrap_err().contains("another art-lloydfpo"), "a foreign base is refused");
-    // The mean over 8 window origins: one closest pair decides a window's
-    // dmin (at 1,000 it ranges 0.59–0.70 over these origins).
+    // At each of 8 window origins (before the spacing repair, a window's
+    // one closest pair put 1,000 at 0.59–0.70 over these origins; the
+    // repair gives every count 0.70 r_max).
     for n in [1000usize, 2000, 3000, 10000] {
-        let (mut nu, mut dmin) = (0.0, 0.0);
         for seed in 1..=8 {
             let pts = postopt_points(&post, n, seed).unwrap();
             assert!(pts.len().abs_diff(n) * 50 <= n, "{n}: drew {}", pts.len());
             let q = Quality::of(&pts, false).unwrap();
-            nu += q.nu_eff / 8.0;
-            dmin += q.dmin / 8.0;
+            assert!(q.nu_eff >= 0.80 && q.dmin >= 0.65, "{n} at origin {seed}: {q:?}");
         }
-        assert!(nu >= 0.80 && dmin >= 0.60, "{n}: mean nu_eff {nu} dmin {dmin}");
     }
     for k in 2..=COUNTS as u32 {
         let w = bluegrid::art::ArtWindow::new([7, 9], [24, 24]).unwrap();
@@ -324,9 +336,8 @@ fn shipped_post_optimised_table_meets_the_goals() {
         let pts: Vec<[f64; 2]> = out.iter().map(|p| [p[0] as f64, p[1] as f64]).collect();
         let (q, pr) = (Quality::of(&pts, false).unwrap(), Quality::of(&per_tile_points(&a, k, 24, 3), false).unwrap());
         assert!(
-            q.nu_eff >= 0.80 && q.nu_eff > pr.nu_eff + 0.15,
-            "k = {k}: nu_eff {} (progressive {})",
-            q.nu_eff,
+            q.nu_eff >= 0.80 && q.nu_eff > pr.nu_eff + 0.15 && q.dmin >= 0.65,
+            "k = {k}: {q:?} (progressive nu_eff {})",
             pr.nu_eff
         );
     }
@@ -338,12 +349,16 @@ fn shipped_post_optimised_table_meets_the_goals() {
 #[test]
 #[ignore]
 fn regenerating_the_post_optimised_table_is_bit_for_bit() {
-    use table_gen::samplers::art::{encode_postopt, post_optimise, Environment, Loaded, COHERENCE, POSTOPT_ITERATIONS};
+    use table_gen::samplers::art::{
+        encode_postopt, post_optimise, repair_postopt, Environment, Loaded, COHERENCE, POSTOPT_ITERATIONS,
+        POSTOPT_SPACING,
+    };
     let l = Loaded::from_profile("lloydfpo").unwrap();
     let env = Environment::new(21, l.torus_ids.len() as u32).unwrap();
     let points: Vec<[u32; 2]> = l.points.chunks(2).map(|c| [c[0], c[1]]).collect();
-    let post = post_optimise(&env, &points, &l.order, POSTOPT_ITERATIONS, COHERENCE, 1, |_, _| {}).unwrap();
-    let bytes = encode_postopt(&post, &l, POSTOPT_ITERATIONS, 1, COHERENCE).unwrap();
+    let mut post = post_optimise(&env, &points, &l.order, POSTOPT_ITERATIONS, COHERENCE, 1, |_, _| {}).unwrap();
+    assert_eq!(repair_postopt(&env, &mut post, POSTOPT_SPACING, 1), 0);
+    let bytes = encode_postopt(&post, &l, POSTOPT_ITERATIONS, 1, COHERENCE, POSTOPT_SPACING).unwrap();
     let shipped = std::fs::read(format!("{}/../tables/art-postopt.bin", env!("CARGO_MANIFEST_DIR"))).unwrap();
     assert!(bytes == shipped, "`table-gen art-postopt` no longer reproduces tables/art-postopt.bin");
 }

@@ -103,6 +103,10 @@ pub struct ArtPostoptArgs {
     /// Blend toward the low-pass per iteration (0..=1; 0 turns coherence off).
     #[arg(long, default_value_t = crate::samplers::art::COHERENCE.blend)]
     blend: f64,
+    /// Spacing the final repair gives every count, in units of its r_max
+    /// (0..1; 0 turns the repair off).
+    #[arg(long, default_value_t = crate::samplers::art::POSTOPT_SPACING)]
+    spacing: f64,
     /// Seed.
     #[arg(long, default_value_t = 1)]
     seed: u64,
@@ -308,10 +312,13 @@ pub fn art(a: ArtArgs) -> Result<(), String> {
 /// shipped `art-lloydfpo` tile set.
 pub fn art_postopt(a: ArtPostoptArgs) -> Result<(), String> {
     use crate::samplers::art;
-    let ArtPostoptArgs { iterations, sigma, blend, seed, out_dir, dry_run } = a;
+    let ArtPostoptArgs { iterations, sigma, blend, spacing, seed, out_dir, dry_run } = a;
     in_range("iterations", iterations, 0, 1000)?;
     in_range("sigma", sigma, 0.1, 8.0)?;
     in_range("blend", blend, 0.0, 1.0)?;
+    if !(0.0..1.0).contains(&spacing) {
+        return Err(format!("--spacing must be in [0, 1), got {spacing}"));
+    }
     let l = art::Loaded::from_profile("lloydfpo")?;
     let env = art::Environment::new(21, l.torus_ids.len() as u32)?;
     let points: Vec<[u32; 2]> = l.points.chunks(2).map(|c| [c[0], c[1]]).collect();
@@ -323,6 +330,11 @@ pub fn art_postopt(a: ArtPostoptArgs) -> Result<(), String> {
             bar.set_position(i as u64)
         })?;
     bar.finish_and_clear();
+    let mut post = post;
+    if spacing > 0.0 {
+        let missed = art::repair_postopt(&env, &mut post, spacing, seed);
+        eprintln!("repair to {spacing:.2} r_max per count: {missed} samples still miss it");
+    }
     eprintln!("{iterations} iterations in {:.1} s", t.elapsed().as_secs_f64());
     let tiles = l.tiles()?;
     let start = art::progressive_start(&env, &points, &l.order);
@@ -335,7 +347,7 @@ pub fn art_postopt(a: ArtPostoptArgs) -> Result<(), String> {
     if dry_run {
         return Ok(());
     }
-    let bytes = art::encode_postopt(&post, &l, iterations, seed, art::Coherence { sigma, blend })?;
+    let bytes = art::encode_postopt(&post, &l, iterations, seed, art::Coherence { sigma, blend }, spacing)?;
     let path = out_dir.join("art-postopt.bin");
     write_file(&path, bytes)?;
     println!("wrote {}", path.display());

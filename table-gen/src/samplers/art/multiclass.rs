@@ -99,7 +99,8 @@ pub fn optimise_multiclass(
 }
 
 /// Spacing targets of [`repair_multiclass`], as fractions of r_max: each
-/// class alone (one sample per tile) and the union (K per tile).
+/// class alone (one sample per tile) and the union (K per tile). A class
+/// target of 0 leaves classes free (only the union counts).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RepairTargets {
     /// Same-class distance, in units of one class's r_max.

@@ -43,6 +43,10 @@ pub struct Coherence {
 pub const COHERENCE: Coherence = Coherence { sigma: 1.0, blend: 0.3 };
 /// Iterations of the shipped table.
 pub const POSTOPT_ITERATIONS: usize = 24;
+/// Spacing the shipped table's repair gives every count, in units of that
+/// count's r_max (the README's measured trade: it moves about 0.1% of the
+/// locations and leaves ν_eff as it was).
+pub const POSTOPT_SPACING: f64 = 0.70;
 
 /// Post-optimised locations: per pair, [`SLOTS`] in-tile positions in
 /// [0, 1)², indexed by [`slot`].
@@ -129,6 +133,28 @@ pub fn post_optimise(
     Ok(post)
 }
 
+/// The multi-class spacing repair ([`repair_multiclass`]) applied to each
+/// count k = 2…15 on its own, with the k samples of a tile as k classes
+/// and only the union's target (`spacing` of r_max for k per tile): after
+/// the optimiser, the few samples closer than that move to the nearest
+/// candidate in their tile that keeps it. Count 1 is uniform ART and stays.
+/// Returns how many samples still miss the target (0 for the shipped
+/// table).
+pub fn repair_postopt(env: &Environment, post: &mut Locations, spacing: f64, seed: u64) -> usize {
+    let pairs = env.per_axis() * env.per_axis();
+    let mut missed = 0;
+    for k in 2..=COUNTS {
+        let at = |g: usize| (g / k) * SLOTS + slot(k, g % k);
+        let mut set = MultiClassSet { k, loc: (0..pairs * k).map(|g| post.loc[at(g)]).collect() };
+        let t = RepairTargets { class: 0.0, union: spacing };
+        missed += repair_multiclass(env, &mut set, t, REPAIR_SWEEPS, seed.wrapping_add(k as u64));
+        for (g, u) in set.loc.into_iter().enumerate() {
+            post.loc[at(g)] = u;
+        }
+    }
+    missed
+}
+
 /// Blends each sample's locations over the counts toward their Gaussian
 /// low-pass; sample 0 at count 1 and the count-16 anchor (the carrying
 /// child's point) stay fixed.
@@ -196,6 +222,7 @@ pub fn encode_postopt(
     iterations: usize,
     seed: u64,
     coherence: Coherence,
+    spacing: f64,
 ) -> Result<Vec<u8>, String> {
     use crate::table::format::{self, Array, Param, SamplerKind};
     let pairs = (base.kids.len() / SUB).pow(2);
@@ -210,6 +237,7 @@ pub fn encode_postopt(
         Param { name: "seed".into(), value: seed as i64 },
         Param { name: "sigma_e3".into(), value: (coherence.sigma * 1e3).round() as i64 },
         Param { name: "blend_e3".into(), value: (coherence.blend * 1e3).round() as i64 },
+        Param { name: "spacing_e3".into(), value: (spacing * 1e3).round() as i64 },
     ];
     let arrays = vec![Array::from_u16("locations", vec![pairs as u32, SLOTS as u32, 2], &post.fixed())];
     format::encode(SamplerKind::Art, "postopt", params, arrays).map_err(|e| e.to_string())
@@ -260,11 +288,13 @@ pub fn postopt_markdown(seed: u64, png: Option<&std::path::Path>) -> Result<Stri
          each count of 1…15 samples per tile, {} bytes (16-bit in-tile coordinates) on top of `art-lloydfpo`; \
          {} iterations of Lloyd–FPO per count on the 96×96 torus, each followed by a coherence blend of {:.2} \
          toward a Gaussian low-pass (σ = {:.1} counts) of every sample's locations, anchored at the child that \
-         carries it in the next octave. ν_eff / dmin in the plane, a 24×24-tile window:\n",
+         carries it in the next octave; then a spacing repair to {:.2} r_max per count. ν_eff / dmin in the \
+         plane, a 24×24-tile window:\n",
         post.table_bytes(),
         p("iterations"),
         p("blend_e3") as f64 / 1e3,
         p("sigma_e3") as f64 / 1e3,
+        p("spacing_e3") as f64 / 1e3,
     );
     let _ = writeln!(s, "| samples per tile | progressive | post-optimised |\n|---:|---:|---:|");
     let o = origin(seed);
