@@ -100,6 +100,7 @@ fn compiled_tables_are_exactly_the_enabled_features() {
         ("aa-fpo128", cfg!(feature = "aa-fpo128")),
         ("art-lloydfpo", cfg!(feature = "art-lloydfpo")),
         ("art-postopt", cfg!(feature = "art-postopt")),
+        ("art-multiclass", cfg!(feature = "art-multiclass")),
     ];
     for (name, on) in features {
         assert_eq!(compiled.contains(&name), on, "{name}");
