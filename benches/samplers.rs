@@ -183,6 +183,23 @@ fn batched(c: &mut Criterion) {
             black_box(&buf);
         })
     });
+    // The same tile set without visit orders, its child orders serving (the
+    // thesis' sampling between octaves): what 15 visit orders cost.
+    let one_visit = art::Art::new(art::ArtTables {
+        column_ids: &bluegrid::tables::art_lloydfpo::COLUMN_IDS,
+        torus_ids: &bluegrid::tables::art_lloydfpo::TORUS_IDS,
+        kids: &bluegrid::tables::art_lloydfpo::KIDS,
+        points: &bluegrid::tables::art_lloydfpo::POINTS,
+        order: &bluegrid::tables::art_lloydfpo::ORDER,
+        visit: &[],
+    })
+    .unwrap();
+    g.bench_function(BenchmarkId::new("art_progressive_one_visit_order", BATCH), |b| {
+        b.iter(|| {
+            one_visit.fill_progressive(black_box([5, 9]), &mut buf);
+            black_box(&buf);
+        })
+    });
     let (img, iw, ih) = stipple_image();
     let mut mip = vec![0.0f32; art::ImageDensity::buffer_len(iw, ih).unwrap()];
     let mean = img.iter().map(|&v| v as f64).sum::<f64>() / img.len() as f64;
@@ -191,20 +208,21 @@ fn batched(c: &mut Criterion) {
     let mut count = 0u64;
     art::LLOYDFPO.adaptive(&sw, &density, |_| count += 1).unwrap();
     g.throughput(Throughput::Elements(count));
-    g.bench_function(BenchmarkId::new("art_adaptive_stipple", count), |b| {
-        b.iter(|| {
-            let mut k = 0usize;
-            art::LLOYDFPO
-                .adaptive(black_box(&sw), &density, |p| {
+    for (name, a) in [("art_adaptive_stipple", &art::LLOYDFPO), ("art_adaptive_stipple_one_visit_order", &one_visit)] {
+        g.bench_function(BenchmarkId::new(name, count), |b| {
+            b.iter(|| {
+                let mut k = 0usize;
+                a.adaptive(black_box(&sw), &density, |p| {
                     if let Some(o) = buf.get_mut(k) {
                         *o = [p[0] as f32, p[1] as f32];
                     }
                     k += 1;
                 })
                 .unwrap();
-            black_box(&buf);
-        })
-    });
+                black_box(&buf);
+            })
+        });
+    }
     // Multi-class ART (feature art-multiclass): 4 classes over 32×32 tiles,
     // the same 4096 samples, into a buffer (class = index mod 4) and one
     // class alone over 64×64 tiles.

@@ -141,7 +141,8 @@ pub fn check_aa(table: &Table) -> Result<(), String> {
 /// ART: N ≤ 255 IDs per axis; the 32×4 column-ID table, the periodic
 /// torus' column IDs and the N×4 child IDs name IDs; 2·N² points; and for each of the N² ID pairs a child order
 /// (16 nibbles) that is a permutation of 0..16 whose first entry is the
-/// child cell holding the pair's own point (top two bits per axis).
+/// child cell holding the pair's own point (top two bits per axis); and
+/// 1 to 15 visit orders per pair, each a permutation of 0..16.
 pub fn check_art(table: &Table) -> Result<(), String> {
     let n = param(table, "ids")?;
     if !(1..=255).contains(&n) {
@@ -162,15 +163,24 @@ pub fn check_art(table: &Table) -> Result<(), String> {
     }
     let points = values(table, "points", ElemType::U32)?;
     let order = values(table, "order", ElemType::U64)?;
+    let visit = values(table, "visit", ElemType::U64)?;
     if points.len() as u64 != 2 * n * n || order.len() as u64 != n * n {
         return Err(format!("`points` must hold 2·{n}² values and `order` {n}²"));
     }
+    let levels = visit.len() as u64 / (n * n);
+    if visit.len() as u64 != levels * n * n || !(1..=15).contains(&levels) {
+        return Err(format!("`visit` must hold 1 to 15 visit orders of {n}² pairs"));
+    }
+    let permutation = |o: u64| (0..16).fold(0u16, |seen, r| seen | 1 << ((o >> (4 * r)) & 15)) == u16::MAX;
+    if let Some(k) = visit.iter().position(|&v| !permutation(v)) {
+        return Err(format!(
+            "visit order {} of pair {} is not a permutation of 0..16",
+            k as u64 / (n * n),
+            k as u64 % (n * n)
+        ));
+    }
     for (p, &o) in order.iter().enumerate() {
-        let mut seen = 0u16;
-        for r in 0..16 {
-            seen |= 1 << ((o >> (4 * r)) & 15);
-        }
-        if seen != u16::MAX {
+        if !permutation(o) {
             return Err(format!("the child order of pair {p} is not a permutation of 0..16"));
         }
         let own = ((points[2 * p + 1] >> 30) << 2) | (points[2 * p] >> 30);

@@ -1,6 +1,7 @@
 //! Adaptive Regular Tiles (thesis ch. 5): one sample per square tile,
 //! self-similar under 4×4 subdivision, for uniform, progressive and
-//! adaptive sampling from a table of about 64 KB.
+//! adaptive sampling from a table of about 64 KB, plus 15 visit orders
+//! (480 KB) that spread the samples between octaves.
 //!
 //! Columns and rows are identified by the 21 letters of the Thue–Morse word
 //! ending at them (§5.3): an O(1) lookup from x mod 32 and two block
@@ -10,7 +11,10 @@
 //! every depth of subdivision is a valid tiling. `order[P]` ranks the
 //! children (§5.6): sample i of a tile follows the base-16 digits of i from
 //! the least significant, Algorithm 5.2, so the first 16ᵏ samples are the
-//! full octave at depth k.
+//! full octave at depth k. Between octaves, `visit[P]` orders the children
+//! that take the next sample: the digits below the most significant one
+//! walk visit ranks, the most significant one a child rank, so sample
+//! 16ᵏ·j + m is the rank-j child of the m-th depth-k cell in visit order.
 //!
 //! ```
 //! # #[cfg(feature = "art-lloydfpo")] {
@@ -102,6 +106,13 @@ pub struct ArtTables<'a> {
     /// N²: the child order of each ID pair, rank r in nibble r, child
     /// `cy·4 + cx`.
     pub order: &'a [u64],
+    /// L·N² (L = 0..=15): the visit orders of each ID pair's children
+    /// between octaves, which child takes its j-th sample first once all
+    /// hold j (j ≥ 1), visit rank v in nibble v, child `cy·4 + cx`. Order ℓ
+    /// of pair P at ℓ·N² + P serves step j = ℓ + 1, the last one every later
+    /// step too. Empty (L = 0): the child orders serve as visit orders, as
+    /// in the thesis (a smaller table, a worse spread between octaves).
+    pub visit: &'a [u64],
 }
 
 /// An ART tile set.
@@ -109,6 +120,8 @@ pub struct ArtTables<'a> {
 pub struct Art<'a> {
     t: ArtTables<'a>,
     n: usize,
+    /// Visit orders per pair, L.
+    levels: usize,
     /// Guaranteed minimum distance of uniform sampling in tiles, where known.
     min_distance: Option<f64>,
 }
@@ -120,7 +133,11 @@ impl<'a> Art<'a> {
         if n == 0 || n > 255 || t.kids.len() != SUB as usize * n || t.column_ids.len() != 128 {
             return Err(ArtError::WrongLength);
         }
-        if t.points.len() != 2 * n * n || t.order.len() != n * n {
+        let levels = t.visit.len() / (n * n);
+        if t.points.len() != 2 * n * n || t.order.len() != n * n || t.visit.len() != levels * n * n {
+            return Err(ArtError::WrongLength);
+        }
+        if levels > MAX_VISIT {
             return Err(ArtError::WrongLength);
         }
         let mut i = 0;
@@ -146,19 +163,20 @@ impl<'a> Art<'a> {
         let mut p = 0;
         while p < n * n {
             let o = t.order[p];
-            let mut seen = 0u32;
-            let mut r = 0;
-            while r < 16 {
-                seen |= 1 << ((o >> (4 * r)) & 15);
-                r += 1;
-            }
             let own = ((t.points[2 * p + 1] >> 30) << 2) | (t.points[2 * p] >> 30);
-            if seen != 0xffff || (o & 15) as u32 != own {
+            if !permutation(o) || (o & 15) as u32 != own {
                 return Err(ArtError::NotPermutation);
             }
             p += 1;
         }
-        Ok(Art { t, n, min_distance: None })
+        p = 0;
+        while p < t.visit.len() {
+            if !permutation(t.visit[p]) {
+                return Err(ArtError::NotPermutation);
+            }
+            p += 1;
+        }
+        Ok(Art { t, n, levels, min_distance: None })
     }
 
     /// IDs per axis.
@@ -168,7 +186,11 @@ impl<'a> Art<'a> {
 
     /// Bytes of tables read.
     pub const fn table_bytes(&self) -> usize {
-        self.t.column_ids.len() + self.t.kids.len() + 4 * self.t.points.len() + 8 * self.t.order.len()
+        self.t.column_ids.len()
+            + self.t.kids.len()
+            + 4 * self.t.points.len()
+            + 8 * self.t.order.len()
+            + 8 * self.t.visit.len()
     }
 
     /// The guaranteed minimum distance between the points of uniform
@@ -271,6 +293,30 @@ impl<'a> Art<'a> {
         (self.t.order.get(pair).copied().unwrap_or(0) >> (4 * (r & 15))) as u32 & 15
     }
 
+    /// The child cell of `pair` at visit rank `v` (0..16) for step `j`
+    /// (1..16): the child that takes its j-th sample v-th, once every
+    /// child of every tile holds j.
+    #[inline]
+    pub fn visited(&self, j: u32, pair: usize, v: u32) -> u32 {
+        (self.visit_order(j, pair) >> (4 * (v & 15))) as u32 & 15
+    }
+
+    /// The packed visit order of `pair` for step `j`.
+    #[inline]
+    fn visit_order(&self, j: u32, pair: usize) -> u64 {
+        if self.levels == 0 {
+            return self.t.order.get(pair).copied().unwrap_or(0);
+        }
+        let l = (j as usize).clamp(1, self.levels) - 1;
+        self.t.visit.get(l * self.n * self.n + pair).copied().unwrap_or(0)
+    }
+
+    /// Visit orders per ID pair (0..=15): step j ≥ L uses the last; with
+    /// none, the child orders serve.
+    pub const fn visit_levels(&self) -> usize {
+        self.levels
+    }
+
     /// Uniform sampling: the sample of every tile of the window, row by
     /// row, mapped to [0, 1)² (x by the window width, y by its height).
     /// Returns how many were written (stops when `out` is full).
@@ -315,9 +361,9 @@ impl<'a> Art<'a> {
 
     /// Sample `i` of top-level tile `tile` (Algorithm 5.2), in the tile's
     /// [0, 1)², 32-bit fixed point: the base-16 digits of i from the least
-    /// significant pick ranked children downwards, and the deepest tile's
-    /// point is returned. Samples 0..16ᵏ are exactly the tile's depth-k
-    /// octave.
+    /// significant pick children downwards (by visit rank, the most
+    /// significant digit by child rank), and the deepest tile's point is
+    /// returned. Samples 0..16ᵏ are exactly the tile's depth-k octave.
     ///
     /// ```
     /// # #[cfg(feature = "art-lloydfpo")] {
@@ -336,14 +382,19 @@ impl<'a> Art<'a> {
         let mut ids = [self.column_id(tile[0]), self.column_id(tile[1])];
         let (mut i, mut shift) = (i, 0u32);
         let mut pos = [0u32; 2];
+        // The most significant digit j: the cell's j-th child.
+        let j = i.checked_shr((31 - (i | 1).leading_zeros()) & !3).unwrap_or(0);
         while i > 0 {
-            let c = self.ranked(ids[1] * self.n + ids[0], i & 15);
+            let (pair, d) = (ids[1] * self.n + ids[0], i & 15);
+            i >>= 4;
+            // Lower digits pick the cell in step j's visit order, the top
+            // digit its ranked child.
+            let c = if i == 0 { self.ranked(pair, d) } else { self.visited(j, pair, d) };
             ids = self.child_ids(ids, c);
             // The child cell's origin at this depth: 2 bits per level.
             pos[0] |= (c % SUB) << (30 - shift);
             pos[1] |= (c / SUB) << (30 - shift);
             shift += 2;
-            i >>= 4;
         }
         let p = self.point(ids[1] * self.n + ids[0]);
         [pos[0] | p[0].checked_shr(shift).unwrap_or(0), pos[1] | p[1].checked_shr(shift).unwrap_or(0)]
@@ -377,41 +428,59 @@ impl<'a> Art<'a> {
         if let Some(first) = out.first_mut() {
             *first = self.point(ids[1] * self.n + ids[0]).map(crate::parts::to_f32);
         }
-        self.fill_below(ids, [0, 0], 0, 0, out);
+        // Depth by depth, step j by step j: sample j·16^depth + m is the
+        // rank-j child of the m-th cell in step j's visit order.
+        let (mut step, mut depth) = (1u64, 0);
+        while step < n && depth < MAX_DEPTH {
+            for j in 1..16u64 {
+                if j * step >= n {
+                    break;
+                }
+                self.fill_step(ids, [0, 0], 0, [depth, j as u32], j * step, out);
+            }
+            step <<= 4;
+            depth += 1;
+        }
         out.len()
     }
 
-    /// Writes the samples of the subtree of a depth-`depth` tile whose point
-    /// is sample `base`: child rank r carries sample base + r·16^depth.
-    fn fill_below(&self, ids: [usize; 2], pos: [u32; 2], depth: u32, base: u64, out: &mut [[f32; 2]]) {
+    /// Writes step j's samples below a tile at depth `level` whose cell has
+    /// index `base` (the step's sample of its first descendant cell):
+    /// walks the cells of depth `depth` in visit order and writes each
+    /// one's rank-j child.
+    fn fill_step(
+        &self,
+        ids: [usize; 2],
+        pos: [u32; 2],
+        level: u32,
+        [depth, j]: [u32; 2],
+        base: u64,
+        out: &mut [[f32; 2]],
+    ) {
         let n = out.len() as u64;
-        if depth >= MAX_DEPTH {
+        let pair = ids[1] * self.n + ids[0];
+        let shift = 30 - 2 * level;
+        let kid_at = |c: u32| (self.child_ids(ids, c), [pos[0] | ((c % SUB) << shift), pos[1] | ((c / SUB) << shift)]);
+        if level == depth {
+            let (kid, kpos) = kid_at(self.ranked(pair, j));
+            let p = self.point(kid[1] * self.n + kid[0]);
+            let d = 2 * (depth + 1);
+            if let Some(o) = out.get_mut(base as usize) {
+                *o = [
+                    crate::parts::to_f32(kpos[0] | p[0].checked_shr(d).unwrap_or(0)),
+                    crate::parts::to_f32(kpos[1] | p[1].checked_shr(d).unwrap_or(0)),
+                ];
+            }
             return;
         }
-        let step = 1u64 << (4 * depth);
-        let shift = 30 - 2 * depth;
-        let pair = ids[1] * self.n + ids[0];
-        for r in 0..16u64 {
-            let idx = base + r * step;
+        let step = 1u64 << (4 * level);
+        for v in 0..16u64 {
+            let idx = base + v * step;
             if idx >= n {
                 break;
             }
-            let c = self.ranked(pair, r as u32);
-            let kid = self.child_ids(ids, c);
-            let kpos = [pos[0] | ((c % SUB) << shift), pos[1] | ((c / SUB) << shift)];
-            if r != 0 {
-                let p = self.point(kid[1] * self.n + kid[0]);
-                let d = 2 * (depth + 1);
-                if let Some(o) = out.get_mut(idx as usize) {
-                    *o = [
-                        crate::parts::to_f32(kpos[0] | p[0].checked_shr(d).unwrap_or(0)),
-                        crate::parts::to_f32(kpos[1] | p[1].checked_shr(d).unwrap_or(0)),
-                    ];
-                }
-            }
-            if idx + (step << 4) < n {
-                self.fill_below(kid, kpos, depth + 1, idx, out);
-            }
+            let (kid, kpos) = kid_at(self.visited(j, pair, v as u32));
+            self.fill_step(kid, kpos, level + 1, [depth, j], idx, out);
         }
     }
 
@@ -459,7 +528,10 @@ impl<'a> Art<'a> {
             emitted += 1;
             f(p)
         };
-        self.top_tiles(w, density, |ids, cell, area| self.descend(w, density, area, ids, cell, true, &mut emit))?;
+        self.top_tiles(w, density, |ids, cell, area| {
+            self.keep(w, density, area, ids[1] * self.n + ids[0], cell, 0, &mut emit);
+            self.descend(w, density, area, ids, cell, &mut emit)
+        })?;
         Ok(emitted)
     }
 
@@ -482,16 +554,36 @@ impl<'a> Art<'a> {
         for j in 0..w.size[1] {
             for i in 0..w.size[0] {
                 let ids = [self.column_id(w.origin[0].wrapping_add(i)), self.column_id(w.origin[1].wrapping_add(j))];
-                visit(ids, &Cell { tile: [i, j], pos: [0, 0], depth: 0, base: 0 }, area);
+                visit(ids, &Cell { tile: [i, j], pos: [0, 0], depth: 0, bases: [0; MAX_VISIT] }, area);
             }
         }
         Ok(())
     }
 
-    /// Visits one tile of the subdivision: emits its point if it is new at
-    /// this depth and passes the threshold, then its children where the
-    /// density bound allows.
+    /// Emits the point of `pair` in `cell` if its progressive index passes
+    /// the density's threshold there.
     #[allow(clippy::too_many_arguments)]
+    fn keep(
+        &self,
+        w: &ArtWindow,
+        density: &impl Density,
+        area: f64,
+        pair: usize,
+        cell: &Cell,
+        index: u64,
+        f: &mut impl FnMut([f64; 2]),
+    ) {
+        let p = self.point(pair);
+        let at = cell.frame(w).at([fx(p[0]), fx(p[1])]);
+        if (index as f64 + 0.5) < clean(density.at(at)) * area {
+            f([at[0].min(ONE_BELOW), at[1].min(ONE_BELOW)]);
+        }
+    }
+
+    /// Visits one tile of the subdivision: emits the points its children
+    /// add at the next depth that pass the threshold (child r is the sample
+    /// step r adds: `cell.bases[ℓ(r)] + r·16^depth`), then visits its
+    /// children where the density bound allows.
     fn descend(
         &self,
         w: &ArtWindow,
@@ -499,39 +591,60 @@ impl<'a> Art<'a> {
         area: f64,
         ids: [usize; 2],
         cell: &Cell,
-        new_point: bool,
         f: &mut impl FnMut([f64; 2]),
     ) {
-        let frame = cell.frame(w);
-        let pair = ids[1] * self.n + ids[0];
-        if new_point {
-            let p = self.point(pair);
-            let at = frame.at([fx(p[0]), fx(p[1])]);
-            if (cell.base as f64 + 0.5) < clean(density.at(at)) * area {
-                f([at[0].min(ONE_BELOW), at[1].min(ONE_BELOW)]);
-            }
-        }
         if cell.depth >= MAX_DEPTH {
             return;
         }
+        let pair = ids[1] * self.n + ids[0];
         let step = 16u64.pow(cell.depth);
-        let (lo, hi) = frame.bounds();
+        let (lo, hi) = cell.frame(w).bounds();
         let bound = clean(density.max_over(lo, hi)) * area;
-        if (cell.base + step) as f64 + 0.5 >= bound {
-            return;
-        }
-        for r in 0..16u32 {
-            // Ranks carry increasing indices: once one cannot pass anywhere
-            // in this cell, neither can any later rank or its subtree.
-            if (cell.base + r as u64 * step) as f64 + 0.5 >= bound {
-                break;
+        // With no visit order the child orders serve as one.
+        let levels = self.levels.clamp(1, MAX_VISIT);
+        // Rank 0 shares this tile's point, already decided.
+        for r in 1..16u32 {
+            let index = cell.bases[(r as usize).min(levels).saturating_sub(1) % MAX_VISIT] + r as u64 * step;
+            if index as f64 + 0.5 < bound {
+                let c = self.ranked(pair, r);
+                let kid = self.child_ids(ids, c);
+                self.keep(w, density, area, kid[1] * self.n + kid[0], &cell.child(c, cell.bases), index, f);
             }
-            let c = self.ranked(pair, r);
-            let child = cell.child(c, cell.base + r as u64 * step);
-            // Rank 0 shares the parent's point: already decided above.
-            self.descend(w, density, area, self.child_ids(ids, c), &child, r != 0, f);
+        }
+        // Each child's place in every visit order: its digit at this depth.
+        let mut rank = [[0u8; 16]; MAX_VISIT];
+        for (l, ranks) in rank.iter_mut().enumerate().take(levels) {
+            let o = self.visit_order(l as u32 + 1, pair);
+            for v in 0..16u32 {
+                if let Some(slot) = ranks.get_mut(((o >> (4 * v)) & 15) as usize) {
+                    *slot = v as u8;
+                }
+            }
+        }
+        for c in 0..16u32 {
+            let mut bases = cell.bases;
+            let mut first = u64::MAX;
+            for (b, ranks) in bases.iter_mut().zip(&rank).take(levels) {
+                *b += ranks[(c & 15) as usize] as u64 * step;
+                first = first.min(*b);
+            }
+            // The subtree's samples all come after its cells' first index
+            // at the next depth.
+            if (first + 16 * step) as f64 + 0.5 < bound {
+                self.descend(w, density, area, self.child_ids(ids, c), &cell.child(c, bases), f);
+            }
         }
     }
+}
+
+/// Whether the 16 nibbles of `o` are a permutation of 0..16.
+const fn permutation(o: u64) -> bool {
+    let (mut seen, mut r) = (0u32, 0);
+    while r < 16 {
+        seen |= 1 << ((o >> (4 * r)) & 15);
+        r += 1;
+    }
+    seen == 0xffff
 }
 
 /// The ID of column `x` by the 32×4 table of §5.3 (`[x mod 32][2·T(q−1) +
@@ -765,7 +878,7 @@ impl<'a> PostOpt<'a> {
             // rounds up above (r + ½)/16, so 16 siblings of equal expected
             // count c take c between them, not 16·round(c).
             let c = self.art.ranked(pair, r);
-            let child = cell.child(c, 0);
+            let child = cell.child(c, [0; MAX_VISIT]);
             let t = (r as f64 + 0.5) / 16.0;
             self.leaf_or_split(w, density, area, self.art.child_ids(ids, c), &child, t, f);
         }
@@ -773,13 +886,17 @@ impl<'a> PostOpt<'a> {
 }
 
 /// A tile of the subdivision: its top-level tile, its origin inside it
-/// (2 bits per level), its depth and the progressive index of its point.
+/// (2 bits per level), its depth and, per visit order, its index among
+/// the cells of its depth (the lower digits of its children's samples).
 struct Cell {
     tile: [u32; 2],
     pos: [u32; 2],
     depth: u32,
-    base: u64,
+    bases: [u64; MAX_VISIT],
 }
+
+/// Visit orders per pair at most (one per step j = 1..15).
+const MAX_VISIT: usize = 15;
 
 /// Where a [`Cell`] lies in the window: its side in tiles, the window's
 /// scale and the cell's corner in tiles.
@@ -812,14 +929,14 @@ impl Cell {
         }
     }
 
-    /// Child cell `c = cy·4 + cx`, whose point has progressive index `base`.
-    fn child(&self, c: u32, base: u64) -> Cell {
+    /// Child cell `c = cy·4 + cx`, with indices `bases`.
+    fn child(&self, c: u32, bases: [u64; MAX_VISIT]) -> Cell {
         let shift = 30 - 2 * self.depth;
         Cell {
             tile: self.tile,
             pos: [self.pos[0] | ((c % SUB) << shift), self.pos[1] | ((c / SUB) << shift)],
             depth: self.depth + 1,
-            base,
+            bases,
         }
     }
 }
@@ -1304,6 +1421,7 @@ macro_rules! art_from_tables {
             kids: &$t::KIDS,
             points: &$t::POINTS,
             order: &$t::ORDER,
+            visit: &$t::VISIT,
         }) {
             Ok(a) => Ok(Art { min_distance: Some($t::MIN_DISTANCE), ..a }),
             Err(e) => Err(e),

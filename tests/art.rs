@@ -71,6 +71,44 @@ fn progressive_prefixes_of_16_to_the_k_are_full_octaves() {
     }
 }
 
+/// Between octaves, sample 16ᵏ·j + m is the rank-j child of the m-th
+/// depth-k cell in step j's visit order (k = 1, 2): the visit order picks
+/// the cell, the child order the sample in it. Checked at tiles next to
+/// 2³², for a table with one visit order per step.
+#[test]
+fn samples_between_octaves_follow_the_visit_order_then_the_child_order() {
+    let a = &LLOYDFPO;
+    assert_eq!(a.visit_levels(), 15);
+    let fixed = |v: u32, bits: u32| v >> (32 - bits);
+    for tile in [[0, 0], [u32::MAX, 7], [123_456, u32::MAX - 1]] {
+        let pair = a.pair(tile[0], tile[1]);
+        for i in 16..256u32 {
+            let (m, j) = (i % 16, i / 16);
+            // Depth 1: the m-th visited child; depth 2: its rank-j child.
+            let c = a.visited(j, pair, m);
+            let kid = a.child(pair, c);
+            let g = a.ranked(kid, j);
+            let p = a.progressive_fixed(tile, i);
+            assert_eq!([fixed(p[0], 2), fixed(p[1], 2)], [c % 4, c / 4], "tile {tile:?}, sample {i}: cell");
+            assert_eq!([fixed(p[0], 4) & 3, fixed(p[1], 4) & 3], [g % 4, g / 4], "sample {i}: child");
+            let q = a.point(a.child(kid, g));
+            assert_eq!([p[0] << 4, p[1] << 4], [q[0] & !15, q[1] & !15], "sample {i}: the child's own point");
+        }
+        for i in 256..4096u32 {
+            // Depth 2 cells by visit ranks (m = m₁ + 16·m₂), then rank j.
+            let (m1, m2, j) = (i % 16, (i / 16) % 16, i / 256);
+            let c1 = a.visited(j, pair, m1);
+            let k1 = a.child(pair, c1);
+            let c2 = a.visited(j, k1, m2);
+            let k2 = a.child(k1, c2);
+            let g = a.ranked(k2, j);
+            let p = a.progressive_fixed(tile, i);
+            let want = [((c1 % 4) << 4) | ((c2 % 4) << 2) | (g % 4), ((c1 / 4) << 4) | ((c2 / 4) << 2) | (g / 4)];
+            assert_eq!([fixed(p[0], 6), fixed(p[1], 6)], want, "tile {tile:?}, sample {i}");
+        }
+    }
+}
+
 #[test]
 fn batched_progressive_equals_random_access() {
     for n in [1usize, 15, 16, 17, 255, 4097, 70_000] {
@@ -78,6 +116,44 @@ fn batched_progressive_equals_random_access() {
         LLOYDFPO.fill_progressive([321, 654], &mut out);
         for (i, p) in out.iter().enumerate() {
             assert_eq!(*p, LLOYDFPO.progressive([321, 654], i as u32), "n {n}, sample {i}");
+        }
+    }
+}
+
+/// At a constant density the adaptive sampler keeps exactly the progressive
+/// prefix of each tile (indices i with i + ½ < density × tile area), so it
+/// walks the same visit orders: counts between octaves of every step kind
+/// (j = 1, 2, 3 and 15), at tiles next to 2³².
+#[test]
+fn adaptive_at_a_constant_density_is_the_progressive_prefix_of_every_tile() {
+    let origin = [u32::MAX, 1 << 31];
+    let w = ArtWindow::new(origin, [2, 2]).unwrap();
+    for n in [300u32, 1000, 6000, 10_000, 61_000] {
+        let d = FnDensity::new(|_| 4.0 * n as f64, 4.0 * n as f64).unwrap();
+        let got = adaptive(&d, &w);
+        let mut want = Vec::new();
+        for (ty, tx) in [(0u32, 0u32), (0, 1), (1, 0), (1, 1)] {
+            let tile = [origin[0].wrapping_add(tx), origin[1].wrapping_add(ty)];
+            for i in 0..n {
+                let p = LLOYDFPO.progressive_fixed(tile, i);
+                want.push([
+                    (tx as f64 + p[0] as f64 / 4_294_967_296.0) / 2.0,
+                    (ty as f64 + p[1] as f64 / 4_294_967_296.0) / 2.0,
+                ]);
+            }
+        }
+        assert_eq!(got.len(), want.len(), "{n} per tile");
+        // Every sample found among the prefixes (f64 against fixed point
+        // agree to 1e-10; samples lie far more apart).
+        want.sort_by(|a, b| a[0].total_cmp(&b[0]));
+        let mut used = vec![false; want.len()];
+        for g in &got {
+            let from = want.partition_point(|w| w[0] < g[0] - 1e-9);
+            let hit = (from..want.len())
+                .take_while(|&k| want[k][0] <= g[0] + 1e-9)
+                .find(|&k| !used[k] && (want[k][1] - g[1]).abs() < 1e-9);
+            let k = hit.unwrap_or_else(|| panic!("{n} per tile: adaptive sample {g:?} is in no prefix"));
+            used[k] = true;
         }
     }
 }
@@ -188,10 +264,30 @@ fn bad_input_is_an_error_not_a_panic() {
         kids: &bluegrid::tables::art_lloydfpo::KIDS,
         points: &bluegrid::tables::art_lloydfpo::POINTS,
         order: &order,
+        visit: &bluegrid::tables::art_lloydfpo::VISIT,
     };
     assert_eq!(Art::new(tables).err(), Some(ArtError::NotPermutation));
+    // A visit order that is not one.
+    let mut visit = bluegrid::tables::art_lloydfpo::VISIT;
+    visit[7] ^= 0x100;
+    assert_eq!(Art::new(ArtTables { order: &t, visit: &visit, ..tables }).err(), Some(ArtError::NotPermutation));
+    // No visit order: the child orders serve (the thesis' sampling).
+    let thesis = Art::new(ArtTables { order: &t, visit: &[], ..tables }).unwrap();
+    assert_eq!(thesis.visit_levels(), 0);
+    let pair = thesis.pair(9, 4);
+    for i in 16..256u32 {
+        let (m, j) = (i % 16, i / 16);
+        let c = thesis.ranked(pair, m);
+        assert_eq!(thesis.visited(j, pair, m), c);
+        let p = thesis.progressive_fixed([9, 4], i);
+        assert_eq!([p[0] >> 30, p[1] >> 30], [c % 4, c / 4], "sample {i}");
+    }
+    let mut out = [[0.0f32; 2]; 300];
+    thesis.fill_progressive([9, 4], &mut out);
+    assert!(out.iter().enumerate().all(|(i, p)| *p == thesis.progressive([9, 4], i as u32)));
     let tables = ArtTables { order: &t, kids: &[0; 3], ..tables };
     assert_eq!(Art::new(tables).err(), Some(ArtError::WrongLength));
+    assert_eq!(Art::new(ArtTables { visit: &t[1..], ..tables }).err(), Some(ArtError::WrongLength));
 }
 
 /// Image sizes whose products overflow, and corners given the wrong way

@@ -106,7 +106,7 @@ mod art {
     use bluegrid::art::gpu::{words_for, GpuArt};
     use bluegrid::art::{ArtWindow, LLOYDFPO};
 
-    const W: usize = words_for(64);
+    const W: usize = words_for(&LLOYDFPO);
     const G: Option<GpuArt<W>> = GpuArt::new(&LLOYDFPO);
 
     /// Progressive sampling in GPU form gives `Art::progressive`'s bits at
@@ -174,6 +174,6 @@ mod art {
             }
         }
         assert!(ArtWindow::new([0, 0], [(1 << 24) + 1, 2]).unwrap().gpu().is_none());
-        assert!(GpuArt::<{ words_for(63) }>::new(&LLOYDFPO).is_none());
+        assert!(GpuArt::<{ words_for(&LLOYDFPO) - 1 }>::new(&LLOYDFPO).is_none());
     }
 }

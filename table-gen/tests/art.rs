@@ -103,7 +103,7 @@ fn snapped_points_coincide_bit_exactly_with_a_child_and_ranks_start_there() {
     let env = Environment::new(21, 96).unwrap();
     assert_eq!((env.per_axis(), env.col.len()), (64, 96));
     // One ranking pass: the structure, not the converged order.
-    let a = optimise(env.clone(), 4, 1, 7, |_, _| {}).unwrap();
+    let a = optimise(env.clone(), 4, [1, 1, 1], 7, |_, _| {}).unwrap();
     for (p, u) in a.points.iter().enumerate() {
         let (cx, cy) = ((u[0] >> 30) as usize, (u[1] >> 30) as usize);
         let c = a.points[env.child(p, cx, cy)];
@@ -117,7 +117,7 @@ fn snapped_points_coincide_bit_exactly_with_a_child_and_ranks_start_there() {
         assert_eq!(a.order[p][0] as usize, cy * SUB + cx, "rank 0 is the child holding the point");
     }
     // Same seed, same tiles.
-    let b = optimise(env, 4, 1, 7, |_, _| {}).unwrap();
+    let b = optimise(env, 4, [1, 1, 1], 7, |_, _| {}).unwrap();
     assert_eq!(a.points, b.points);
     assert_eq!(a.order, b.order);
 }
@@ -125,7 +125,7 @@ fn snapped_points_coincide_bit_exactly_with_a_child_and_ranks_start_there() {
 #[test]
 fn lloyd_fpo_with_snapping_gives_blue_noise_on_the_torus() {
     use table_gen::samplers::art::{optimise, Environment};
-    let t = optimise(Environment::new(21, 96).unwrap(), 20, 0, 1, |_, _| {}).unwrap();
+    let t = optimise(Environment::new(21, 96).unwrap(), 20, [0, 1, 0], 1, |_, _| {}).unwrap();
     let q = table_gen::analysis::eval::Quality::of(&t.torus, true).unwrap();
     eprintln!(
         "96×96 torus after 20 iterations: dmin {:.4}, nu_eff {:.4}, anisotropy {:.2} dB",
@@ -139,7 +139,7 @@ fn plane_quality(pts: &[table_gen::analysis::pointset::Point]) -> table_gen::ana
 }
 
 #[test]
-fn uniform_and_full_octaves_are_blue_noise_and_prefixes_beat_the_authors() {
+fn uniform_and_full_octaves_are_blue_noise_and_prefixes_meet_the_goal() {
     // Thesis Fig. 5.17: 4,096 uniform points (a 64×64 window), in the plane.
     let l = table_gen::samplers::art::Loaded::from_profile("lloydfpo").unwrap();
     let a = l.tiles().unwrap();
@@ -149,15 +149,26 @@ fn uniform_and_full_octaves_are_blue_noise_and_prefixes_beat_the_authors() {
     // A full octave (16³ samples of one tile) is as good: self-similarity.
     let o = plane_quality(&table_gen::samplers::art::progressive_points(&a, 4096, 3));
     assert!(o.dmin >= 0.70 && o.nu_eff >= 0.85, "octave: dmin {} nu_eff {}", o.dmin, o.nu_eff);
-    // Between octaves (§5.6.2) quality drops; the refined ranking keeps
-    // ν_eff above the thesis authors' own table (0.46, 0.49, 0.26 at 1000,
-    // 2000, 10000 samples) and points apart.
-    for (n, authors) in [(1000, 0.46), (2000, 0.49), (10000, 0.26)] {
-        let q = plane_quality(&table_gen::samplers::art::progressive_points(&a, n, 3));
-        eprintln!("progressive {n}: dmin {:.4}, nu_eff {:.4}", q.dmin, q.nu_eff);
-        assert!(q.dmin >= 0.40, "progressive {n}: dmin {}", q.dmin);
-        assert!(q.nu_eff > authors, "progressive {n}: nu_eff {} not above the authors' {authors}", q.nu_eff);
+    // Between octaves the goal (ν_eff ≥ 0.50, dmin ≥ 0.45 at 1000,
+    // 2000 and 10000 samples, above the thesis authors' 0.46, 0.49, 0.26)
+    // holds in each of three tiles with the visit orders; with the child
+    // order as the visit order (the thesis' sampling) 10000 falls to 0.30.
+    let by_rank = table_gen::samplers::art::Loaded { visit: l.order.clone(), ..l.clone() };
+    let thesis = by_rank.tiles().unwrap();
+    for n in [1000, 2000, 10000] {
+        for t in 3..6 {
+            let q = plane_quality(&table_gen::samplers::art::progressive_points(&a, n, t));
+            eprintln!("progressive {n}, tile {t}: dmin {:.4}, nu_eff {:.4}", q.dmin, q.nu_eff);
+            assert!(
+                q.nu_eff >= 0.50 && q.dmin >= 0.45,
+                "progressive {n}, tile {t}: nu_eff {} dmin {}",
+                q.nu_eff,
+                q.dmin
+            );
+        }
     }
+    let q = plane_quality(&table_gen::samplers::art::progressive_points(&thesis, 10000, 3));
+    assert!(q.nu_eff < 0.40, "one visit order: nu_eff {} at 10000", q.nu_eff);
 }
 
 /// The prefix-energy swap search on a small torus (6 IDs per axis, 12×12
@@ -166,10 +177,11 @@ fn uniform_and_full_octaves_are_blue_noise_and_prefixes_beat_the_authors() {
 #[test]
 fn refined_ranking_lowers_the_prefix_energy_on_a_small_torus() {
     use table_gen::samplers::art::{
-        optimise, rank_on_torus, rank_refined, Environment, PrefixEnergy, KERNEL, RANK_PASSES,
+        optimise, rank_on_torus, rank_refined, Environment, PrefixEnergy, KERNEL, RANK_PASSES, VISIT_LEVELS,
+        VISIT_PASSES,
     };
     let env = Environment::new(3, 12).unwrap();
-    let t = optimise(env.clone(), 3, RANK_PASSES, 5, |_, _| {}).unwrap();
+    let t = optimise(env.clone(), 3, [RANK_PASSES, VISIT_LEVELS, VISIT_PASSES], 5, |_, _| {}).unwrap();
     let start = rank_on_torus(&env, &t.points, 12);
     let before = PrefixEnergy::new(&env, &t.points, 12, &start, KERNEL).total();
     let mut passes = 0;
@@ -188,6 +200,48 @@ fn refined_ranking_lowers_the_prefix_energy_on_a_small_torus() {
     assert_eq!(t.order, refined);
 }
 
+/// The visit-order search on a small torus (6 IDs per axis, 12×12 parent
+/// tiles): starting from the child orders, each of the 15 orders lowers
+/// the energy of its steps between octaves (steps 1–3 by over 2%) and
+/// converges; every order
+/// stays a permutation; the search is deterministic and is what
+/// `optimise` ships.
+#[test]
+fn the_visit_orders_lower_the_energy_between_octaves_on_a_small_torus() {
+    use table_gen::samplers::art::{
+        optimise, visit_levels, visit_orders, Environment, VisitEnergy, KERNEL, RANK_PASSES, VISIT_LEVELS, VISIT_PASSES,
+    };
+    let env = Environment::new(3, 12).unwrap();
+    let t = optimise(env.clone(), 3, [RANK_PASSES, VISIT_LEVELS, VISIT_PASSES], 5, |_, _| {}).unwrap();
+    let passes = std::sync::Mutex::new(vec![0; VISIT_LEVELS]);
+    let visit = visit_orders(&env, &t.points, &t.order, 12, KERNEL, VISIT_LEVELS, VISIT_PASSES, |l, p, _| {
+        passes.lock().unwrap()[l] = p;
+    });
+    assert_eq!(visit.len(), VISIT_LEVELS);
+    for (l, v) in visit.iter().enumerate() {
+        let levels = visit_levels(l, VISIT_LEVELS);
+        let before = VisitEnergy::new(&env, &t.points, &t.order, 12, &t.order, KERNEL, levels.clone()).total();
+        let energy = VisitEnergy::new(&env, &t.points, &t.order, 12, v, KERNEL, levels);
+        let after = energy.total();
+        eprintln!("visit order {l}: energy {before:.3} -> {after:.3}");
+        // The base points' own energy does not move, so the gain is a few
+        // per cent, the most where the extra sample weighs most.
+        assert!(after < before, "order {l}: energy {before} -> {after}");
+        if l < 3 {
+            assert!(after < 0.98 * before, "order {l}: energy {before} -> {after}");
+        }
+        assert!((0..v.len()).all(|p| energy.is_local_minimum(p, &v[p])), "order {l} is not converged");
+        for o in v {
+            let mut sorted = *o;
+            sorted.sort_unstable();
+            assert_eq!(sorted, core::array::from_fn(|i| i as u8));
+        }
+    }
+    assert!(passes.lock().unwrap().iter().all(|&p| p < VISIT_PASSES), "every search should converge");
+    assert_eq!(visit, visit_orders(&env, &t.points, &t.order, 12, KERNEL, VISIT_LEVELS, VISIT_PASSES, |_, _, _| {}));
+    assert_eq!(t.visit, visit);
+}
+
 /// The shipped table's points come out of Algorithm 5.1 bit for bit, and
 /// its child orders are a local minimum of the prefix energy: one more
 /// swap pass from them makes no swap (the cheap half of regeneration,
@@ -196,7 +250,7 @@ fn refined_ranking_lowers_the_prefix_energy_on_a_small_torus() {
 fn shipped_points_regenerate_and_the_shipped_order_is_converged() {
     use table_gen::samplers::art::{optimise, Environment, Loaded, PrefixEnergy, KERNEL};
     let env = Environment::new(21, 96).unwrap();
-    let t = optimise(env.clone(), 20, 0, 1, |_, _| {}).unwrap();
+    let t = optimise(env.clone(), 20, [0, 1, 0], 1, |_, _| {}).unwrap();
     let l = Loaded::from_profile("lloydfpo").unwrap();
     let shipped: Vec<[u32; 2]> = l.points.chunks(2).map(|c| [c[0], c[1]]).collect();
     assert!(t.points == shipped, "Algorithm 5.1 no longer reproduces the shipped points");
@@ -204,6 +258,17 @@ fn shipped_points_regenerate_and_the_shipped_order_is_converged() {
         l.order.iter().map(|&o| core::array::from_fn(|r| ((o >> (4 * r)) & 15) as u8)).collect();
     let mut energy = PrefixEnergy::new(&env, &shipped, 96, &order, KERNEL);
     assert_eq!(energy.pass(&mut order).0, 0, "the shipped order is not a local minimum of the prefix energy");
+    // The visit orders: a full pass takes minutes, so every 256th pair of
+    // each order.
+    use table_gen::samplers::art::{visit_levels, VisitEnergy};
+    let levels = l.visit.len() / order.len();
+    for (v, lv) in l.visit.chunks(order.len()).enumerate() {
+        let visit: Vec<[u8; 16]> = lv.iter().map(|&o| core::array::from_fn(|r| ((o >> (4 * r)) & 15) as u8)).collect();
+        let energy = VisitEnergy::new(&env, &shipped, &order, 96, &visit, KERNEL, visit_levels(v, levels));
+        for p in (v * 17..visit.len()).step_by(256) {
+            assert!(energy.is_local_minimum(p, &visit[p]), "visit order {v}, pair {p}: a swap lowers the energy");
+        }
+    }
 }
 
 /// `table-gen art` reproduces the shipped table byte for byte: the full
@@ -211,8 +276,9 @@ fn shipped_points_regenerate_and_the_shipped_order_is_converged() {
 #[test]
 #[ignore]
 fn regenerating_the_table_is_bit_for_bit() {
-    use table_gen::samplers::art::{encode, optimise, Environment, RANK_PASSES};
-    let t = optimise(Environment::new(21, 96).unwrap(), 20, RANK_PASSES, 1, |_, _| {}).unwrap();
+    use table_gen::samplers::art::{encode, optimise, Environment, RANK_PASSES, VISIT_LEVELS, VISIT_PASSES};
+    let t = optimise(Environment::new(21, 96).unwrap(), 20, [RANK_PASSES, VISIT_LEVELS, VISIT_PASSES], 1, |_, _| {})
+        .unwrap();
     let q = table_gen::analysis::eval::Quality::of(&t.torus, true).unwrap();
     let bytes = encode(&t, "lloydfpo", 20, 1, &q).unwrap();
     let shipped = std::fs::read(format!("{}/../tables/art-lloydfpo.bin", env!("CARGO_MANIFEST_DIR"))).unwrap();
@@ -247,7 +313,7 @@ fn post_optimisation_improves_every_count_on_a_small_torus() {
         COHERENCE, COUNTS, SLOTS,
     };
     let env = Environment::new(3, 12).unwrap();
-    let t = optimise(env.clone(), 3, 2, 5, |_, _| {}).unwrap();
+    let t = optimise(env.clone(), 3, [2, 2, 2], 5, |_, _| {}).unwrap();
     let order: Vec<u64> = t.order.iter().map(pack_order).collect();
     let start = progressive_start(&env, &t.points, &order);
     let post = post_optimise(&env, &t.points, &order, 6, COHERENCE, 9, |_, _| {}).unwrap();

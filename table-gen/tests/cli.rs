@@ -161,6 +161,8 @@ fn table_builders_refuse_absurd_parameters() {
         &["aa", "--profile", "bogus"],
         &["art", "--iterations", "1000000000"],
         &["art", "--ids-bits", "1000"],
+        &["art", "--visit-orders", "0"],
+        &["art", "--visit-orders", "16"],
         &["art-multiclass", "--iterations", "1000000"],
         &["art-multiclass", "--class-target", "1"],
         &["art-multiclass", "--class-target", "-1"],

@@ -366,7 +366,7 @@ mod art {
         out: &mut [f32; 4],
     ) -> bool {
         use bluegrid::art::gpu::{words_for, GpuArt};
-        const G: Option<GpuArt<{ words_for(64) }>> = GpuArt::new(&LLOYDFPO);
+        const G: Option<GpuArt<{ words_for(&LLOYDFPO) }>> = GpuArt::new(&LLOYDFPO);
         match G {
             Some(g) => {
                 let [a, b] = g.progressive([i, j], i ^ j);

@@ -82,6 +82,11 @@ pub struct ArtArgs {
     /// Lloyd–FPO iterations, each followed by snapping (at most 1000).
     #[arg(long, default_value_t = 20)]
     iterations: usize,
+    /// Visit orders between octaves, 1..=15: one per step j → j + 1
+    /// samples per cell, the last serving every later step (1 gives a
+    /// 99 KB table, 15 the shipped 558 KB one).
+    #[arg(long, default_value_t = 15)]
+    visit_orders: usize,
     /// Seed.
     #[arg(long, default_value_t = 1)]
     seed: u64,
@@ -276,20 +281,22 @@ pub fn aa(a: AaArgs) -> Result<(), String> {
 /// refined by the prefix-energy swap search).
 pub fn art(a: ArtArgs) -> Result<(), String> {
     use crate::samplers::art;
-    let ArtArgs { ids_bits, period, iterations, seed, out_dir } = a;
+    let ArtArgs { ids_bits, period, iterations, visit_orders, seed, out_dir } = a;
     in_range("ids-bits", ids_bits, 3, 32)?;
     in_range("period", period, 1, 256)?;
     in_range("iterations", iterations, 0, 1000)?;
+    in_range("visit-orders", visit_orders, 1, 15)?;
     let env = art::Environment::new(ids_bits, period)?;
     if !art::StringIds::prefix_holds_all_factors(period, ids_bits + 2) {
         return Err(format!("a {period}-letter torus misses some pairs of neighbouring {ids_bits}-letter IDs"));
     }
     let bar = bar(
-        (iterations + art::RANK_PASSES) as u64,
-        "{bar:30} {pos}/{len} Lloyd–FPO + snapping, then ranking passes (stops when one makes no swap) [{elapsed}]",
+        (iterations + art::RANK_PASSES + visit_orders * art::VISIT_PASSES) as u64,
+        "{bar:30} {pos}/{len} Lloyd–FPO + snapping, then ranking and visit-order passes (each stops when one makes no swap) [{elapsed}]",
     );
     let t = std::time::Instant::now();
-    let tiles = art::optimise(env, iterations, art::RANK_PASSES, seed, |i, _| bar.set_position(i as u64))?;
+    let passes = [art::RANK_PASSES, visit_orders, art::VISIT_PASSES];
+    let tiles = art::optimise(env, iterations, passes, seed, |i, _| bar.set_position(i as u64))?;
     bar.finish_and_clear();
     let q = eval::Quality::of(&tiles.torus, true)?;
     eprintln!(

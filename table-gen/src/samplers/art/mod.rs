@@ -27,6 +27,8 @@ mod tilegroups;
 use tilegroups::TileGroups;
 mod tiles;
 pub use tiles::*;
+mod visit;
+pub use visit::*;
 
 /// The n-letter factors of T, in order of first appearance along T.
 #[derive(Clone, Debug, PartialEq, Eq)]

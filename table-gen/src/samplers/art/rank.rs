@@ -113,6 +113,7 @@ pub fn encode(
     let kids: Vec<u8> = t.env.kids.iter().flatten().map(|&k| k as u8).collect();
     let points: Vec<u32> = t.points.iter().flatten().copied().collect();
     let order: Vec<u64> = t.order.iter().map(pack_order).collect();
+    let visit: Vec<u64> = t.visit.iter().flatten().map(pack_order).collect();
     let params = vec![
         Param { name: "n".into(), value: t.env.ids.n as i64 },
         Param { name: "ids".into(), value: n as i64 },
@@ -129,6 +130,7 @@ pub fn encode(
         Array::from_u8("kids", vec![n, SUB as u32], &kids),
         Array::from_u32("points", vec![n * n, 2], &points),
         Array::from_u64("order", vec![n * n], &order),
+        Array::from_u64("visit", vec![t.visit.len() as u32, n * n], &visit),
     ];
     format::encode(SamplerKind::Art, profile, params, arrays).map_err(|e| e.to_string())
 }
@@ -144,6 +146,8 @@ pub struct Loaded {
     pub points: Vec<u32>,
     /// N² child orders.
     pub order: Vec<u64>,
+    /// L·N² visit orders (L = 1..=15; order ℓ of pair p at ℓ·N² + p).
+    pub visit: Vec<u64>,
     /// Column IDs of the periodic optimisation torus.
     pub torus_ids: Vec<u8>,
     /// dmin and ν_eff of the optimised torus.
@@ -172,6 +176,7 @@ impl Loaded {
             kids: get("kids").into_iter().map(|v| v as u8).collect(),
             points: get("points").into_iter().map(|v| v as u32).collect(),
             order: get("order"),
+            visit: get("visit"),
             torus_ids: get("torus_ids").into_iter().map(|v| v as u8).collect(),
             reference: (p("reference_dmin_e4"), p("reference_nu_eff_e4")),
             checksum: table.header.checksum,
@@ -186,6 +191,7 @@ impl Loaded {
             kids: &self.kids,
             points: &self.points,
             order: &self.order,
+            visit: &self.visit,
         };
         Art::new(t).map_err(|e| e.to_string())
     }

@@ -135,8 +135,12 @@ pub fn ranking_markdown(l: &Loaded, seed: u64, png: Option<&std::path::Path>) ->
     let env = Environment::new(21, l.torus_ids.len() as u32)?;
     let points: Vec<[u32; 2]> = l.points.chunks(2).map(|c| [c[0], c[1]]).collect();
     let vc_order: Vec<u64> = rank_on_torus(&env, &points, l.torus_ids.len()).iter().map(pack_order).collect();
-    let vc_loaded = Loaded { order: vc_order, ..l.clone() };
+    let vc_loaded = Loaded { visit: vc_order.clone(), order: vc_order, ..l.clone() };
     let vc = vc_loaded.tiles()?;
+    // The child order as visit order: the shipped ranking as the thesis
+    // samples it between octaves.
+    let by_rank = Loaded { visit: l.order.clone(), ..l.clone() };
+    let ranked = by_rank.tiles()?;
     let mean = |f: &dyn Fn(u64) -> Vec<Point>| -> Result<(f64, f64), String> {
         let (mut nu, mut dm) = (0.0, 0.0);
         for t in 0..STUDY_TILES {
@@ -150,35 +154,41 @@ pub fn ranking_markdown(l: &Loaded, seed: u64, png: Option<&std::path::Path>) ->
     let _ = writeln!(
         s,
         "\nRanking (issue 14): the void-and-cluster order of §5.6 refined by a swap search on the torus \
-         against a Gaussian energy summed over every prefix density (`rank_refined`). Full octaves and \
-         uniform sampling do not depend on the order. ν_eff / dmin in the plane, mean of {STUDY_TILES} tiles:\n"
+         against a Gaussian energy summed over every prefix density (`rank_refined`), and between octaves \
+         a visit order of each pair's children optimised on the two-level torus for where the extra \
+         samples land (`visit_order`). Full octaves, constant densities and uniform sampling depend on \
+         neither. ν_eff / dmin in the plane, mean of {STUDY_TILES} tiles:\n"
     );
     let _ = writeln!(
         s,
-        "| progressive prefix | shipped (refined) | void-and-cluster | thesis authors' ν_eff |\n|---:|---:|---:|---:|"
+        "| progressive prefix | shipped (visit order) | refined ranking alone | void-and-cluster | thesis authors' ν_eff |\n|---:|---:|---:|---:|---:|"
     );
-    let mut curves: [Vec<(f64, f64)>; 3] = Default::default();
+    let mut curves: [Vec<(f64, f64)>; 4] = Default::default();
     for (n, authors) in PREFIXES {
-        let (a, b) = (mean(&|t| progressive_points(&shipped, n, t))?, mean(&|t| progressive_points(&vc, n, t))?);
+        let [a, b, c] = [&shipped, &ranked, &vc].map(|art| mean(&|t| progressive_points(art, n, t)));
+        let (a, b, c) = (a?, b?, c?);
         let au = authors.map_or("".to_string(), |v| format!("{v:.2}"));
-        let _ = writeln!(s, "| {n} | {:.2} / {:.2} | {:.2} / {:.2} | {au} |", a.0, a.1, b.0, b.1);
+        let _ =
+            writeln!(s, "| {n} | {:.2} / {:.2} | {:.2} / {:.2} | {:.2} / {:.2} | {au} |", a.0, a.1, b.0, b.1, c.0, c.1);
         let x = (n as f64).log2();
         curves[0].push((x, a.0));
         curves[1].push((x, b.0));
+        curves[2].push((x, c.0));
         if let Some(v) = authors {
-            curves[2].push((x, v));
+            curves[3].push((x, v));
         }
     }
     if let Some(path) = png {
         use crate::analysis::chart::{lines_png, Series};
-        let [refined, vc, authors] = curves;
+        let [visit, refined, vc, authors] = curves;
         lines_png(
             path,
             "ART progressive prefixes: blue noise between octaves",
             ["log₂ of the samples taken from one tile (8 = 256, 12 = 4,096: full octaves)", "ν_eff (effective Nyquist frequency; blue noise ≈ 0.85, white noise ≈ 0)"],
             &format!("art-lloydfpo, in the plane, mean of {STUDY_TILES} tiles. The authors' values are their own table as issue 14 measured it."),
             &[
-                Series { name: "refined ranking (shipped)", points: refined, dashed: false },
+                Series { name: "refined ranking + visit order (shipped)", points: visit, dashed: false },
+                Series { name: "refined ranking alone", points: refined, dashed: false },
                 Series { name: "void-and-cluster (before)", points: vc, dashed: false },
                 Series { name: "thesis authors' table", points: authors, dashed: true },
             ],

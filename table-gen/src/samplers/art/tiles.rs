@@ -119,6 +119,9 @@ pub struct TileSet {
     /// Per pair, its 16 children in delivery order (index cy·4 + cx); the
     /// first holds the pair's own point.
     pub order: Vec<[u8; 16]>,
+    /// Visit orders between octaves ([`VISIT_LEVELS`] of them; order ℓ
+    /// serves [`visit_levels`]): per pair, its 16 children in visit order.
+    pub visit: Vec<Vec<[u8; 16]>>,
     /// The periodic optimised set on its torus (after the last snap).
     pub torus: Vec<Point>,
 }
@@ -132,14 +135,17 @@ fn digit(u: f64) -> u8 {
 /// confined to their tiles, all points of one ID pair moved together, and
 /// snapping (§5.5) after every iteration. Then ranking (§5.6, refined by
 /// [`rank_refined`], at most `rank_passes` swap passes; the shipped table
-/// uses [`RANK_PASSES`]). `progress(step, steps)` counts the iterations,
-/// then the ranking passes.
+/// uses [`RANK_PASSES`]) and `visit_levels` visit orders (1..=15,
+/// [`visit_orders`], at most `visit_passes` each; shipped:
+/// [`VISIT_LEVELS`], [`VISIT_PASSES`]). `progress(step, steps)` counts the iterations, then
+/// the ranking and visit passes (`steps` bounds them: the searches stop
+/// early).
 pub fn optimise(
     env: Environment,
     iterations: usize,
-    rank_passes: usize,
+    [rank_passes, visit_levels, visit_passes]: [usize; 3],
     seed: u64,
-    mut progress: impl FnMut(usize, usize),
+    progress: impl Fn(usize, usize) + Sync,
 ) -> Result<TileSet, String> {
     let period = env.col.len();
     let n = env.per_axis();
@@ -221,10 +227,14 @@ pub fn optimise(
         .collect();
     // Ranking: void-and-cluster, then the prefix-energy swap search; its
     // passes continue the progress count after the iterations.
-    let order = rank_refined(&env, &snapped, period, KERNEL, rank_passes, |pass, _| {
-        progress(iterations + pass, iterations + rank_passes)
+    let steps = iterations + rank_passes + visit_levels * visit_passes;
+    let order = rank_refined(&env, &snapped, period, KERNEL, rank_passes, |pass, _| progress(iterations + pass, steps));
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let visit = visit_orders(&env, &snapped, &order, period, KERNEL, visit_levels, visit_passes, |_, _, _| {
+        let d = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+        progress(iterations + rank_passes + d, steps)
     });
-    Ok(TileSet { env, points: snapped, order, torus })
+    Ok(TileSet { env, points: snapped, order, visit, torus })
 }
 
 /// Passes of the conflict repair after the last snap.
