@@ -214,5 +214,7 @@ fn golden_hashes_at_the_extremes() {
 /// are not powers of two moved to the f32 map, only the 63 and 3 windows'
 /// hashes changed; when the ART ranking was refined, only the progressive
 /// fill's; when ART's uniform sampling took LDBN's map (its GPU form), only
-/// the ART uniform fill's, 3a85541aefd138e9 to d49834eb324f852a.)
-const GOLDEN: u64 = 0xb040_5128_c975_aa13;
+/// the ART uniform fill's, 3a85541aefd138e9 to d49834eb324f852a; when ART
+/// took its visit orders between octaves, only the progressive fill's, to
+/// e3fd9f60abd65073.)
+const GOLDEN: u64 = 0xb86e_104e_c2c6_0567;

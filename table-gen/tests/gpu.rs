@@ -51,12 +51,19 @@ fn the_buffer_holds_the_gpu_table_words() {
     let l = table_gen::samplers::art::Loaded::from_profile("lloydfpo").unwrap();
     let w = wgsl::art_words(&l).unwrap();
     let n = l.kids.len() / 4;
-    assert_eq!(w.len(), 32 + n + 4 * n * n);
+    let levels = l.visit.len() / (n * n);
+    assert_eq!(levels, 15);
+    assert_eq!(w.len(), 32 + n + (4 + 2 * levels) * n * n);
     assert_eq!(w[..32], le_words(&l.column_ids)[..]);
     assert_eq!(w[32 + n..32 + n + 2 * n * n], l.points[..]);
-    assert_eq!(u64::from(w[32 + n + 2 * n * n + 2]) | u64::from(w[32 + n + 2 * n * n + 3]) << 32, l.order[1]);
+    let u64_at = |k: usize| u64::from(w[k]) | u64::from(w[k + 1]) << 32;
+    assert_eq!(u64_at(32 + n + 2 * n * n + 2), l.order[1]);
+    // Visit order 14 of the last pair: the buffer's last two words.
+    assert_eq!(u64_at(w.len() - 2), l.visit[l.visit.len() - 1]);
+    assert_eq!(u64_at(32 + n + 4 * n * n + 2 * (3 * n * n + 5)), l.visit[3 * n * n + 5]);
     let m = wgsl::module("art-progressive", Binding::default(), "t").unwrap();
     assert!(m.contains(&format!("const ART_ORDER: u32 = {}u;", 32 + n + 2 * n * n)));
+    assert!(m.contains(&format!("const ART_LEVELS: u32 = {levels}u;")));
     for p in wgsl::PROFILES {
         let t = wgsl::profile_table(p).unwrap().table_size() as usize;
         assert_eq!(wgsl::table_bytes(p).unwrap().len(), t * t, "{p}: one byte per stratum");

@@ -1,15 +1,17 @@
-//! The visit order between octaves (issue 14): per ID pair, the order in
-//! which its 16 children take their next sample once every child holds the
-//! same number, optimised on a two-level torus.
+//! The visit orders between octaves (issue 14): per ID pair and per step
+//! j → j + 1 samples per cell, the order in which its 16 children take
+//! their (j + 1)-th sample, optimised on a two-level torus.
 //!
 //! Between octaves 16ᵏ·j and 16ᵏ·(j + 1) every depth-k cell holds its j
 //! first-ranked children and the first cells in visit order one more. With
 //! the child order as visit order (as the thesis has it), which cells get the
 //! extra is itself a prefix of the child order, set for the cells' own
 //! points: at 10,000 samples that pattern has ν_eff 0.51 and the extras
-//! alone 0.22, so the whole set falls to 0.30. A visit order of its own,
-//! chosen for where the extras land among the samples already there, lifts
+//! alone 0.22, so the whole set falls to 0.30. Visit orders of their own,
+//! chosen for where the extras land among the samples already there, lift
 //! it without touching constant densities, full octaves or uniform sampling.
+//! One order shared by all steps trades them against each other, so each
+//! step gets its own.
 
 use super::*;
 use rayon::prelude::*;
@@ -18,9 +20,9 @@ use rayon::prelude::*;
 /// parent tiles: their 4·period children, and those children's children
 /// (the grandchildren, `16·period` cells a side), each at its point.
 ///
-/// Level (j, m) (1 ≤ j, m ≤ 15) holds every child's j first-ranked
-/// grandchildren and the rank-j grandchild of each child whose visit rank
-/// in its parent is below m: j + m/16 points per child, spacing
+/// Level (j, m) (j in the energy's `levels`, 1 ≤ m ≤ 15) holds every
+/// child's j first-ranked grandchildren and the rank-j grandchild of each
+/// child whose visit rank in its parent is below m: j + m/16 points per child, spacing
 /// s = 4/√(j + m/16) cells. Its energy is the kernel sum of
 /// [`PrefixEnergy`] with σ = α·s (plus β times a narrow one), weighted by
 /// 1/(j + m/16).
@@ -202,19 +204,6 @@ impl VisitEnergy {
             n += 1.0 / 16.0;
         }
         e
-    }
-
-    /// The points of level (j, m) on the torus, scaled to [0, 1)².
-    pub fn level_points(&self, j: usize, m: usize) -> Vec<crate::analysis::pointset::Point> {
-        let s = self.side as f64;
-        let kids = self.side / SUB;
-        (0..self.pos.len())
-            .filter(|&k| {
-                let r = self.rank[k] as usize;
-                r < j || (r == j && (self.visit[(k / self.side / SUB) * kids + (k % self.side) / SUB] as usize) < m)
-            })
-            .map(|k| [self.pos[k][0] / s, self.pos[k][1] / s])
-            .collect()
     }
 
     /// Total energy over every level (for tests; O(cells · box · 15)).
