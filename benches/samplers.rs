@@ -183,17 +183,7 @@ fn batched(c: &mut Criterion) {
             black_box(&buf);
         })
     });
-    // The same tile set without visit orders, its child orders serving (the
-    // thesis' sampling between octaves): what 15 visit orders cost.
-    let one_visit = art::Art::new(art::ArtTables {
-        column_ids: &bluegrid::tables::art_lloydfpo::COLUMN_IDS,
-        torus_ids: &bluegrid::tables::art_lloydfpo::TORUS_IDS,
-        kids: &bluegrid::tables::art_lloydfpo::KIDS,
-        points: &bluegrid::tables::art_lloydfpo::POINTS,
-        order: &bluegrid::tables::art_lloydfpo::ORDER,
-        visit: &[],
-    })
-    .unwrap();
+    let one_visit = art_without_visit_orders();
     g.bench_function(BenchmarkId::new("art_progressive_one_visit_order", BATCH), |b| {
         b.iter(|| {
             one_visit.fill_progressive(black_box([5, 9]), &mut buf);
@@ -384,6 +374,21 @@ fn large_window(c: &mut Criterion) {
 /// keeps its state in registers. A macro, not a function taking a closure:
 /// a closure's `[f32; 2]` result would come back packed in an integer
 /// register, four instructions a call that a user's own loop does not pay.
+/// The shipped tile set without visit orders, its child orders serving
+/// (the thesis' sampling between octaves): the peer that shows what 15
+/// visit orders cost.
+fn art_without_visit_orders() -> art::Art<'static> {
+    art::Art::new(art::ArtTables {
+        column_ids: &bluegrid::tables::art_lloydfpo::COLUMN_IDS,
+        torus_ids: &bluegrid::tables::art_lloydfpo::TORUS_IDS,
+        kids: &bluegrid::tables::art_lloydfpo::KIDS,
+        points: &bluegrid::tables::art_lloydfpo::POINTS,
+        order: &bluegrid::tables::art_lloydfpo::ORDER,
+        visit: &[],
+    })
+    .unwrap()
+}
+
 macro_rules! per_index {
     ($state:expr, $out:expr, |$q:ident| $body:expr) => {{
         let mut k: u32 = *$state;
@@ -427,6 +432,13 @@ fn per_point(c: &mut Criterion) {
     g.bench_function("art_progressive_random_index", |b| {
         b.iter(|| {
             per_index!(&mut k, &mut out, |q| art::LLOYDFPO.progressive([5, 9], q));
+            black_box(&out);
+        })
+    });
+    let one_visit = art_without_visit_orders();
+    g.bench_function("art_progressive_random_index_one_visit_order", |b| {
+        b.iter(|| {
+            per_index!(&mut k, &mut out, |q| one_visit.progressive([5, 9], q));
             black_box(&out);
         })
     });

@@ -474,13 +474,28 @@ impl<'a> Art<'a> {
             return;
         }
         let step = 1u64 << (4 * level);
+        let d = 2 * (depth + 1);
         for v in 0..16u64 {
             let idx = base + v * step;
             if idx >= n {
                 break;
             }
             let (kid, kpos) = kid_at(self.visited(j, pair, v as u32));
-            self.fill_step(kid, kpos, level + 1, [depth, j], idx, out);
+            if level + 1 < depth {
+                self.fill_step(kid, kpos, level + 1, [depth, j], idx, out);
+                continue;
+            }
+            // The cells' parents write their samples in one loop.
+            let g = self.ranked(kid[1] * self.n + kid[0], j);
+            let gid = self.child_ids(kid, g);
+            let p = self.point(gid[1] * self.n + gid[0]);
+            let gpos = [kpos[0] | ((g % SUB) << (shift - 2)), kpos[1] | ((g / SUB) << (shift - 2))];
+            if let Some(o) = out.get_mut(idx as usize) {
+                *o = [
+                    crate::parts::to_f32(gpos[0] | p[0].checked_shr(d).unwrap_or(0)),
+                    crate::parts::to_f32(gpos[1] | p[1].checked_shr(d).unwrap_or(0)),
+                ];
+            }
         }
     }
 
@@ -604,16 +619,21 @@ impl<'a> Art<'a> {
         let levels = self.levels.clamp(1, MAX_VISIT);
         // Rank 0 shares this tile's point, already decided.
         for r in 1..16u32 {
-            let index = cell.bases[(r as usize).min(levels).saturating_sub(1) % MAX_VISIT] + r as u64 * step;
+            let index =
+                cell.bases[(r as usize).min(levels).saturating_sub(1) % MAX_VISIT].saturating_add(r as u64 * step);
             if index as f64 + 0.5 < bound {
                 let c = self.ranked(pair, r);
                 let kid = self.child_ids(ids, c);
                 self.keep(w, density, area, kid[1] * self.n + kid[0], &cell.child(c, cell.bases), index, f);
             }
         }
-        // Each child's place in every visit order: its digit at this depth.
+        // Only steps r with r·16^(depth+1) below the bound have samples
+        // below the children that can pass: the visit orders of the others
+        // are not followed (their indices become unreachable).
+        let need = ((bound / (16 * step) as f64) as usize).saturating_add(1).min(levels);
+        // Each child's place in those visit orders: its digit at this depth.
         let mut rank = [[0u8; 16]; MAX_VISIT];
-        for (l, ranks) in rank.iter_mut().enumerate().take(levels) {
+        for (l, ranks) in rank.iter_mut().enumerate().take(need) {
             let o = self.visit_order(l as u32 + 1, pair);
             for v in 0..16u32 {
                 if let Some(slot) = ranks.get_mut(((o >> (4 * v)) & 15) as usize) {
@@ -622,15 +642,15 @@ impl<'a> Art<'a> {
             }
         }
         for c in 0..16u32 {
-            let mut bases = cell.bases;
+            let mut bases = [u64::MAX; MAX_VISIT];
             let mut first = u64::MAX;
-            for (b, ranks) in bases.iter_mut().zip(&rank).take(levels) {
-                *b += ranks[(c & 15) as usize] as u64 * step;
+            for ((b, &parent), ranks) in bases.iter_mut().zip(&cell.bases).zip(&rank).take(need) {
+                *b = parent.saturating_add(ranks[(c & 15) as usize] as u64 * step);
                 first = first.min(*b);
             }
             // The subtree's samples all come after its cells' first index
             // at the next depth.
-            if (first + 16 * step) as f64 + 0.5 < bound {
+            if first.saturating_add(16 * step) as f64 + 0.5 < bound {
                 self.descend(w, density, area, self.child_ids(ids, c), &cell.child(c, bases), f);
             }
         }

@@ -155,13 +155,13 @@ pub fn ranking_markdown(l: &Loaded, seed: u64, png: Option<&std::path::Path>) ->
         s,
         "\nRanking (issue 14): the void-and-cluster order of §5.6 refined by a swap search on the torus \
          against a Gaussian energy summed over every prefix density (`rank_refined`), and between octaves \
-         a visit order of each pair's children optimised on the two-level torus for where the extra \
-         samples land (`visit_order`). Full octaves, constant densities and uniform sampling depend on \
+         visit orders of each pair's children, one per step j → j + 1 samples per cell, optimised on the \
+         two-level torus for where the extra samples land (`visit_orders`). Full octaves, constant densities and uniform sampling depend on \
          neither. ν_eff / dmin in the plane, mean of {STUDY_TILES} tiles:\n"
     );
     let _ = writeln!(
         s,
-        "| progressive prefix | shipped (visit order) | refined ranking alone | void-and-cluster | thesis authors' ν_eff |\n|---:|---:|---:|---:|---:|"
+        "| progressive prefix | shipped (visit orders) | refined ranking alone | void-and-cluster | thesis authors' ν_eff |\n|---:|---:|---:|---:|---:|"
     );
     let mut curves: [Vec<(f64, f64)>; 4] = Default::default();
     for (n, authors) in PREFIXES {
@@ -187,7 +187,7 @@ pub fn ranking_markdown(l: &Loaded, seed: u64, png: Option<&std::path::Path>) ->
             ["log₂ of the samples taken from one tile (8 = 256, 12 = 4,096: full octaves)", "ν_eff (effective Nyquist frequency; blue noise ≈ 0.85, white noise ≈ 0)"],
             &format!("art-lloydfpo, in the plane, mean of {STUDY_TILES} tiles. The authors' values are their own table as issue 14 measured it."),
             &[
-                Series { name: "refined ranking + visit order (shipped)", points: visit, dashed: false },
+                Series { name: "refined ranking + visit orders (shipped)", points: visit, dashed: false },
                 Series { name: "refined ranking alone", points: refined, dashed: false },
                 Series { name: "void-and-cluster (before)", points: vc, dashed: false },
                 Series { name: "thesis authors' table", points: authors, dashed: true },
