@@ -92,6 +92,16 @@ pub fn rank_on_torus(env: &Environment, points: &[[u32; 2]], period: usize) -> V
         .collect()
 }
 
+/// Squared distance on a torus of side `s` (what both swap searches use).
+pub(super) fn torus_d2(s: f64, a: [f64; 2], b: [f64; 2]) -> f64 {
+    let w = |d: f64| {
+        let d = d.abs() % s;
+        d.min(s - d)
+    };
+    let (dx, dy) = (w(a[0] - b[0]), w(a[1] - b[1]));
+    dx * dx + dy * dy
+}
+
 /// Packs a child order into a `u64`, rank r in nibble r.
 pub fn pack_order(order: &[u8; 16]) -> u64 {
     order.iter().enumerate().fold(0u64, |acc, (r, &c)| acc | ((c as u64 & 15) << (4 * r)))
@@ -320,13 +330,7 @@ impl PrefixEnergy {
 
     /// Squared torus distance between two points in child-cell units.
     fn d2(&self, a: [f64; 2], b: [f64; 2]) -> f64 {
-        let s = self.side as f64;
-        let w = |d: f64| {
-            let d = d.abs() % s;
-            d.min(s - d)
-        };
-        let (dx, dy) = (w(a[0] - b[0]), w(a[1] - b[1]));
-        dx * dx + dy * dy
+        torus_d2(self.side as f64, a, b)
     }
 
     /// Σ over levels lo..=hi of the weighted kernel sum between `at` and the

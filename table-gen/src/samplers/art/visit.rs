@@ -38,6 +38,7 @@ pub struct VisitEnergy {
     by_rank: Vec<[u32; 16]>,
     /// Per pair: the parent tiles it occupies.
     tiles_of: Vec<Vec<usize>>,
+    /// The kernel's 1/(32α²), 1/(32α₂²) and β, as in [`PrefixEnergy`].
     inv: f64,
     inv2: f64,
     beta: f64,
@@ -144,13 +145,7 @@ impl VisitEnergy {
 
     /// Squared torus distance in grandchild-cell units.
     fn d2(&self, a: [f64; 2], b: [f64; 2]) -> f64 {
-        let s = self.side as f64;
-        let w = |d: f64| {
-            let d = d.abs() % s;
-            d.min(s - d)
-        };
-        let (dx, dy) = (w(a[0] - b[0]), w(a[1] - b[1]));
-        dx * dx + dy * dy
+        torus_d2(self.side as f64, a, b)
     }
 
     /// Σ over m in lo < m ≤ hi of level (j, m)'s weighted kernel between `at`
