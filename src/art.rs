@@ -1,7 +1,7 @@
 //! Adaptive Regular Tiles (thesis ch. 5): one sample per square tile,
 //! self-similar under 4×4 subdivision, for uniform, progressive and
 //! adaptive sampling from a table of about 64 KB, plus 15 visit orders
-//! (480 KB) that spread the samples between octaves.
+//! (491,520 bytes) that spread the samples between octaves.
 //!
 //! Columns and rows are identified by the 21 letters of the Thue–Morse word
 //! ending at them (§5.3): an O(1) lookup from x mod 32 and two block
@@ -11,10 +11,11 @@
 //! every depth of subdivision is a valid tiling. `order[P]` ranks the
 //! children (§5.6): sample i of a tile follows the base-16 digits of i from
 //! the least significant, Algorithm 5.2, so the first 16ᵏ samples are the
-//! full octave at depth k. Between octaves, `visit[P]` orders the children
-//! that take the next sample: the digits below the most significant one
-//! walk visit ranks, the most significant one a child rank, so sample
-//! 16ᵏ·j + m is the rank-j child of the m-th depth-k cell in visit order.
+//! full octave at depth k. Between octaves, visit orders (one per step j,
+//! `visit[(j − 1)·N² + P]`) order the children that take the next sample:
+//! the digits below the most significant one j walk step j's visit ranks,
+//! j itself is a child rank, so sample 16ᵏ·j + m is the rank-j child of
+//! the m-th depth-k cell in step j's visit order.
 //!
 //! ```
 //! # #[cfg(feature = "art-lloydfpo")] {
