@@ -107,14 +107,16 @@ mod art {
     use bluegrid::art::{ArtWindow, LLOYDFPO};
 
     const W: usize = words_for(&LLOYDFPO);
-    const G: Option<GpuArt<W>> = GpuArt::new(&LLOYDFPO);
+    // A static, borrowed: the GPU form is 557 KB, too large for a test
+    // thread's stack in a debug build.
+    static G: Option<GpuArt<W>> = GpuArt::new(&LLOYDFPO);
 
     /// Progressive sampling in GPU form gives `Art::progressive`'s bits at
     /// every kind of tile (Thue–Morse block edges, the 2³² wrap) and index
     /// (every octave boundary, deep indices to 2³² − 1).
     #[test]
     fn progressive_gpu_form_gives_the_cpu_bits() {
-        let g = G.unwrap();
+        let g = G.as_ref().unwrap();
         assert_eq!(g.ids_per_axis() as usize, LLOYDFPO.ids_per_axis());
         let mut s = 0x2545_f491u32;
         let mut next = || {
@@ -142,7 +144,7 @@ mod art {
     /// without a GPU form are refused.
     #[test]
     fn uniform_gpu_form_gives_the_cpu_bits() {
-        let g = G.unwrap();
+        let g = G.as_ref().unwrap();
         let max = u32::MAX;
         let windows: [([u32; 2], [u32; 2]); 8] = [
             ([0, 0], [8, 8]),
@@ -174,6 +176,7 @@ mod art {
             }
         }
         assert!(ArtWindow::new([0, 0], [(1 << 24) + 1, 2]).unwrap().gpu().is_none());
-        assert!(GpuArt::<{ words_for(&LLOYDFPO) - 1 }>::new(&LLOYDFPO).is_none());
+        const REFUSED: bool = GpuArt::<{ words_for(&LLOYDFPO) - 1 }>::new(&LLOYDFPO).is_none();
+        assert!(REFUSED);
     }
 }

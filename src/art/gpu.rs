@@ -10,8 +10,9 @@
 //! # #[cfg(feature = "art-lloydfpo")] {
 //! use bluegrid::art::gpu::{words_for, GpuArt};
 //! use bluegrid::art::{ArtWindow, LLOYDFPO};
-//! const W: usize = words_for(&LLOYDFPO);
-//! let g: GpuArt<W> = GpuArt::new(&LLOYDFPO).expect("64 IDs per axis");
+//! // A static, borrowed: with its visit orders the GPU form is 557 KB.
+//! static G: Option<GpuArt<{ words_for(&LLOYDFPO) }>> = GpuArt::new(&LLOYDFPO);
+//! let g = G.as_ref().expect("a tile set with a GPU form");
 //! assert_eq!(g.progressive([u32::MAX, 7], 4095), LLOYDFPO.progressive([u32::MAX, 7], 4095));
 //! let w = ArtWindow::new([u32::MAX - 3, 77], [1920, 1080]).unwrap();
 //! assert_eq!(g.uniform_point(&w.gpu().unwrap(), 5, 1079), LLOYDFPO.uniform_point(&w, 5, 1079));

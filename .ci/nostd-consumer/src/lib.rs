@@ -366,8 +366,9 @@ mod art {
         out: &mut [f32; 4],
     ) -> bool {
         use bluegrid::art::gpu::{words_for, GpuArt};
-        const G: Option<GpuArt<{ words_for(&LLOYDFPO) }>> = GpuArt::new(&LLOYDFPO);
-        match G {
+        // A static, borrowed: the 557 KB GPU form never goes on the stack.
+        static G: Option<GpuArt<{ words_for(&LLOYDFPO) }>> = GpuArt::new(&LLOYDFPO);
+        match &G {
             Some(g) => {
                 let [a, b] = g.progressive([i, j], i ^ j);
                 let [c, d] = g.uniform_point(w, i, j);
