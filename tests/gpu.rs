@@ -176,7 +176,7 @@ mod art {
             }
         }
         assert!(ArtWindow::new([0, 0], [(1 << 24) + 1, 2]).unwrap().gpu().is_none());
-        const REFUSED: bool = GpuArt::<{ words_for(&LLOYDFPO) - 1 }>::new(&LLOYDFPO).is_none();
-        assert!(REFUSED);
+        // At compile time: the wrong size is refused.
+        const { assert!(GpuArt::<{ words_for(&LLOYDFPO) - 1 }>::new(&LLOYDFPO).is_none()) };
     }
 }
