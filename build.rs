@@ -16,6 +16,9 @@ mod codegen;
 #[path = "build/format.rs"]
 #[allow(dead_code)]
 mod format;
+#[path = "build/registry.rs"]
+#[allow(dead_code)]
+mod registry;
 #[path = "build/spacing.rs"]
 #[allow(dead_code)]
 mod spacing;
@@ -33,6 +36,17 @@ fn main() {
     let dir = root.join("tables");
     println!("cargo:rerun-if-changed=tables");
     println!("cargo:rerun-if-changed=build");
+    println!("cargo:rerun-if-changed=Cargo.toml");
+
+    // The profile lines as written: a packaged crate's Cargo.toml is
+    // normalised (comments dropped, features sorted), its original kept.
+    let manifest = ["Cargo.toml.orig", "Cargo.toml"]
+        .iter()
+        .map(|f| root.join(f))
+        .find(|p| p.exists())
+        .unwrap_or_else(|| root.join("Cargo.toml"));
+    let text = std::fs::read_to_string(&manifest).unwrap_or_else(|e| fail(&manifest, &e));
+    let features = registry::profile_features(&text).unwrap_or_else(|e| fail(&manifest, &e));
 
     let mut files: Vec<PathBuf> = match std::fs::read_dir(&dir) {
         Ok(entries) => entries
@@ -48,66 +62,53 @@ fn main() {
         println!("cargo:rerun-if-changed={}", path.display());
         let bytes = std::fs::read(path).unwrap_or_else(|e| fail(path, &e));
         let table = format::decode(&bytes).unwrap_or_else(|e| fail(path, &e));
-        checks::check(&table).unwrap_or_else(|e| fail(path, &e));
         let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or_default();
         if stem != table.id() {
             fail(path, &format!("holds table {:?}; the file must be named {}.bin", table.id(), table.id()));
         }
-        // Every file is validated; only enabled ones are compiled in.
-        if std::env::var_os(codegen::feature_env(&table)).is_some() {
-            let shown = format!("tables/{stem}.bin");
-            tables.push((shown, table));
-        }
+        tables.push((format!("tables/{stem}.bin"), table));
     }
-
-    // A table feature without its file would fail later with an obscure
-    // "unresolved module"; say what is missing instead.
-    for (key, _) in std::env::vars() {
-        let Some(feature) = key.strip_prefix("CARGO_FEATURE_") else { continue };
-        let is_table = ["LDBN_", "ART_", "AA_"].iter().any(|p| feature.starts_with(p));
-        let found = tables.iter().any(|(_, t)| codegen::feature_env(t) == key);
-        if is_table && !found {
-            let name = feature.to_lowercase().replace('_', "-");
-            fail(&dir.join(format!("{name}.bin")), &"feature enabled but the table file is missing");
-        }
+    // Every file is validated and needs its feature line, and every
+    // feature its file; only enabled ones are compiled in.
+    let (entries, missing) = registry::join(&features, tables).unwrap_or_else(|(file, e)| fail(&root.join(file), &e));
+    let enabled = |name: &str| std::env::var_os(codegen::feature_env_of(name)).is_some();
+    if let Some(f) = missing.iter().find(|f| enabled(&f.name)) {
+        fail(&dir.join(format!("{}.bin", f.name)), &"feature enabled but the table file is missing");
     }
+    let compiled = |e: &registry::Entry| enabled(&e.table.id());
 
-    // Post-optimised locations belong to one tile set: refuse a pair of
-    // files that were not made together.
-    let checksum_of = |id: &str| tables.iter().find(|(_, t)| t.id() == id).map(|(_, t)| t.header.checksum);
-    if let (Some(post), Some(base)) = (
-        tables.iter().find(|(_, t)| t.id() == "art-postopt").map(|(_, t)| t.param("base_checksum")),
-        checksum_of("art-lloydfpo"),
-    ) {
-        if post != Some(base as i64) {
-            fail(&dir.join("art-postopt.bin"), &"made from another art-lloydfpo.bin; regenerate it");
-        }
-    }
-
-    let sources: Vec<codegen::Source<'_>> =
-        tables.iter().map(|(path, table)| codegen::Source { path, table }).collect();
-    let code = codegen::generate(&sources, |t| {
-        let name = &t.header.profile;
-        let args = match t.header.sampler {
-            // `balanced64` is profile `balanced` with t = 64.
-            format::SamplerKind::Ldbn => {
-                let base = name.trim_end_matches(|c: char| c.is_ascii_digit());
-                let t_arg =
-                    if base.len() < name.len() { format!(" --t {}", &name[base.len()..]) } else { String::new() };
-                format!("ldbn --profile {base}{t_arg} --m {}", t.param("m").unwrap_or(16))
-            }
-            // `aa-fpo16` is profile `fpo` with 16 IDs requested.
-            format::SamplerKind::Aa => {
-                let base = name.trim_end_matches(|c: char| c.is_ascii_digit());
-                let ids = &name[base.len()..];
-                format!("aa --profile {base}{}", if ids.is_empty() { String::new() } else { format!(" --ids {ids}") })
-            }
-            format::SamplerKind::Art if name == "postopt" => "art-postopt".to_string(),
-            format::SamplerKind::Art if name == "multiclass" => "art-multiclass".to_string(),
-            format::SamplerKind::Art => "art".to_string(),
+    // Post-optimised locations belong to one tile set, compiled in with
+    // them: refuse a file made from another.
+    let mut bases = std::collections::HashMap::new();
+    for e in entries.iter().filter(|e| e.layout == registry::Layout::ArtPostOpt) {
+        let file = root.join(format!("tables/{}.bin", e.table.id()));
+        let Some(base) = registry::postopt_base(&entries, &e.table) else {
+            fail(&file, &"made from an ART tile set no table file holds; regenerate it");
         };
-        format!("cargo run --release -p table-gen -- {args}")
-    });
-    let out = PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR")).join("tables.rs");
-    std::fs::write(&out, code).unwrap_or_else(|e| fail(&out, &e));
+        if compiled(e) && !compiled(base) {
+            fail(&file, &format!("needs feature `{}` (its tile set) in the same build", base.table.id()));
+        }
+        bases.insert(e.table.id(), registry::const_name(&base.table));
+    }
+
+    let chosen: Vec<&registry::Entry> = entries.iter().filter(|e| compiled(e)).collect();
+    let shown: Vec<String> = chosen.iter().map(|e| format!("tables/{}.bin", e.table.id())).collect();
+    let sources: Vec<codegen::Source<'_>> =
+        chosen.iter().zip(&shown).map(|(e, path)| codegen::Source { path, table: &e.table }).collect();
+    let layout_of = |t: &format::Table| registry::Layout::of(t).unwrap_or(registry::Layout::Ldbn);
+    let mut code = codegen::generate(&sources, |t| registry::regenerate(t, layout_of(t)));
+    code.push('\n');
+    code.push_str(&codegen::generate_profiles(&features, &entries, compiled));
+    let out_dir = PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR"));
+    let write = |name: &str, text: &str| {
+        let out = out_dir.join(name);
+        std::fs::write(&out, text).unwrap_or_else(|e| fail(&out, &e));
+    };
+    write("tables.rs", &code);
+    for module in ["ldbn", "aa", "art"] {
+        write(
+            &format!("profiles_{module}.rs"),
+            &codegen::generate_consts(module, &chosen, |e| bases.get(&e.table.id()).cloned()),
+        );
+    }
 }

@@ -2,17 +2,13 @@
 //! crate's `build.rs` (and included by table-gen), so a bad table fails the
 //! build with a message naming what is wrong.
 
-use super::format::{ElemType, SamplerKind, Table};
+use super::format::{ElemType, Table};
+use super::registry::Layout;
 
 /// Checks what the runtime relies on for each sampler.
+/// The table's layout is read from its structure ([`Layout::of`]).
 pub fn check(table: &Table) -> Result<(), String> {
-    match table.header.sampler {
-        SamplerKind::Ldbn => check_ldbn(table),
-        SamplerKind::Aa => check_aa(table),
-        SamplerKind::Art if table.header.profile == "postopt" => check_art_postopt(table),
-        SamplerKind::Art if table.header.profile == "multiclass" => check_art_multiclass(table),
-        SamplerKind::Art => check_art(table),
-    }
+    Layout::of(table)?.check(table)
 }
 
 fn param(table: &Table, name: &str) -> Result<i64, String> {

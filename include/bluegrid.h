@@ -51,7 +51,10 @@ typedef enum BluegridStatus {
   BLUEGRID_STATUS_INTERNAL = 99,
 } BluegridStatus;
 
-// The baked tables, by number. Pass them as `uint32_t`.
+// The baked tables of the first release, by number; pass them as
+// `uint32_t`. Every profile, these and those added since, has its number
+// from [`bluegrid_profile_find`] (its place in the root Cargo.toml's
+// profile list, which a test checks against these values).
 enum BluegridProfile
 #if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
   : uint32_t
@@ -95,8 +98,21 @@ const char *bluegrid_status_message(int32_t status);
 // The library version, a static NUL-terminated string.
 const char *bluegrid_version(void);
 
-// Whether `profile` is compiled into this build.
+// Whether `profile` is compiled into this build (and of a family the C
+// ABI samples from).
 bool bluegrid_profile_available(uint32_t profile);
+
+// How many profile numbers there are (0 … count − 1), compiled in or not.
+uint32_t bluegrid_profile_count(void);
+
+// The number of the profile called `name` (a NUL-terminated
+// `<sampler>-<profile>`, such as `"aa-fpo16"`), into `*out`: every
+// profile, including those [`BluegridProfile`] does not list.
+//
+// # Safety
+// `name` must be null or a NUL-terminated string; `out` null or valid for
+// one write.
+enum BluegridStatus bluegrid_profile_find(const char *name, uint32_t *out);
 
 // The guaranteed minimum distance between any two points of `profile`'s
 // infinite set, in strata (LDBN), grid steps (AA) or tiles (ART), into

@@ -804,45 +804,4 @@ macro_rules! aa_from_tables {
     };
 }
 
-table_profile!(
-    aa_from_tables,
-    "aa-pushpull",
-    PUSHPULL: Aa<'static>,
-    aa_pushpull,
-    "AA(α), α = (5 − √3)/2, displacements from push-pull (table `tables/aa-pushpull.bin`, feature `aa-pushpull`)."
-);
-table_profile!(
-    aa_from_tables,
-    "aa-fpo",
-    FPO: Aa<'static>,
-    aa_fpo,
-    "AA(α), α = (5 − √3)/2, displacements from Lloyd + local FPO (table `tables/aa-fpo.bin`, feature `aa-fpo`)."
-);
-table_profile!(
-    aa_from_tables,
-    "aa-step",
-    STEP: Aa<'static>,
-    aa_step,
-    "AA(α), α = (5 − √3)/2, displacements from a spectral step-profile optimiser (table `tables/aa-step.bin`, feature `aa-step`)."
-);
-table_profile!(
-    aa_from_tables,
-    "aa-fpo16",
-    FPO16: Aa<'static>,
-    aa_fpo16,
-    "As [`FPO`] with 17 IDs per axis (≈1.7 KB of tables; table `tables/aa-fpo16.bin`, feature `aa-fpo16`)."
-);
-table_profile!(
-    aa_from_tables,
-    "aa-fpo32",
-    FPO32: Aa<'static>,
-    aa_fpo32,
-    "As [`FPO`] with 33 IDs per axis (≈5.4 KB; table `tables/aa-fpo32.bin`, feature `aa-fpo32`)."
-);
-table_profile!(
-    aa_from_tables,
-    "aa-fpo128",
-    FPO128: Aa<'static>,
-    aa_fpo128,
-    "As [`FPO`] with 129 IDs per axis (≈74 KB; table `tables/aa-fpo128.bin`, feature `aa-fpo128`)."
-);
+include!(concat!(env!("OUT_DIR"), "/profiles_aa.rs"));

@@ -1450,29 +1450,13 @@ macro_rules! art_from_tables {
     };
 }
 
-table_profile!(
-    art_from_tables,
-    "art-lloydfpo",
-    LLOYDFPO: Art<'static>,
-    art_lloydfpo,
-    "ART with 64×64 ID pairs optimised by Lloyd–FPO with snapping (table `tables/art-lloydfpo.bin`, feature `art-lloydfpo`)."
-);
-
 // Unused when the post-optimised table is not enabled.
 #[allow(unused_macros)]
 macro_rules! postopt_from_tables {
-    ($t:ident) => {
-        PostOpt::new(LLOYDFPO, &$t::LOCATIONS)
+    ($t:ident, $base:ident) => {
+        PostOpt::new($base, &$t::LOCATIONS)
     };
 }
-
-table_profile!(
-    postopt_from_tables,
-    "art-postopt",
-    POSTOPT: PostOpt<'static>,
-    art_postopt,
-    "Post-optimised ART (§5.6.2) over `LLOYDFPO`: own locations for 1 to 15 samples per tile (table `tables/art-postopt.bin`, feature `art-postopt`, which enables `art-lloydfpo`)."
-);
 
 // Unused when the multi-class table is not enabled.
 #[allow(unused_macros)]
@@ -1482,10 +1466,4 @@ macro_rules! multiclass_from_tables {
     };
 }
 
-table_profile!(
-    multiclass_from_tables,
-    "art-multiclass",
-    MULTICLASS: MultiClass<'static>,
-    art_multiclass,
-    "Multi-class ART (§5.4.2): 2 to 4 classes over 44×44 ID pairs (table `tables/art-multiclass.bin`, feature `art-multiclass`)."
-);
+include!(concat!(env!("OUT_DIR"), "/profiles_art.rs"));

@@ -652,6 +652,15 @@ impl<'a> Ldbn<'a> {
         self.min_distance
     }
 
+    /// The sampler with its minimum distance declared, for tables loaded at
+    /// run time from a table file (table-gen derives the value with the
+    /// same `build/spacing.rs`). A wrong value voids the spacing
+    /// [`crate::scatter::Scatter`] guarantees.
+    #[must_use]
+    pub const fn with_min_distance(self, d: f64) -> Ldbn<'a> {
+        Ldbn { min_distance: Some(d), ..self }
+    }
+
     /// Table size t.
     pub const fn table_size(&self) -> u32 {
         1 << self.t_log2
@@ -1629,41 +1638,7 @@ macro_rules! ldbn_from_tables {
     };
 }
 
-table_profile!(
-    ldbn_from_tables,
-    "ldbn-balanced",
-    BALANCED: Ldbn<'static>,
-    ldbn_balanced,
-    "The default LDBN (m = 16): the Lloyd–FPO reference, the dmin swap search, then a swap search that charges the L2-star discrepancy of the aligned windows; at 4,096 points D* 0.00137, ν_eff 0.85, dmin 0.71, beating the thesis authors' table on all three (table `tables/ldbn-balanced.bin`, feature `ldbn-balanced`)."
-);
-table_profile!(
-    ldbn_from_tables,
-    "ldbn-balanced64",
-    BALANCED64: Ldbn<'static>,
-    ldbn_balanced64,
-    "As [`BALANCED`] with t = 64: a 4 KiB table for firmware (table `tables/ldbn-balanced64.bin`, feature `ldbn-balanced64`)."
-);
-table_profile!(
-    ldbn_from_tables,
-    "ldbn-step",
-    STEP: Ldbn<'static>,
-    ldbn_step,
-    "Step blue noise (m = 16): the Lloyd–FPO reference descended to no periodogram power below 0.85·√n, then Algorithm 4.2 and the dmin swap search (table `tables/ldbn-step.bin`, feature `ldbn-step`)."
-);
-table_profile!(
-    ldbn_from_tables,
-    "ldbn-pushpull",
-    PUSHPULL: Ldbn<'static>,
-    ldbn_pushpull,
-    "LDBN matched to a stratified push-pull reference (table `tables/ldbn-pushpull.bin`, feature `ldbn-pushpull`)."
-);
-table_profile!(
-    ldbn_from_tables,
-    "ldbn-lloydfpo",
-    LLOYDFPO: Ldbn<'static>,
-    ldbn_lloydfpo,
-    "LDBN matched to a stratified Lloyd–FPO reference (table `tables/ldbn-lloydfpo.bin`, feature `ldbn-lloydfpo`)."
-);
+include!(concat!(env!("OUT_DIR"), "/profiles_ldbn.rs"));
 
 #[cfg(test)]
 mod tests {

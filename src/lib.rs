@@ -102,30 +102,13 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
-/// Declares `pub const $name: $ty`, a sampler over a baked table, compiled
-/// only with the table's feature. `$build!(t)` makes it from the generated
-/// module `t`; build.rs has validated the table, so a failure here stops
-/// the build (constant evaluation) and is never a runtime panic.
-macro_rules! table_profile {
-    ($build:ident, $feature:literal, $name:ident: $ty:ty, $module:ident, $doc:literal) => {
-        #[cfg(feature = $feature)]
-        #[doc = $doc]
-        pub const $name: $ty = {
-            use crate::tables::$module as t;
-            match $build!(t) {
-                Ok(v) => v,
-                Err(_) => panic!("build.rs validated this table"),
-            }
-        };
-    };
-}
-
 pub mod aa;
 pub mod art;
 mod integrations;
 pub mod ldbn;
 pub mod parts;
 pub mod pixel;
+pub mod profile;
 pub mod scatter;
 #[cfg(feature = "libm")]
 pub mod warp;

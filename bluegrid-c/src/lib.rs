@@ -29,6 +29,7 @@ use bluegrid::aa::Aa;
 use bluegrid::art::Art;
 use bluegrid::ldbn::{Ldbn, Window};
 use bluegrid::pixel::{PixelError, PixelSampler};
+use bluegrid::profile::{Sampler, PROFILES};
 use bluegrid::scatter::{Pattern, Scatter, ScatterError, WorldRect};
 use core::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -78,7 +79,10 @@ pub enum BluegridStatus {
     Internal = 99,
 }
 
-/// The baked tables, by number. Pass them as `uint32_t`.
+/// The baked tables of the first release, by number; pass them as
+/// `uint32_t`. Every profile, these and those added since, has its number
+/// from [`bluegrid_profile_find`] (its place in the root Cargo.toml's
+/// profile list, which a test checks against these values).
 #[repr(u32)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum BluegridProfile {
@@ -102,38 +106,22 @@ pub enum BluegridProfile {
     ArtLloydfpo = 8,
 }
 
-/// A profile's sampler.
-// A build may compile in no AA or no ART profile.
-#[allow(dead_code)]
+/// A profile's sampler, of the families the C ABI samples from.
 enum Family {
     Ldbn(Ldbn<'static>),
     Aa(Aa<'static>),
     Art(Art<'static>),
 }
 
-/// `Ok($sampler)` when `$feature` is compiled in.
-macro_rules! compiled {
-    ($feature:literal, $sampler:expr) => {{
-        #[cfg(feature = $feature)]
-        let f = Ok($sampler);
-        #[cfg(not(feature = $feature))]
-        let f = Err(BluegridStatus::ProfileNotCompiled);
-        f
-    }};
-}
-
+/// The sampler of profile number `profile`: its index in
+/// `bluegrid::profile::PROFILES` (the root Cargo.toml's order).
 fn family(profile: u32) -> Result<Family, BluegridStatus> {
-    match profile {
-        0 => compiled!("ldbn-balanced", Family::Ldbn(bluegrid::ldbn::BALANCED)),
-        1 => compiled!("ldbn-balanced64", Family::Ldbn(bluegrid::ldbn::BALANCED64)),
-        2 => compiled!("ldbn-step", Family::Ldbn(bluegrid::ldbn::STEP)),
-        3 => compiled!("ldbn-pushpull", Family::Ldbn(bluegrid::ldbn::PUSHPULL)),
-        4 => compiled!("ldbn-lloydfpo", Family::Ldbn(bluegrid::ldbn::LLOYDFPO)),
-        5 => compiled!("aa-pushpull", Family::Aa(bluegrid::aa::PUSHPULL)),
-        6 => compiled!("aa-fpo", Family::Aa(bluegrid::aa::FPO)),
-        7 => compiled!("aa-step", Family::Aa(bluegrid::aa::STEP)),
-        8 => compiled!("art-lloydfpo", Family::Art(bluegrid::art::LLOYDFPO)),
-        _ => Err(BluegridStatus::UnknownProfile),
+    let p = PROFILES.get(profile as usize).ok_or(BluegridStatus::UnknownProfile)?;
+    match p.sampler.ok_or(BluegridStatus::ProfileNotCompiled)? {
+        Sampler::Ldbn(l) => Ok(Family::Ldbn(l)),
+        Sampler::Aa(a) => Ok(Family::Aa(a)),
+        Sampler::Art(a) => Ok(Family::Art(a)),
+        Sampler::PostOpt(_) | Sampler::MultiClass(_) => Err(BluegridStatus::WrongSampler),
     }
 }
 
@@ -222,10 +210,38 @@ pub extern "C" fn bluegrid_version() -> *const c_char {
     concat!(env!("CARGO_PKG_VERSION"), "\0").as_ptr().cast()
 }
 
-/// Whether `profile` is compiled into this build.
+/// Whether `profile` is compiled into this build (and of a family the C
+/// ABI samples from).
 #[no_mangle]
 pub extern "C" fn bluegrid_profile_available(profile: u32) -> bool {
     family(profile).is_ok()
+}
+
+/// How many profile numbers there are (0 … count − 1), compiled in or not.
+#[no_mangle]
+pub extern "C" fn bluegrid_profile_count() -> u32 {
+    PROFILES.len() as u32
+}
+
+/// The number of the profile called `name` (a NUL-terminated
+/// `<sampler>-<profile>`, such as `"aa-fpo16"`), into `*out`: every
+/// profile, including those [`BluegridProfile`] does not list.
+///
+/// # Safety
+/// `name` must be null or a NUL-terminated string; `out` null or valid for
+/// one write.
+#[no_mangle]
+pub unsafe extern "C" fn bluegrid_profile_find(name: *const c_char, out: *mut u32) -> BluegridStatus {
+    guard(|| {
+        if name.is_null() {
+            return Err(BluegridStatus::NullPointer);
+        }
+        // SAFETY: the caller's promise on `name`.
+        let name = unsafe { core::ffi::CStr::from_ptr(name) }.to_bytes();
+        let k = PROFILES.iter().position(|p| p.name.as_bytes() == name).ok_or(BluegridStatus::UnknownProfile)?;
+        // SAFETY: the caller's promise on `out`.
+        unsafe { put(out, k as u32) }
+    })
 }
 
 /// The guaranteed minimum distance between any two points of `profile`'s

@@ -8,21 +8,17 @@ use std::ptr::{null, null_mut};
 const LDBN: [u32; 5] = [0, 1, 2, 3, 4];
 const OK: BluegridStatus = BluegridStatus::Ok;
 
-#[cfg(feature = "ldbn-balanced")]
+/// Whether this build compiles profile `name` in (the tests below skip
+/// what it leaves out; CI runs them with every default profile).
+fn compiled(name: &str) -> bool {
+    bluegrid::profile::find(name).is_some_and(|p| p.sampler.is_some())
+}
+
 fn rust_ldbn(profile: u32) -> Option<bluegrid::ldbn::Ldbn<'static>> {
-    use bluegrid::ldbn::*;
-    Some(match profile {
-        0 => BALANCED,
-        #[cfg(feature = "ldbn-balanced64")]
-        1 => BALANCED64,
-        #[cfg(feature = "ldbn-step")]
-        2 => STEP,
-        #[cfg(feature = "ldbn-pushpull")]
-        3 => PUSHPULL,
-        #[cfg(feature = "ldbn-lloydfpo")]
-        4 => LLOYDFPO,
-        _ => return None,
-    })
+    match bluegrid::profile::PROFILES.get(profile as usize)?.sampler {
+        Some(bluegrid::profile::Sampler::Ldbn(l)) => Some(l),
+        _ => None,
+    }
 }
 
 /// Fills through the ABI, asking for the count first as a C caller would.
@@ -39,7 +35,6 @@ fn c_fill(profile: u32, origin: [u32; 2], size: [u32; 2]) -> Vec<[f32; 2]> {
 }
 
 #[test]
-#[cfg(feature = "ldbn-balanced")]
 fn ldbn_fill_and_point_equal_the_rust_api_at_the_extremes() {
     use bluegrid::ldbn::Window;
     for profile in LDBN {
@@ -73,13 +68,13 @@ fn ldbn_fill_and_point_equal_the_rust_api_at_the_extremes() {
 }
 
 #[test]
-#[cfg(feature = "ldbn-balanced")]
 fn scatter_pixels_and_art_equal_the_rust_api() {
     use bluegrid::scatter::{Scatter, WorldRect};
+    let Some(balanced) = rust_ldbn(0) else { return };
     // Scatter: world units, a chunk far from the origin.
     let rect = WorldRect::new([1.0e5, -2.5e4], [1.0e5 + 64.0, -2.5e4 + 48.0]).unwrap();
     let want: Vec<[f64; 2]> = {
-        let s = Scatter::with_spacing(&bluegrid::ldbn::BALANCED, 1.5, 77).unwrap();
+        let s = Scatter::with_spacing(&balanced, 1.5, 77).unwrap();
         let mut v = Vec::new();
         s.for_each(&rect, |p| v.push(p)).unwrap();
         v
@@ -103,7 +98,7 @@ fn scatter_pixels_and_art_equal_the_rust_api() {
     assert_eq!((s, n), (OK, want.len()));
     assert_eq!(&got[..n], &want[..]);
     // Pixels.
-    let ps = bluegrid::pixel::PixelSampler::new(&bluegrid::ldbn::BALANCED, [1920, 1080], 16, 5).unwrap().with_frame(9);
+    let ps = bluegrid::pixel::PixelSampler::new(&balanced, [1920, 1080], 16, 5).unwrap().with_frame(9);
     for (px, py, index, pair) in [(0, 0, 0, 0), (1919, 1079, 15, 3), (640, 360, 7, 11)] {
         let mut p = [0.0f32; 2];
         let s = unsafe { bluegrid_pixel_sample_2d(0, 1920, 1080, 16, 5, 9, px, py, index, pair, p.as_mut_ptr()) };
@@ -113,18 +108,20 @@ fn scatter_pixels_and_art_equal_the_rust_api() {
 }
 
 #[test]
-#[cfg(feature = "art-lloydfpo")]
 fn art_progressive_equals_the_rust_api() {
+    let Some(bluegrid::profile::Sampler::Art(art)) = bluegrid::profile::PROFILES[8].sampler else { return };
     for (tile, i) in [([0, 0], 0), ([u32::MAX, 3], 4095), ([5, 9], 1 << 20)] {
         let mut p = [0.0f32; 2];
         assert_eq!(unsafe { bluegrid_art_progressive(8, tile[0], tile[1], i, p.as_mut_ptr()) }, OK);
-        assert_eq!(p, bluegrid::art::LLOYDFPO.progressive(tile, i));
+        assert_eq!(p, art.progressive(tile, i));
     }
 }
 
 #[test]
-#[cfg(all(feature = "aa-fpo", feature = "art-lloydfpo"))]
 fn scatter_takes_every_family_and_keeps_the_spacing() {
+    if !(compiled("ldbn-balanced") && compiled("aa-fpo") && compiled("art-lloydfpo")) {
+        return;
+    }
     for profile in [0, 6, 8] {
         let mut n = 0usize;
         let mut xy = vec![[0.0f64; 2]; 4096];
@@ -147,8 +144,10 @@ fn scatter_takes_every_family_and_keeps_the_spacing() {
 }
 
 #[test]
-#[cfg(feature = "ldbn-balanced")]
 fn short_buffers_get_a_prefix_and_the_full_count() {
+    if !compiled("ldbn-balanced") {
+        return;
+    }
     let full = c_fill(0, [3, 4], [10, 10]);
     let mut out = vec![[9.0f32; 2]; 8];
     let mut n = 0usize;
@@ -163,9 +162,11 @@ fn short_buffers_get_a_prefix_and_the_full_count() {
 }
 
 #[test]
-#[cfg(feature = "ldbn-balanced")]
 fn bad_input_is_a_status() {
     use BluegridStatus::*;
+    if !compiled("ldbn-balanced") {
+        return;
+    }
     let mut p = [0.0f32; 2];
     let mut n = 0usize;
     let mut d = 0.0f64;
@@ -179,13 +180,14 @@ fn bad_input_is_a_status() {
         assert_eq!(bluegrid_scatter(0, 0.0, 0.0, 1.0, 1.0, 0.1, 0, null_mut(), 0, null_mut()), NullPointer);
         assert_eq!(bluegrid_profile_min_distance(0, null_mut()), NullPointer);
         // Profiles.
-        for bad in [9, 100, u32::MAX] {
+        for bad in [bluegrid_profile_count(), 100, u32::MAX] {
             assert!(!bluegrid_profile_available(bad));
             assert_eq!(bluegrid_ldbn_point(bad, 0, 0, 4, 4, 0, 0, pp), UnknownProfile);
             assert_eq!(bluegrid_profile_min_distance(bad, &mut d), UnknownProfile);
         }
-        #[cfg(feature = "aa-fpo")]
-        assert_eq!(bluegrid_ldbn_point(6, 0, 0, 4, 4, 0, 0, pp), WrongSampler);
+        if compiled("aa-fpo") {
+            assert_eq!(bluegrid_ldbn_point(6, 0, 0, 4, 4, 0, 0, pp), WrongSampler);
+        }
         assert_eq!(bluegrid_art_progressive(0, 0, 0, 0, pp), WrongSampler);
         // Windows and indices.
         assert_eq!(bluegrid_ldbn_point(0, 0, 0, 0, 4, 0, 0, pp), BadWindow);
@@ -231,17 +233,50 @@ fn every_status_has_its_own_message() {
     assert_eq!(v.to_str().unwrap(), env!("CARGO_PKG_VERSION"));
 }
 
-/// A build with one profile answers the others with "not compiled"
-/// (`cargo test -p bluegrid-c --no-default-features --features
-/// ldbn-balanced`, run by CI).
+/// Every profile this build leaves out answers "not compiled", and the
+/// numbers of the first release's enum are the registry's order (CI also
+/// runs `cargo test -p bluegrid-c --no-default-features --features
+/// bluegrid/ldbn-balanced`, where most profiles are left out).
 #[test]
-#[cfg(not(feature = "aa-fpo"))]
-fn a_profile_left_out_is_not_compiled() {
+fn profiles_left_out_are_not_compiled_and_numbers_are_the_registry() {
     let mut p = [0.0f32; 2];
-    assert!(!bluegrid_profile_available(6));
-    let mut n = 0;
-    let s = unsafe { bluegrid_scatter(6, 0.0, 0.0, 1.0, 1.0, 0.1, 0, null_mut(), 0, &mut n) };
-    assert_eq!(s, BluegridStatus::ProfileNotCompiled);
-    #[cfg(not(feature = "ldbn-pushpull"))]
-    assert_eq!(unsafe { bluegrid_ldbn_point(3, 0, 0, 4, 4, 0, 0, p.as_mut_ptr()) }, BluegridStatus::ProfileNotCompiled);
+    let profiles = bluegrid::profile::PROFILES;
+    assert_eq!(bluegrid_profile_count() as usize, profiles.len());
+    let mut left_out = 0;
+    for (k, profile) in profiles.iter().enumerate() {
+        let k = k as u32;
+        let name = std::ffi::CString::new(profile.name).unwrap();
+        let mut found = u32::MAX;
+        assert_eq!(unsafe { bluegrid_profile_find(name.as_ptr(), &mut found) }, OK);
+        assert_eq!(found, k, "{}", profile.name);
+        if profile.sampler.is_none() {
+            left_out += 1;
+            assert!(!bluegrid_profile_available(k));
+            let mut n = 0;
+            let s = unsafe { bluegrid_scatter(k, 0.0, 0.0, 1.0, 1.0, 0.1, 0, null_mut(), 0, &mut n) };
+            assert_eq!(s, BluegridStatus::ProfileNotCompiled, "{}", profile.name);
+            let s = unsafe { bluegrid_ldbn_point(k, 0, 0, 4, 4, 0, 0, p.as_mut_ptr()) };
+            assert_eq!(s, BluegridStatus::ProfileNotCompiled, "{}", profile.name);
+        }
+    }
+    // The default build leaves out the non-default profiles.
+    assert!(left_out >= profiles.iter().filter(|p| !p.default).count());
+    let frozen = [
+        (BluegridProfile::LdbnBalanced, "ldbn-balanced"),
+        (BluegridProfile::LdbnBalanced64, "ldbn-balanced64"),
+        (BluegridProfile::LdbnStep, "ldbn-step"),
+        (BluegridProfile::LdbnPushpull, "ldbn-pushpull"),
+        (BluegridProfile::LdbnLloydfpo, "ldbn-lloydfpo"),
+        (BluegridProfile::AaPushpull, "aa-pushpull"),
+        (BluegridProfile::AaFpo, "aa-fpo"),
+        (BluegridProfile::AaStep, "aa-step"),
+        (BluegridProfile::ArtLloydfpo, "art-lloydfpo"),
+    ];
+    for (number, name) in frozen {
+        assert_eq!(profiles[number as usize].name, name, "the C enum and Cargo.toml's order disagree");
+    }
+    let bad = std::ffi::CString::new("ldbn-nonesuch").unwrap();
+    let mut found = 0;
+    assert_eq!(unsafe { bluegrid_profile_find(bad.as_ptr(), &mut found) }, BluegridStatus::UnknownProfile);
+    assert_eq!(unsafe { bluegrid_profile_find(null(), &mut found) }, BluegridStatus::NullPointer);
 }

@@ -11,7 +11,7 @@ use table_gen::gpu::wgsl::{self, Binding};
 
 #[test]
 fn every_module_validates_with_naga_at_any_binding() {
-    for p in wgsl::SAMPLERS {
+    for p in wgsl::samplers() {
         for at in [Binding::default(), Binding { group: 3, binding: 999 }] {
             let s = wgsl::module(p, at, "the command").unwrap();
             wgsl::validate(&s).unwrap_or_else(|e| panic!("{p}: {e}"));
@@ -64,7 +64,7 @@ fn the_buffer_holds_the_gpu_table_words() {
     let m = wgsl::module("art-progressive", Binding::default(), "t").unwrap();
     assert!(m.contains(&format!("const ART_ORDER: u32 = {}u;", 32 + n + 2 * n * n)));
     assert!(m.contains(&format!("const ART_LEVELS: u32 = {levels}u;")));
-    for p in wgsl::PROFILES {
+    for p in wgsl::profiles() {
         let t = wgsl::profile_table(p).unwrap().table_size() as usize;
         assert_eq!(wgsl::table_bytes(p).unwrap().len(), t * t, "{p}: one byte per stratum");
     }
@@ -130,7 +130,7 @@ fn the_gpu_gives_the_cpu_bits_at_the_extremes() {
         }
     }
     assert!(kernel.run(&gpu, &Window::square([0, 0], 4).unwrap(), 16, 1).is_err());
-    for p in wgsl::PROFILES {
+    for p in wgsl::profiles() {
         let l = wgsl::profile_table(p).unwrap();
         let kernel = Kernel::new(&gpu, p, N).unwrap_or_else(|e| panic!("{p}: {e}"));
         for (origin, size) in windows {
@@ -241,7 +241,7 @@ fn the_gpu_gives_the_cpu_samples_of_aa_at_the_extremes() {
         ([-5_000_000_017, 3], [5000, 3]),
         ([hi - GPU_MAX_SIDE as i64, lo], [GPU_MAX_SIDE, 2]),
     ];
-    for name in table_gen::samplers::AA_SAMPLERS {
+    for name in table_gen::samplers::aa_samplers() {
         let kernel = Kernel::new(&gpu, name, 1 << 16).unwrap_or_else(|e| panic!("{name}: {e}"));
         table_gen::samplers::with_aa(name, |aa| {
             for (origin, size) in windows {

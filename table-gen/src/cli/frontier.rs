@@ -92,7 +92,7 @@ fn mse(name: &str, r: u64) -> Result<(f64, f64), String> {
 
 /// The samplers on the frontier with their fills.
 fn fills() -> Result<Vec<(&'static str, &'static str, usize, Fill)>, String> {
-    use bluegrid::ldbn::{LdbnHashed, Window, BALANCED, BALANCED64, LLOYDFPO, PUSHPULL};
+    use bluegrid::ldbn::{LdbnHashed, Window};
     let side = (N as f64).sqrt() as u32;
     let w = Window::square([0, 0], side).map_err(|e| e.to_string())?;
     let mut v: Vec<(&'static str, &'static str, usize, Fill)> = Vec::new();
@@ -164,23 +164,15 @@ fn fills() -> Result<Vec<(&'static str, &'static str, usize, Fill)>, String> {
     v.push(("poisson", "peers", 0, Box::new(move |b| copy(peers::poisson(N, 3), b))));
     v.push(("pushpull", "peers", 0, Box::new(move |b| copy(samplers::pushpull(N, 3).unwrap_or_default(), b))));
     let wb = w;
-    v.push(("ldbn-balanced", "LDBN", BALANCED.table_bytes(), Box::new(move |b| BALANCED.fill(&wb, b))));
-    v.push(("ldbn-balanced64", "LDBN", BALANCED64.table_bytes(), Box::new(move |b| BALANCED64.fill(&wb, b))));
-    v.push(("ldbn-pushpull", "LDBN", PUSHPULL.table_bytes(), Box::new(move |b| PUSHPULL.fill(&wb, b))));
-    v.push(("ldbn-lloydfpo", "LDBN", LLOYDFPO.table_bytes(), Box::new(move |b| LLOYDFPO.fill(&wb, b))));
+    for (name, l) in crate::samplers::ldbn::shipped_tables() {
+        v.push((name, "LDBN", l.table_bytes(), Box::new(move |b| l.fill(&wb, b))));
+    }
     let hashed = LdbnHashed::new(16, 7).map_err(|e| e.to_string())?;
     v.push(("ldbn-hashed", "LDBN", 0, Box::new(move |b| hashed.fill(&wb, b))));
     // AA: tables read from tables/ (the same runtime code as the baked ones),
     // windows sized to hold about N points, far from the origin.
-    for (name, profile) in [
-        ("aa", None),
-        ("aa-pushpull", Some("pushpull")),
-        ("aa-fpo", Some("fpo")),
-        ("aa-step", Some("step")),
-        ("aa-fpo16", Some("fpo16")),
-        ("aa-fpo32", Some("fpo32")),
-        ("aa-fpo128", Some("fpo128")),
-    ] {
+    for name in crate::samplers::aa_samplers() {
+        let profile = name.strip_prefix("aa-");
         let loaded: &'static crate::samplers::aa::Loaded = match profile {
             Some(p) => Box::leak(Box::new(crate::samplers::aa::Loaded::from_profile(p)?)),
             None => {

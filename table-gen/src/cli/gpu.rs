@@ -11,9 +11,9 @@ use std::path::PathBuf;
 /// Arguments of `table-gen wgsl`.
 #[derive(clap::Args)]
 pub struct WgslArgs {
-    /// ldbn, ldbn-balanced, ldbn-balanced64, ldbn-step, ldbn-pushpull,
-    /// ldbn-lloydfpo, ldbn-hashed (no table), art or art-progressive (one
-    /// module for both), aa or any aa-* profile.
+    /// ldbn or any ldbn-* profile, ldbn-hashed (no table), art or
+    /// art-progressive (one module for both), aa or any aa-* profile
+    /// (`table-gen list --gpu` names them all).
     profile: String,
     /// Write the module here instead of to stdout.
     #[arg(long)]
@@ -53,9 +53,8 @@ pub fn wgsl(a: WgslArgs) -> Result<(), String> {
 /// Arguments of `table-gen gpu-points`.
 #[derive(clap::Args)]
 pub struct GpuPointsArgs {
-    /// Sampler with a GPU path: ldbn, ldbn-balanced, ldbn-balanced64,
-    /// ldbn-pushpull, ldbn-lloydfpo, ldbn-hashed, art, art-progressive, aa
-    /// or any aa-*.
+    /// Sampler with a GPU path: ldbn or any ldbn-* profile, ldbn-hashed,
+    /// art, art-progressive, aa or any aa-* (`table-gen list --gpu`).
     sampler: String,
     /// Number of points: for LDBN a square (the window is √N × √N
     /// strata), for art the first N tiles of a ⌈√N⌉-wide window, for

@@ -7,6 +7,7 @@
 
 pub mod frontier;
 pub mod gpu;
+pub mod list;
 pub mod measure;
 pub mod pixels;
 pub mod points;
@@ -35,10 +36,12 @@ enum Command {
     Scatter(scatter::ScatterArgs),
     /// A renderer's pixel samples, `x y` per line in image-plane coordinates.
     Pixels(pixels::PixelsArgs),
-    /// The WGSL module of an LDBN table (validated with naga).
+    /// The names the other subcommands take (samplers, profiles, GPU paths).
+    List(list::ListArgs),
+    /// The WGSL module of a sampler: LDBN, ART or AA (validated with naga).
     Wgsl(gpu::WgslArgs),
-    /// `points` of an LDBN sampler computed on a GPU through wgpu (feature
-    /// `gpu`), bit for bit.
+    /// `points` of a sampler computed on a GPU through wgpu (feature `gpu`),
+    /// bit for bit; `table-gen list --gpu` names them.
     GpuPoints(gpu::GpuPointsArgs),
     /// Measure a point file (`x y` per line in [0,1)²).
     Eval(measure::EvalArgs),
@@ -54,9 +57,8 @@ enum Command {
     /// Make the post-optimised ART table (§5.6.2) from `art-lloydfpo`: own
     /// locations for every count of 1…15 samples per tile.
     ArtPostopt(tables::ArtPostoptArgs),
-    /// Optimise and measure multi-class ART (§5.4.2): 2, 3 and 4 classes,
-    /// one sample per class per tile, 44×44 IDs on the 48×48 torus (no
-    /// table or runtime yet).
+    /// Make the multi-class ART table (§5.4.2): 2, 3 and 4 classes, one
+    /// sample per class per tile, 44×44 IDs on the 48×48 torus.
     ArtMulticlass(tables::ArtMulticlassArgs),
     /// LDBN speed/accuracy trade: t in 32..=256, m in 1..=32 (writes a table).
     LdbnTrade(tables::TradeArgs),
@@ -80,6 +82,7 @@ pub fn run<I: IntoIterator<Item = T>, T: Into<OsString> + Clone>(args: I) -> Res
         Some(Command::Points(a)) => points::run(a),
         Some(Command::Scatter(a)) => scatter::run(a),
         Some(Command::Pixels(a)) => pixels::run(a),
+        Some(Command::List(a)) => list::run(a),
         Some(Command::Wgsl(a)) => gpu::wgsl(a),
         Some(Command::GpuPoints(a)) => gpu::gpu_points(a),
         Some(Command::Eval(a)) => measure::run(a),

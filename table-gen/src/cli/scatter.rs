@@ -11,22 +11,15 @@ use std::io::Write as _;
 /// At most this many points.
 pub const MAX_POINTS: f64 = (1u64 << 24) as f64;
 
-/// The samplers `scatter` knows, by the names `points` uses.
-pub const SAMPLERS: &[&str] = &[
-    "ldbn",
-    "ldbn-balanced",
-    "ldbn-balanced64",
-    "ldbn-step",
-    "ldbn-pushpull",
-    "ldbn-lloydfpo",
-    "aa-fpo",
-    "aa-pushpull",
-    "aa-step",
-    "aa-fpo16",
-    "aa-fpo32",
-    "aa-fpo128",
-    "art",
-];
+/// The samplers `scatter` knows, by the names `points` uses: every LDBN
+/// and AA profile, and ART's uniform tiling.
+pub fn samplers() -> Vec<&'static str> {
+    use crate::table::registry::Layout;
+    let mut v = crate::samplers::ldbn_profiles();
+    v.extend(crate::samplers::profiles::names(Layout::Aa));
+    v.push("art");
+    v
+}
 
 /// Arguments of `table-gen scatter`.
 #[derive(clap::Args)]
@@ -49,8 +42,8 @@ pub struct ScatterArgs {
 
 /// Prints the points.
 pub fn run(a: ScatterArgs) -> Result<(), String> {
-    if !SAMPLERS.contains(&a.sampler.as_str()) {
-        return Err(format!("scatter knows {}; got {:?}", SAMPLERS.join(", "), a.sampler));
+    if !samplers().contains(&a.sampler.as_str()) {
+        return Err(format!("scatter knows {}; got {:?}", samplers().join(", "), a.sampler));
     }
     match crate::samplers::ldbn_table(&a.sampler) {
         Some(l) => scatter(&a, Pattern::from(&l)),

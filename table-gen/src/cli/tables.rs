@@ -218,7 +218,7 @@ pub fn ldbn(a: LdbnArgs) -> Result<(), String> {
         spectrum::radial_distance(&sr, &sl)
     );
     // Table sizes other than 128 suffix the name (`balanced64`).
-    let name = if t == 128 { profile.clone() } else { format!("{profile}{t}") };
+    let name = crate::table::registry::sized(&profile, t as u32, 128);
     let bytes = ldbn::encode(&name, t, m, seed, &entries, ldbn::ReferenceMeasures::of(&reference, t))?;
     let path = out_dir.join(format!("ldbn-{name}.bin"));
     write_file(&path, bytes)?;

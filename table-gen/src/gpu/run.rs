@@ -252,7 +252,7 @@ const AA_SEGMENTS: u64 = (1 << 20) + bluegrid::aa::gpu::GPU_MAX_SIDE + 2 * blueg
 const AA_MIN_SEGMENT: u64 = 64;
 
 impl Kernel {
-    /// Compiles `sampler`'s module (one of [`wgsl::SAMPLERS`], validated
+    /// Compiles `sampler`'s module (one of [`wgsl::samplers`], validated
     /// by naga first) with its kernel and makes its buffers.
     pub fn new(gpu: &Gpu, sampler: &str, capacity: u32) -> Result<Kernel, String> {
         let profile = sampler;

@@ -21,40 +21,30 @@ use bluegrid::ldbn::gpu::{GpuTable, NOT_POW2};
 use bluegrid::ldbn::Ldbn;
 use std::fmt::Write as _;
 
-/// The LDBN profiles with a WGSL module, by command-line name, and their
-/// tables. `ldbn` is the default table, as in `table-gen points`.
-pub const PROFILES: [&str; 6] =
-    ["ldbn", "ldbn-balanced", "ldbn-balanced64", "ldbn-step", "ldbn-pushpull", "ldbn-lloydfpo"];
+/// The LDBN profiles with a WGSL module, by command-line name: `ldbn`
+/// (the default table, as in `table-gen points`) and every LDBN profile.
+pub fn profiles() -> Vec<&'static str> {
+    crate::samplers::ldbn_profiles()
+}
 
 /// Every name `table-gen wgsl` takes: the LDBN profiles, the table-free
 /// `ldbn-hashed` (chunks of 16, as `table-gen points` samples it), ART's uniform
 /// and progressive samplers (the shipped `art-lloydfpo` tile set) and every
 /// AA sampler (the plain pattern and each table).
-pub const SAMPLERS: [&str; 16] = [
-    "ldbn",
-    "ldbn-hashed",
-    "ldbn-balanced",
-    "ldbn-balanced64",
-    "ldbn-step",
-    "ldbn-pushpull",
-    "ldbn-lloydfpo",
-    "art",
-    "art-progressive",
-    "aa",
-    "aa-pushpull",
-    "aa-fpo",
-    "aa-step",
-    "aa-fpo16",
-    "aa-fpo32",
-    "aa-fpo128",
-];
+pub fn samplers() -> Vec<&'static str> {
+    let mut v = profiles();
+    v.insert(1, HASHED);
+    v.extend(["art", "art-progressive"]);
+    v.extend(crate::samplers::aa_samplers());
+    v
+}
 
 /// The table-free LDBN sampler.
 pub const HASHED: &str = "ldbn-hashed";
 
 /// Whether `sampler` is an AA sampler (every one has a GPU path).
 pub fn is_aa(sampler: &str) -> bool {
-    crate::samplers::AA_SAMPLERS.contains(&sampler)
+    crate::samplers::aa_samplers().contains(&sampler)
 }
 
 /// Whether `sampler` is one of ART's two GPU samplers (one module serves
@@ -77,7 +67,7 @@ pub fn profile_table(name: &str) -> Result<Ldbn<'static>, String> {
         "art-multiclass" => {
             format!("{name} has no GPU path yet (its 16-bit class locations have no module; art has one)")
         }
-        _ => format!("no GPU path for {name:?}; profiles with one: {}", PROFILES.join(", ")),
+        _ => format!("no GPU path for {name:?}; profiles with one: {}", profiles().join(", ")),
     })
 }
 
@@ -138,7 +128,7 @@ pub struct Binding {
     pub binding: u32,
 }
 
-/// The WGSL module of `sampler` (any of [`SAMPLERS`]) with its table at
+/// The WGSL module of `sampler` (any of [`samplers`]) with its table at
 /// `at`, its first line naming `command`.
 pub fn module(sampler: &str, at: Binding, command: &str) -> Result<String, String> {
     if at.group >= MAX_GROUPS || at.binding >= MAX_BINDING {

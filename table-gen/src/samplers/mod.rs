@@ -5,28 +5,24 @@
 pub mod aa;
 pub mod art;
 pub mod ldbn;
+pub mod profiles;
 
 use crate::analysis::peers;
 use crate::analysis::pointset::Point;
 use crate::optimise::{init, Optimiser, PushPull};
-use bluegrid::ldbn::{Ldbn, LdbnHashed, Window, BALANCED, BALANCED64, LLOYDFPO, PUSHPULL, STEP};
+use crate::table::registry::Layout;
+use bluegrid::ldbn::{Ldbn, LdbnHashed, Window};
 
 /// Names accepted by `table-gen points` and listed in the report.
 pub fn names() -> Vec<&'static str> {
     let mut v = peers::PEERS.to_vec();
-    v.extend([
-        "fast-poisson",
-        "pushpull",
-        "ldbn",
-        "ldbn-balanced",
-        "ldbn-balanced64",
-        "ldbn-step",
-        "ldbn-pushpull",
-        "ldbn-lloydfpo",
-        "ldbn-hashed",
-    ]);
-    v.extend(AA_SAMPLERS);
-    v.extend(["art", "art-progressive", "art-adaptive", "art-postopt", "art-multiclass"]);
+    v.extend(["fast-poisson", "pushpull", "ldbn"]);
+    v.extend(profiles::names(Layout::Ldbn));
+    v.push("ldbn-hashed");
+    v.extend(aa_samplers());
+    v.extend(["art", "art-progressive", "art-adaptive"]);
+    v.extend(profiles::names(Layout::ArtPostOpt));
+    v.extend(profiles::names(Layout::ArtMultiClass));
     v
 }
 
@@ -63,8 +59,21 @@ pub fn multiclass_points(n: usize, k: u32, seed: u64) -> Result<Vec<(Point, u32)
     crate::samplers::art::multiclass_points(&mc, n, k, seed)
 }
 
-/// AA Patterns: the plain pattern and one sampler per table in `tables/`.
-pub const AA_SAMPLERS: [&str; 7] = ["aa", "aa-pushpull", "aa-fpo", "aa-step", "aa-fpo16", "aa-fpo32", "aa-fpo128"];
+/// AA Patterns: the plain pattern and one sampler per AA profile of the
+/// registry ([`profiles`]).
+pub fn aa_samplers() -> Vec<&'static str> {
+    let mut v = vec!["aa"];
+    v.extend(profiles::names(Layout::Aa));
+    v
+}
+
+/// LDBN samplers with a table: `ldbn` (the default table) and every LDBN
+/// profile of the registry.
+pub fn ldbn_profiles() -> Vec<&'static str> {
+    let mut v = vec!["ldbn"];
+    v.extend(profiles::names(Layout::Ldbn));
+    v
+}
 
 /// The grid origin an AA window uses for a seed: the origin for seed 0,
 /// else a point of [−2⁴⁰, 2⁴⁰)² drawn from the seed.
@@ -89,7 +98,7 @@ pub fn with_aa<T>(name: &str, f: impl FnOnce(&bluegrid::aa::Aa<'_>) -> Result<T,
         None if name == "aa" => {
             f(&bluegrid::aa::Aa::vanilla(crate::samplers::aa::default_alpha_half()).map_err(|e| e.to_string())?)
         }
-        None => Err(format!("{name:?} is not an AA sampler; those are {}", AA_SAMPLERS.join(", "))),
+        None => Err(format!("{name:?} is not an AA sampler; those are {}", aa_samplers().join(", "))),
     }
 }
 
@@ -113,18 +122,14 @@ pub fn ldbn_window(n: usize, seed: u64) -> Result<Window, String> {
     w.map_err(|e| e.to_string())
 }
 
-/// The baked LDBN table of a sampler name (`ldbn` is the default table),
-/// or `None` for a name without one: the one map `points`, `scatter`,
-/// `wgsl` and `gpu-points` share.
+/// The LDBN table of a sampler name (`ldbn` is the default table), read
+/// from `tables/` as the build bakes it, or `None` for a name without one:
+/// the one map `points`, `scatter`, `wgsl` and `gpu-points` share.
 pub fn ldbn_table(name: &str) -> Option<Ldbn<'static>> {
-    Some(match name {
-        "ldbn" | "ldbn-balanced" => BALANCED,
-        "ldbn-balanced64" => BALANCED64,
-        "ldbn-step" => STEP,
-        "ldbn-pushpull" => PUSHPULL,
-        "ldbn-lloydfpo" => LLOYDFPO,
-        _ => return None,
-    })
+    match name {
+        "ldbn" => profiles::ldbn(profiles::default_ldbn()?),
+        _ => profiles::ldbn(name),
+    }
 }
 
 /// `ldbn-hashed` of a seed: chunks of 16, the seed's low 32 bits hashed.

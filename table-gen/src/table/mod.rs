@@ -15,6 +15,9 @@ pub mod checks;
 #[path = "../../../build/codegen.rs"]
 pub mod codegen;
 
+#[path = "../../../build/registry.rs"]
+pub mod registry;
+
 #[path = "../../../build/spacing.rs"]
 pub mod spacing;
 

@@ -223,8 +223,9 @@ impl Options {
     pub fn table_name(&self) -> String {
         match self.limit {
             Limit::HalfWidth(h) => format!("{}w{}", self.profile.name(), 2 * h + 1),
-            Limit::Ids(_) if self.ids == Options::default().ids => self.profile.name().to_string(),
-            Limit::Ids(_) => format!("{}{}", self.profile.name(), self.ids),
+            Limit::Ids(_) => {
+                crate::table::registry::sized(self.profile.name(), self.ids as u32, Options::default().ids as u32)
+            }
         }
     }
 }

@@ -119,17 +119,19 @@ pub fn measure_row(l: &Ldbn<'_>) -> TradeRow {
     }
 }
 
+/// Every LDBN profile of the registry with its table, in Cargo.toml's order.
+pub fn shipped_tables() -> Vec<(&'static str, Ldbn<'static>)> {
+    let names = crate::samplers::profiles::names(crate::table::registry::Layout::Ldbn);
+    names.into_iter().filter_map(|n| Some((n, crate::samplers::profiles::ldbn(n)?))).collect()
+}
+
 /// The trade rows of the shipped tables, measured from the runtime: no
 /// reference is re-optimised.
 pub fn shipped_rows() -> Vec<(&'static str, TradeRow)> {
-    vec![
-        ("ldbn-balanced", measure_row(&bluegrid::ldbn::BALANCED)),
-        ("ldbn-balanced64", measure_row(&bluegrid::ldbn::BALANCED64)),
-        ("ldbn-pushpull", measure_row(&bluegrid::ldbn::PUSHPULL)),
-        ("ldbn-lloydfpo", measure_row(&bluegrid::ldbn::LLOYDFPO)),
-        ("ldbn-step", measure_row(&bluegrid::ldbn::STEP)),
-        ("P_vdC (m = 1, no table)", measure_row(&bluegrid::ldbn::PVDC)),
-    ]
+    let mut v: Vec<(&'static str, TradeRow)> =
+        shipped_tables().into_iter().map(|(n, l)| (n, measure_row(&l))).collect();
+    v.push(("P_vdC (m = 1, no table)", measure_row(&bluegrid::ldbn::PVDC)));
+    v
 }
 
 /// The thesis authors' LDBN table (BNOT reference, t = 128, m = 16) as
@@ -141,7 +143,6 @@ pub const AUTHORS_4096: (f64, f64, f64) = (0.00142, 0.847, 0.50);
 /// (windows at the origin) and at 4,096 from a random origin, beside the
 /// authors' figures, as markdown.
 pub fn profiles_markdown() -> String {
-    use bluegrid::ldbn::{BALANCED, BALANCED64, LLOYDFPO, PUSHPULL, STEP};
     use std::fmt::Write as _;
     let win = |l: &Ldbn<'_>, origin: [u32; 2], k: u32| {
         let w = Window::square(origin, k).expect("non-empty");
@@ -156,13 +157,9 @@ pub fn profiles_markdown() -> String {
     let _ =
         writeln!(s, "| thesis authors (BNOT reference) | 128 | 16 | 16384 | | | {ad:.5} | | | {an:.3} | {am:.2} | |");
     let random = Window::random(5, [64, 64]).expect("non-empty").origin();
-    for (name, l) in [
-        ("ldbn-balanced (default)", BALANCED),
-        ("ldbn-balanced64", BALANCED64),
-        ("ldbn-pushpull", PUSHPULL),
-        ("ldbn-lloydfpo", LLOYDFPO),
-        ("ldbn-step", STEP),
-    ] {
+    let default = crate::samplers::profiles::default_ldbn();
+    for (name, l) in shipped_tables() {
+        let name = if Some(name) == default { format!("{name} (default)") } else { name.to_string() };
         let w64 = win(&l, [0, 0], 64);
         let e = crate::analysis::eval::evaluate(&w64, Domain::UNIT_PLANE, 384);
         let _ = writeln!(
