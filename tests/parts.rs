@@ -85,6 +85,8 @@ proptest! {
 
 #[test]
 fn compiled_tables_are_exactly_the_enabled_features() {
+    // The shipped profiles by their cfg (a profile added since is checked
+    // through the registry below).
     let compiled = bluegrid::tables::COMPILED_TABLES;
     let features = [
         ("ldbn-balanced", cfg!(feature = "ldbn-balanced")),
@@ -105,5 +107,9 @@ fn compiled_tables_are_exactly_the_enabled_features() {
     for (name, on) in features {
         assert_eq!(compiled.contains(&name), on, "{name}");
     }
-    assert_eq!(compiled.len(), features.iter().filter(|f| f.1).count());
+    // The registry agrees: a profile has its sampler exactly when its
+    // table is compiled in, in the same order.
+    let with_sampler: Vec<&str> =
+        bluegrid::profile::PROFILES.iter().filter(|p| p.sampler.is_some()).map(|p| p.name).collect();
+    assert_eq!(with_sampler, compiled);
 }

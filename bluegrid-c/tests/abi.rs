@@ -259,8 +259,7 @@ fn profiles_left_out_are_not_compiled_and_numbers_are_the_registry() {
             assert_eq!(s, BluegridStatus::ProfileNotCompiled, "{}", profile.name);
         }
     }
-    // The default build leaves out the non-default profiles.
-    assert!(left_out >= profiles.iter().filter(|p| !p.default).count());
+    assert_eq!(left_out, profiles.len() - bluegrid::tables::COMPILED_TABLES.len());
     let frozen = [
         (BluegridProfile::LdbnBalanced, "ldbn-balanced"),
         (BluegridProfile::LdbnBalanced64, "ldbn-balanced64"),

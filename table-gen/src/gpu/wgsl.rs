@@ -72,15 +72,18 @@ pub fn profile_table(name: &str) -> Result<Ldbn<'static>, String> {
 }
 
 /// The table's words, log₂ t and log₂ m: its [`GpuTable`] at the size its
-/// t gives (shipped tables have t = 64 or 128).
+/// t gives (every table size `table-gen ldbn` makes, 16 to 512).
 pub fn table_words(l: &Ldbn<'_>) -> Result<(Vec<u32>, [u32; 2]), String> {
     fn of<const W: usize>(l: &Ldbn<'_>) -> Option<(Vec<u32>, [u32; 2])> {
         GpuTable::<W>::new(l).map(|g| (g.words().to_vec(), g.params()))
     }
     match l.table_size() {
+        16 => of::<64>(l),
+        32 => of::<256>(l),
         64 => of::<1024>(l),
         128 => of::<4096>(l),
         256 => of::<16384>(l),
+        512 => of::<65536>(l),
         _ => None,
     }
     .ok_or_else(|| format!("no GPU form for a table of t = {}", l.table_size()))
