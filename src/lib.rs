@@ -19,9 +19,9 @@
 //! | a renderer's per-pixel samples (any W×H, any spp) | [`pixel::PixelSampler`] | stateless `sample_2d(pixel, index, pair)`: LDBN between pixels at 1 spp, every power-of-two prefix stratified inside a pixel |
 //! | disks, hemispheres, spheres, triangles, annuli | `warp` (feature `libm`) | measure-preserving maps from the unit square, so stratification carries over |
 //!
-//! The README beside this crate's manifest measures every sampler's speed
-//! and quality side by side (sections *Speed*, *The speed/accuracy trade*
-//! and the per-sampler trade tables), with pictures of each.
+//! The repository's `docs/` measure every sampler's speed and quality side
+//! by side (`docs/benchmarks.md` and one page per sampler), with pictures.
+//! [`profile::PROFILES`] lists every table profile.
 //!
 //! ## Quick start
 //!
@@ -112,6 +112,12 @@ pub mod profile;
 pub mod scatter;
 #[cfg(feature = "libm")]
 pub mod warp;
+
+// The README's recipes are doctests (they use the default tables and the
+// warps).
+#[cfg(all(doctest, feature = "libm", feature = "ldbn-balanced", feature = "ldbn-balanced64", feature = "aa-fpo"))]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeRecipes;
 
 /// The tables compiled into this build (see the crate docs on features).
 ///
