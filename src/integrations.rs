@@ -107,7 +107,7 @@ pub use with_glam::vec;
 
 #[cfg(feature = "rand")]
 mod with_rand {
-    use crate::ldbn::{LdbnError, Window};
+    use crate::grid::{GridError, Window};
     use crate::pixel::{PixelError, PixelSampler};
     use rand_core::RngCore;
 
@@ -122,7 +122,7 @@ mod with_rand {
         /// let (a, b) = (Window::random_from(&mut rng, [64, 64]).unwrap(), Window::random_from(&mut rng, [64, 64]).unwrap());
         /// assert_ne!(a.origin(), b.origin());
         /// ```
-        pub fn random_from<R: RngCore + ?Sized>(rng: &mut R, size: [u32; 2]) -> Result<Window, LdbnError> {
+        pub fn random_from<R: RngCore + ?Sized>(rng: &mut R, size: [u32; 2]) -> Result<Window, GridError> {
             Window::random(rng.next_u64(), size)
         }
     }

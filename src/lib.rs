@@ -104,6 +104,7 @@
 
 pub mod aa;
 pub mod art;
+pub mod grid;
 mod integrations;
 pub mod ldbn;
 pub mod parts;

@@ -9,6 +9,7 @@
 //! integer arithmetic, extreme coordinates, f32 edges, parity of the three
 //! access paths, golden bits of the shipped tables, and bad input.
 
+use bluegrid::grid::GridError;
 use bluegrid::ldbn::{
     Entries, Ldbn, LdbnError, LdbnHashed, Rect, Window, BALANCED, BALANCED64, LLOYDFPO, PUSHPULL, PVDC, STEP,
 };
@@ -269,10 +270,12 @@ fn golden_bits_of_the_shipped_tables() {
 
 #[test]
 fn bad_input_is_an_error() {
-    assert_eq!(Window::square([0, 0], 0), Err(LdbnError::EmptyWindow));
-    assert_eq!(Window::random(1, [0, 0]), Err(LdbnError::EmptyWindow));
+    assert_eq!(Window::square([0, 0], 0), Err(GridError::EmptyWindow));
+    assert_eq!(Window::random(1, [0, 0]), Err(GridError::EmptyWindow));
+    // Each family's error converts from the grid's, so `?` keeps working.
+    assert_eq!(LdbnError::from(GridError::EmptyWindow), LdbnError::EmptyWindow);
     for r in [(0.0, 0.0, 0.0, 1.0), (0.0, 0.0, -1.0, 1.0), (0.0, 0.0, 1.0, f32::NAN), (f32::INFINITY, 0.0, 1.0, 1.0)] {
-        assert_eq!(Rect::new(r.0, r.1, r.2, r.3), Err(LdbnError::BadRect));
+        assert_eq!(Rect::new(r.0, r.1, r.2, r.3), Err(GridError::BadRect));
     }
     let table = [0u8; 64];
     assert_eq!(Ldbn::new(Entries::Nibbles(&table), 6, 2).err(), Some(LdbnError::NotPowerOfTwo));
@@ -323,7 +326,7 @@ fn rect_output_is_always_inside() {
         }
     }
     // Rectangles f32 cannot hold or resolve are refused, never collapsed.
-    assert_eq!(Rect::new(f32::MAX, 0.0, f32::MAX, 1.0), Err(LdbnError::BadRect));
+    assert_eq!(Rect::new(f32::MAX, 0.0, f32::MAX, 1.0), Err(GridError::BadRect));
     let w = Window::square([0, 0], 16).unwrap();
     for r in [(16_777_216.0f32, 0.0f32, 1.0f32, 1.0f32), (0.0, 0.0, 1e-45, 1e-45), (0.0, 0.0, 1.0, 1e-44)] {
         let r = Rect::new(r.0, r.1, r.2, r.3).unwrap();

@@ -19,7 +19,8 @@
 //! # }
 //! ```
 
-use super::{Entries, Ldbn, LdbnHashed, Window, BELOW_ONE};
+use super::{Entries, Ldbn, LdbnHashed, Window};
+use crate::grid::map::BELOW_ONE;
 use core::num::NonZeroU32;
 
 /// The `log2` word of an axis whose side is not a power of two.

@@ -37,6 +37,13 @@
 
 use super::{unit_scale_f32, Aa, AaWindow, FRAC_BITS, MAX_MARGIN};
 
+mod arith;
+mod window;
+
+pub use arith::params;
+use arith::*;
+pub use window::{GpuAaRow, GpuAaWindow};
+
 /// Largest window side with a GPU form, in grid steps: positions relative
 /// to the window, in 2⁻¹² steps, then fit an i32 with the margin to spare.
 pub const GPU_MAX_SIDE: u64 = 1 << 18;
@@ -44,7 +51,7 @@ pub const GPU_MAX_SIDE: u64 = 1 << 18;
 /// The scan grid reaches this many grid steps beyond each side of a
 /// window ([`MAX_MARGIN`]: no displacement is longer), whatever the
 /// pattern, so a window's GPU form does not depend on the table.
-const REACH: u32 = MAX_MARGIN as u32;
+pub(super) const REACH: u32 = MAX_MARGIN as u32;
 
 /// Words of the GPU form of `aa`: three per ID bucket (the bucket's base
 /// ID, then its threshold's low and high words) and one per ID pair (the
@@ -81,8 +88,8 @@ pub const fn word(aa: &Aa<'_>, k: usize) -> u32 {
 /// An AA Pattern in GPU form: `W` = [`words_for`] its table words.
 #[derive(Clone, Copy, Debug)]
 pub struct GpuAa<const W: usize> {
-    words: [u32; W],
-    params: GpuAaParams,
+    pub(super) words: [u32; W],
+    pub(super) params: GpuAaParams,
 }
 
 /// The scalars of a [`GpuAa`], as the WGSL module writes them as
@@ -138,7 +145,7 @@ impl<const W: usize> GpuAa<W> {
     }
 
     #[inline]
-    const fn word(&self, k: u32) -> u32 {
+    pub(super) const fn word(&self, k: u32) -> u32 {
         crate::parts::gpu_word(&self.words, k)
     }
 
@@ -306,184 +313,5 @@ impl<const W: usize> GpuAa<W> {
             Some(rel) => Some(w.unit(rel)),
             None => None,
         }
-    }
-}
-
-/// The scalars of `aa`'s GPU form ([`GpuAa::params`] without the words).
-#[must_use]
-pub const fn params(aa: &Aa<'_>) -> GpuAaParams {
-    GpuAaParams {
-        alpha_half: [aa.a as u32, (aa.a >> 32) as u32],
-        set_range: [aa.t as u32, (aa.t >> 32) as u32],
-        // `Aa::new` keeps shift = 64 − bucket bits with 1 ≤ bits ≤ 24.
-        bucket_shift: aa.shift - 32,
-        ids: aa.ids as u32,
-        displacements_at: 3 * aa.tables.bucket_base.len() as u32,
-        // The strides are at most 2·MAX_RETURN = 2²³.
-        steps: [step(aa.steps[0]), step(aa.steps[1]), step(aa.steps[2])],
-    }
-}
-
-const fn step((advance, strides): (u64, u64)) -> [u32; 3] {
-    [advance as u32, (advance >> 32) as u32, strides as u32]
-}
-
-/// The position relative to `w`'s origin of the sample of scan point
-/// (gx, gy) displaced by `off`, if it lies in the window.
-const fn window_rel(w: &GpuAaWindow, gx: u32, gy: u32, off: [i32; 2]) -> Option<[i32; 2]> {
-    let rel = [((gx as i32 - REACH as i32) << FRAC_BITS) + off[0], ((gy as i32 - REACH as i32) << FRAC_BITS) + off[1]];
-    if inside(rel[0], w.size[0]) && inside(rel[1], w.size[1]) {
-        Some(rel)
-    } else {
-        None
-    }
-}
-
-/// Whether a position `r` relative to a window side of `side` grid steps
-/// lies in [0, side), in 2⁻¹² steps (the clip of [`Aa::for_each`]).
-#[inline]
-const fn inside(r: i32, side: u32) -> bool {
-    r >= 0 && r < (side << FRAC_BITS) as i32
-}
-
-/// a·b as (low, high) words, from 16-bit limbs: u32 products only.
-#[inline]
-const fn mul_wide(a: u32, b: u32) -> [u32; 2] {
-    let (a0, a1, b0, b1) = (a & 0xffff, a >> 16, b & 0xffff, b >> 16);
-    let (p00, p01, p10, p11) = (a0 * b0, a0 * b1, a1 * b0, a1 * b1);
-    // Below 3·2¹⁶, and the high word is below 2³²: neither sum wraps.
-    let mid = (p00 >> 16) + (p01 & 0xffff) + (p10 & 0xffff);
-    [(p00 & 0xffff) | (mid << 16), p11 + (p01 >> 16) + (p10 >> 16) + (mid >> 16)]
-}
-
-/// a·x mod 2⁶⁴ in (low, high) words.
-#[inline]
-const fn mul64(a: [u32; 2], x: [u32; 2]) -> [u32; 2] {
-    let [lo, hi] = mul_wide(a[0], x[0]);
-    [lo, hi.wrapping_add(a[0].wrapping_mul(x[1])).wrapping_add(a[1].wrapping_mul(x[0]))]
-}
-
-/// a < b for (low, high) words.
-#[inline]
-const fn less(a: [u32; 2], b: [u32; 2]) -> bool {
-    a[1] < b[1] || (a[1] == b[1] && a[0] < b[0])
-}
-
-/// a + b mod 2⁶⁴ for (low, high) words.
-#[inline]
-const fn add64(a: [u32; 2], b: [u32; 2]) -> [u32; 2] {
-    let lo = a[0].wrapping_add(b[0]);
-    [lo, a[1].wrapping_add(b[1]).wrapping_add((lo < b[0]) as u32)]
-}
-
-/// v + g for (low, high) words and a u32 g, wrapping.
-#[inline]
-const fn add(v: [u32; 2], g: u32) -> [u32; 2] {
-    let lo = v[0].wrapping_add(g);
-    [lo, v[1].wrapping_add((lo < g) as u32)]
-}
-
-/// `rel as f32 * scale` for 0 ≤ rel < 2³¹, where a GPU's integer-to-float
-/// conversion promises only exact values: both halves convert exactly
-/// (below 2²⁴), and their correctly rounded sum is the rounded `rel`.
-#[inline]
-const fn unit(rel: i32, scale: u32) -> f32 {
-    let whole = ((rel >> FRAC_BITS) as f32) * (1 << FRAC_BITS) as f32;
-    (whole + (rel & ((1 << FRAC_BITS) - 1)) as f32) * f32::from_bits(scale)
-}
-
-/// A point of a row walk ([`GpuAa::row_start`]): a set grid point of a
-/// scan row and its index, or past the row's end.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct GpuAaRow {
-    /// Scan column, `u32::MAX` past the end of the row.
-    gx: u32,
-    gy: u32,
-    /// dX of the grid point, (low, high) words.
-    d: [u32; 2],
-    /// The row's ID, ID(dY).
-    id: u32,
-}
-
-impl GpuAaRow {
-    /// Whether the walk is still on a grid point of the row.
-    #[must_use]
-    pub const fn live(&self) -> bool {
-        self.gx != u32::MAX
-    }
-
-    /// The scan column of the current grid point.
-    #[must_use]
-    pub const fn column(&self) -> u32 {
-        self.gx
-    }
-}
-
-/// A window in GPU form: eight u32 words ([`GpuAaWindow::words`], also its
-/// `repr(C)` layout).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(C)]
-pub struct GpuAaWindow {
-    /// The scan grid's first point, [`MAX_MARGIN`] steps before the
-    /// window's origin: x then y, each as (low, high) words of its i64.
-    scan_origin: [[u32; 2]; 2],
-    size: [u32; 2],
-    /// [`Aa::fill_unit_f32`]'s scale per axis, as f32 bits.
-    scale: [u32; 2],
-}
-
-impl AaWindow {
-    /// This window in GPU form, where it has one: both sides at most
-    /// [`GPU_MAX_SIDE`] grid steps. `None` otherwise.
-    ///
-    /// ```
-    /// use bluegrid::aa::{AaWindow, HEADROOM};
-    /// assert!(AaWindow::new([i64::MIN + HEADROOM, 0], [1 << 18, 7]).unwrap().gpu().is_some());
-    /// assert!(AaWindow::new([0, 0], [(1 << 18) + 1, 7]).unwrap().gpu().is_none());
-    /// ```
-    #[must_use]
-    pub const fn gpu(&self) -> Option<GpuAaWindow> {
-        if self.size[0] > GPU_MAX_SIDE || self.size[1] > GPU_MAX_SIDE {
-            return None;
-        }
-        Some(GpuAaWindow {
-            scan_origin: [scan_start(self.origin[0]), scan_start(self.origin[1])],
-            size: [self.size[0] as u32, self.size[1] as u32],
-            scale: [unit_scale_f32(self.size[0]).to_bits(), unit_scale_f32(self.size[1]).to_bits()],
-        })
-    }
-}
-
-/// The scan's first grid coordinate for a window origin `v`, as (low, high)
-/// words; a window keeps [`super::HEADROOM`] (more than the reach) from the
-/// i64 limits, so it does not wrap.
-const fn scan_start(v: i64) -> [u32; 2] {
-    let s = v - REACH as i64;
-    [s as u32, (s >> 32) as u32]
-}
-
-impl GpuAaWindow {
-    /// The eight words: the scan origin (x low, x high, y low, y high),
-    /// the window's width and height in grid steps, and the f32 bits of
-    /// the two unit scales.
-    #[must_use]
-    pub const fn words(&self) -> [u32; 8] {
-        let [[a, b], [c, d]] = self.scan_origin;
-        [a, b, c, d, self.size[0], self.size[1], self.scale[0], self.scale[1]]
-    }
-
-    /// A position relative to the origin ([`GpuAa::window_rel`],
-    /// [`GpuAa::row_hit`]) in the window's [0, 1)², exactly as
-    /// [`Aa::fill_unit_f32`] maps it.
-    #[must_use]
-    pub const fn unit(&self, rel: [i32; 2]) -> [f32; 2] {
-        [unit(rel[0], self.scale[0]), unit(rel[1], self.scale[1])]
-    }
-
-    /// The scan grid: every grid point whose sample can fall in the
-    /// window, the window grown by [`MAX_MARGIN`] steps on each side.
-    #[must_use]
-    pub const fn scan_size(&self) -> [u32; 2] {
-        [self.size[0] + 2 * REACH, self.size[1] + 2 * REACH]
     }
 }

@@ -1,0 +1,275 @@
+//! The window walk: the set positions of a window row by row, by return steps, with their samples.
+
+use super::*;
+
+impl<'a> Aa<'a> {
+    /// The sample of grid point (x, y), if set: random access to the
+    /// infinite pattern, exact at any `i64` coordinate.
+    ///
+    /// ```
+    /// # #[cfg(feature = "aa-fpo")] {
+    /// use bluegrid::aa::FPO;
+    /// let set = (0..100).filter_map(|x| FPO.sample(i64::MAX - x, -7)).count();
+    /// assert!(set > 0 && set < 25); // about t² ≈ 0.1 of the grid points
+    /// # }
+    /// ```
+    pub fn sample(&self, x: i64, y: i64) -> Option<AaPoint> {
+        let id = self.id(x, y)?;
+        Some(AaPoint { grid: [x, y], offset: self.displacement(id), id, rel: [0, 0] })
+    }
+
+    /// Calls `f` for every sample whose displaced position lies in the
+    /// window, row by row (rows and points in increasing order of the grid
+    /// point). `rel` is the position relative to the window origin.
+    ///
+    /// ```
+    /// # #[cfg(feature = "aa-pushpull")] {
+    /// use bluegrid::aa::{AaWindow, FRAC_BITS, PUSHPULL};
+    /// let w = AaWindow::new([1 << 50, -(1 << 50)], [64, 32]).unwrap();
+    /// let mut n = 0;
+    /// PUSHPULL.for_each(&w, |p| {
+    ///     assert!(p.rel[0] >= 0 && p.rel[0] < 64 << FRAC_BITS && p.rel[1] >= 0 && p.rel[1] < 32 << FRAC_BITS);
+    ///     n += 1;
+    /// });
+    /// assert_eq!(n, PUSHPULL.count(&w));
+    /// # }
+    /// ```
+    #[inline]
+    pub fn for_each(&self, w: &AaWindow, mut f: impl FnMut(AaPoint)) {
+        self.for_each_while(w, |p| {
+            f(p);
+            true
+        });
+    }
+
+    /// As [`Aa::for_each`], stopping as soon as `f` returns false. The work
+    /// is then the rows scanned so far, each across the window's width (the
+    /// first 2·margin + 1 rows, whose samples mostly fall outside, included),
+    /// not the whole window: a short buffer from a tall window returns at
+    /// once, and from a wide one after a few rows of its width.
+    ///
+    /// ```
+    /// # #[cfg(feature = "aa-fpo")] {
+    /// use bluegrid::aa::{AaWindow, FPO};
+    /// let tall = AaWindow::new([0, 0], [4096, 1 << 40]).unwrap(); // ≈10¹⁴ samples
+    /// let mut first = Vec::new();
+    /// FPO.for_each_while(&tall, |p| {
+    ///     first.push(p.grid);
+    ///     first.len() < 5
+    /// });
+    /// assert_eq!(first.len(), 5);
+    /// # }
+    /// ```
+    #[inline]
+    pub fn for_each_while(&self, w: &AaWindow, f: impl FnMut(AaPoint) -> bool) {
+        let full = [[0, (w.size[0] as i64) << FRAC_BITS], [0, (w.size[1] as i64) << FRAC_BITS]];
+        self.for_each_clipped(w, full, f);
+    }
+
+    /// [`Aa::for_each_while`] of the samples whose position relative to
+    /// the window origin (`rel`, fixed point) lies in `clip` = [[x₀, x₁),
+    /// [y₀, y₁)], a part of the window: the exact integer test of a
+    /// rectangle that is not grid-aligned, made only near its edges.
+    #[inline]
+    pub(crate) fn for_each_clipped(&self, w: &AaWindow, clip: [[i64; 2]; 2], mut f: impl FnMut(AaPoint) -> bool) {
+        let m = self.margin;
+        let [ox, oy] = w.origin;
+        let (sx, sy) = (w.size[0] as i64, w.size[1] as i64);
+        // The grid steps wholly inside the clip: [c₀, c₁) per axis.
+        let one = 1i64 << FRAC_BITS;
+        let cells = |c: [i64; 2]| [(c[0] + one - 1) >> FRAC_BITS, c[1] >> FRAC_BITS];
+        let ([cx0, cx1], [cy0, cy1]) = (cells(clip[0]), cells(clip[1]));
+        let t = self.t;
+        let mut y = oy - m;
+        while y < oy + sy + m {
+            let c = self.a.wrapping_mul(y as u64);
+            // dY(x, y) = c + x·2^63: only one parity of x can have dY < t < ½.
+            let (dy, parity) = if c < t {
+                (c, 0)
+            } else if c ^ HALF < t {
+                (c ^ HALF, 1)
+            } else {
+                y += 1;
+                continue;
+            };
+            let row = Row { y, ry: (y - oy) << FRAC_BITS, row: self.id_of_index(dy) };
+            let (x_lo, x_hi) = (ox - m, ox + sx + m);
+            let mut x = x_lo + ((x_lo ^ parity) & 1);
+            let step = self.a.wrapping_mul(2);
+            let mut d = self.a.wrapping_mul(x as u64).wrapping_add((y as u64) << 63);
+            // First set point of the row at or after x_lo.
+            while d >= t && x < x_hi {
+                d = d.wrapping_add(step);
+                x += 2;
+            }
+            // Only samples within `m` of an edge can fall outside: the
+            // interior of interior rows skips the test.
+            let go = if y >= oy + cy0 + m && y < oy + cy1 - m && cx1 - cx0 > 2 * m {
+                self.scan::<true>(w, &clip, &row, &mut x, &mut d, ox + cx0 + m, &mut f)
+                    && self.scan::<false>(w, &clip, &row, &mut x, &mut d, ox + cx1 - m, &mut f)
+                    && self.scan::<true>(w, &clip, &row, &mut x, &mut d, x_hi, &mut f)
+            } else {
+                self.scan::<true>(w, &clip, &row, &mut x, &mut d, x_hi, &mut f)
+            };
+            if !go {
+                return;
+            }
+            y += 1;
+        }
+    }
+
+    /// Emits the set points of one row from (x, d) up to `x_end`, testing
+    /// the displaced position against the clip when `CHECK`; false when
+    /// `f` asked to stop.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn scan<const CHECK: bool>(
+        &self,
+        w: &AaWindow,
+        clip: &[[i64; 2]; 2],
+        row: &Row,
+        x: &mut i64,
+        d: &mut u64,
+        x_end: i64,
+        f: &mut impl FnMut(AaPoint) -> bool,
+    ) -> bool {
+        let t = self.t;
+        let [s0, s1, s2] = self.steps;
+        let [[x0, x1], [y0, y1]] = *clip;
+        let base = row.row as usize * self.ids as usize;
+        let disp = self.tables.displacements;
+        let (mut xx, mut dd) = (*x, *d);
+        while xx < x_end {
+            let col = self.id_of_index(dd);
+            let k = 2 * (base + col as usize);
+            let off = match disp.get(k..k + 2) {
+                Some(&[a, b]) => [a, b],
+                _ => [0, 0],
+            };
+            let rel = [((xx - w.origin[0]) << FRAC_BITS) + off[0] as i64, row.ry + off[1] as i64];
+            if (!CHECK || (rel[0] >= x0 && rel[0] < x1 && rel[1] >= y0 && rel[1] < y1))
+                && !f(AaPoint { grid: [xx, row.y], offset: off, id: [col, row.row], rel })
+            {
+                (*x, *d) = (xx, dd);
+                return false;
+            }
+            // Next set point: the smallest of the three returns landing in
+            // [0, t), chosen by selects rather than branches (the gaps are
+            // quasi-random, so a branch would mispredict often).
+            let (c0, c1, c2) = (dd.wrapping_add(s0.0), dd.wrapping_add(s1.0), dd.wrapping_add(s2.0));
+            let (mut nd, mut nk) = (c2, s2.1);
+            let h1 = c1 < t;
+            nd = if h1 { c1 } else { nd };
+            nk = if h1 { s1.1 } else { nk };
+            let h0 = c0 < t;
+            nd = if h0 { c0 } else { nd };
+            nk = if h0 { s0.1 } else { nk };
+            dd = nd;
+            // nk ≤ 2·MAX_RETURN: within HEADROOM of the window, no overflow.
+            xx += 2 * nk as i64;
+        }
+        (*x, *d) = (xx, dd);
+        true
+    }
+
+    /// Number of samples in the window.
+    pub fn count(&self, w: &AaWindow) -> usize {
+        let mut n = 0;
+        self.for_each(w, |_| n += 1);
+        n
+    }
+
+    /// Writes the window's samples into `out` mapped to [0, 1)² (x by the
+    /// window width, y by its height) and returns how many were written;
+    /// stops as soon as `out` is full (size it with [`Aa::count`]), so a
+    /// short buffer costs the rows it reaches, not the whole window (see
+    /// [`Aa::for_each_while`]).
+    pub fn fill_unit_f32(&self, w: &AaWindow, out: &mut [[f32; 2]]) -> usize {
+        let s = [unit_scale_f32(w.size[0]), unit_scale_f32(w.size[1])];
+        let mut slots = out.iter_mut();
+        let mut i = 0;
+        self.for_each_while(w, |p| match slots.next() {
+            Some(o) => {
+                *o = [p.rel[0] as f32 * s[0], p.rel[1] as f32 * s[1]];
+                i += 1;
+                true
+            }
+            None => false,
+        });
+        i
+    }
+
+    /// As [`Aa::fill_unit_f32`], in `f64`.
+    ///
+    /// ```
+    /// # #[cfg(feature = "aa-step")] {
+    /// use bluegrid::aa::{AaWindow, STEP};
+    /// let w = AaWindow::new([0, 0], [100, 100]).unwrap();
+    /// let mut pts = vec![[0.0f64; 2]; STEP.count(&w)];
+    /// assert_eq!(STEP.fill_unit_f64(&w, &mut pts), pts.len());
+    /// assert!(pts.iter().all(|p| p[0] < 1.0 && p[1] < 1.0));
+    /// # }
+    /// ```
+    pub fn fill_unit_f64(&self, w: &AaWindow, out: &mut [[f64; 2]]) -> usize {
+        let mut slots = out.iter_mut();
+        let mut i = 0;
+        self.for_each_while(w, |p| match slots.next() {
+            Some(o) => {
+                *o = w.unit_f64(p.rel);
+                i += 1;
+                true
+            }
+            None => false,
+        });
+        i
+    }
+}
+
+/// The f32 scale of [`Aa::fill_unit_f32`] for a window side: 1/width shrunk
+/// by 2⁻²², so one multiply per coordinate maps rel < width·2¹² below 1.0
+/// without a clamp (the three roundings, integer to f32, the scale and the
+/// product, stay within 3·2⁻²⁴ relative). The shrink moves points by under
+/// 2.4·10⁻⁷ of the window.
+pub(super) const fn unit_scale_f32(side: u64) -> f32 {
+    (1.0 / (side as f64 * ONE) * (1.0 - 1.0 / 4_194_304.0)) as f32
+}
+
+/// Per-row constants of a scan.
+pub(super) struct Row {
+    pub(super) y: i64,
+    pub(super) ry: i64,
+    pub(super) row: u16,
+}
+
+/// Longest search for the two basic returns; α that needs more is treated
+/// as nearly rational.
+pub(super) const MAX_RETURN: u64 = 1 << 22;
+
+/// The first-return times of a row's set points (x strides of 2, index step
+/// s = 2a ≡ 2t mod 1) to the set range [0, t). By Slater's theorem they take
+/// at most three values: k_a, the first k with {k·s} in [0, t) (a small
+/// forward shift), k_b, the first with {k·s} in (1 − t, 1) (a small backward
+/// shift), and k_a + k_b. The next set point is the smallest of the three
+/// that lands in [0, t).
+pub(super) const fn return_steps(t: u64) -> Option<[(u64, u64); 3]> {
+    let s = t.wrapping_mul(2);
+    let (mut ka, mut kb) = (0u64, 0u64);
+    let mut k = 1u64;
+    let mut off = s;
+    while (ka == 0 || kb == 0) && k <= MAX_RETURN {
+        if ka == 0 && off < t {
+            ka = k;
+        }
+        if kb == 0 && off != 0 && off.wrapping_neg() < t {
+            kb = k;
+        }
+        k += 1;
+        off = off.wrapping_add(s);
+    }
+    if ka == 0 || kb == 0 {
+        return None;
+    }
+    let (a, b) = (s.wrapping_mul(ka), s.wrapping_mul(kb));
+    let (lo, hi) = if ka < kb { ((a, ka), (b, kb)) } else { ((b, kb), (a, ka)) };
+    Some([lo, hi, (a.wrapping_add(b), ka + kb)])
+}

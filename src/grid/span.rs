@@ -1,0 +1,136 @@
+//! One axis of a window: its strata count and the fixed-point map of a
+//! column and an offset into the unit interval.
+
+use super::map::{offset_f32, scaled_f32};
+use crate::parts::to_f32;
+use core::num::NonZeroU32;
+
+/// One axis of a window: its strata count and how column (row) d with
+/// offset o maps to the unit interval, ⌊(d + o/2³²)/n · 2³²⌋.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Span {
+    /// Non-zero by construction, and typed so: the modulo and division of
+    /// the per-point paths then have no division-by-zero panic path.
+    pub(crate) n: NonZeroU32,
+    /// `Some(k)` when n = 2^k: the mapping is a shift.
+    pub(crate) log2: Option<u32>,
+    /// ⌊(2⁶⁴ − 1) / n⌋: maps a non-power-of-two axis by multiplies instead
+    /// of a per-point 64-bit division.
+    pub(crate) recip: u64,
+    /// ⌈2⁶⁴ / n⌉ as (high, low) 32-bit halves: ⌊o / n⌋ of a 32-bit offset in
+    /// two multiplies (Lemire, Kaser & Kurz 2019), for the batched fills.
+    pub(crate) magic: [u64; 2],
+    /// ⌊2³² / n⌋ and 2³² mod n: how a column's base advances.
+    pub(crate) step: [u32; 2],
+    /// The bits of fl₃₂(1/n), for the f32 map of [`Window::scaled`]
+    /// windows (bits, so that `Span` stays `Eq`).
+    pub(crate) inv: u32,
+}
+
+impl Span {
+    pub(crate) const fn new(n: u32) -> Option<Span> {
+        let Some(nz) = NonZeroU32::new(n) else { return None };
+        let log2 = if n.is_power_of_two() { Some(n.trailing_zeros()) } else { None };
+        let recip = u64::MAX / n as u64;
+        let m = recip.wrapping_add(1);
+        let wide = 1u64 << 32;
+        Some(Span {
+            n: nz,
+            log2,
+            recip,
+            magic: [m >> 32, m & 0xffff_ffff],
+            step: [(wide / n as u64) as u32, (wide % n as u64) as u32],
+            inv: (1.0 / n as f32).to_bits(),
+        })
+    }
+
+    /// Index taken modulo n; nearly always already inside, and then no
+    /// division is made.
+    #[inline(always)]
+    pub(crate) const fn wrap(&self, d: u32) -> u32 {
+        let n = self.n.get();
+        if d < n {
+            d
+        } else {
+            d % n
+        }
+    }
+
+    /// Unit-interval fixed point of offset `o` in column `d`:
+    /// ⌊(d + o/2³²)/n · 2³²⌋, kept inside stratum d of the fixed-point grid:
+    /// for n not a power of two a tiny offset can floor to just below the
+    /// stratum's first value, and is then stepped up by one unit (which
+    /// stays inside stratum d for n up to 2³¹).
+    #[inline(always)]
+    pub(crate) const fn unit(&self, d: u32, o: u32) -> u32 {
+        let v = ((d as u64) << 32) | o as u64;
+        match self.log2 {
+            Some(k) => (v >> k) as u32,
+            None => {
+                let n = self.n.get() as u64;
+                // v < n·2³²: the reciprocal's estimate is ⌊v/n⌋ or one less.
+                let mut u = mul_high(v, self.recip);
+                if (u + 1) * n <= v {
+                    u += 1;
+                }
+                (if u * n < (d as u64) << 32 { u + 1 } else { u }) as u32
+            }
+        }
+    }
+
+    /// Column d's f32 with offset `o` on a [`Window::scaled`] window: the
+    /// truncated exact point on a power-of-two side, else [`scaled_f32`].
+    #[inline(always)]
+    pub(crate) const fn scaled_f32(&self, d: u32, o: u32) -> f32 {
+        match self.log2 {
+            Some(_) => to_f32(self.unit(d, o)),
+            None => scaled_f32(d, offset_f32(o), f32::from_bits(self.inv)),
+        }
+    }
+
+    /// The base of column d for [`Span::map`]: (⌊d·2³²/n⌋, d·2³² mod n).
+    #[inline(always)]
+    pub(crate) const fn base(&self, d: u32) -> [u32; 2] {
+        let c = self.unit(d, 0) as u64;
+        let c = if c * (self.n.get() as u64) > (d as u64) << 32 { c - 1 } else { c };
+        [c as u32, (((d as u64) << 32) - c * self.n.get() as u64) as u32]
+    }
+
+    /// The base of column d + 1 from that of column d.
+    #[inline(always)]
+    pub(crate) const fn next(&self, [c, r]: [u32; 2]) -> [u32; 2] {
+        // Branch-free: whether r wraps is quasi-random along a row.
+        let r = r as u64 + self.step[1] as u64;
+        let over = (r >= self.n.get() as u64) as u32;
+        [c.wrapping_add(self.step[0]).wrapping_add(over), (r - (over as u64) * self.n.get() as u64) as u32]
+    }
+
+    /// (⌊o/n⌋, o mod n) of a 32-bit offset, by two multiplies.
+    #[inline(always)]
+    pub(crate) const fn pre(&self, o: u32) -> [u32; 2] {
+        let o64 = o as u64;
+        let q = ((self.magic[0] * o64 + ((self.magic[1] * o64) >> 32)) >> 32) as u32;
+        [q, o - q * self.n.get()]
+    }
+
+    /// [`Span::unit`] from a column base and an offset's [`Span::pre`]:
+    /// with d·2³² = c·n + r, ⌊(c·n + r + o)/n⌋ = c + ⌊o/n⌋ + [o mod n + r ≥
+    /// n], stepped up when that is c and r > 0.
+    #[inline(always)]
+    pub(crate) const fn apply(&self, [c, r]: [u32; 2], [q, rem]: [u32; 2]) -> u32 {
+        let q = q + (rem as u64 + r as u64 >= self.n.get() as u64) as u32;
+        c.wrapping_add(q).wrapping_add((q == 0) as u32 & (r > 0) as u32)
+    }
+}
+
+/// ⌊a·b / 2⁶⁴⌋ from four 32×32→64 multiplies: one `umull` each on 32-bit
+/// targets, where a 128-bit product would call a helper. Exact.
+#[inline(always)]
+pub(crate) const fn mul_high(a: u64, b: u64) -> u64 {
+    let (ah, al, bh, bl) = (a >> 32, a & 0xffff_ffff, b >> 32, b & 0xffff_ffff);
+    let low = al * bl;
+    let mid1 = ah * bl;
+    let mid2 = al * bh;
+    let carry = ((low >> 32) + (mid1 & 0xffff_ffff) + (mid2 & 0xffff_ffff)) >> 32;
+    ah * bh + (mid1 >> 32) + (mid2 >> 32) + carry
+}
