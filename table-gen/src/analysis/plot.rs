@@ -1,164 +1,221 @@
-//! Minimal raster plots written as PNG: point sets, periodograms, curves.
-//!
-//! Labels live in the report text beside the images; the pictures carry
-//! only reference lines (P = 1, ν = 1, 0 dB) so they stay dependency-light.
+//! The four-panel summary of one point set, drawn with plotters as the
+//! frontier is: the points, the periodogram, the radial power and the
+//! anisotropy, under a title naming the set and its count, with axes in
+//! the units of the thesis (frequency in units of √n, power relative to
+//! white noise, anisotropy in dB) and the reference levels labelled.
 
 use crate::analysis::pointset::Point;
 use crate::analysis::spectrum::Spectrum;
+use plotters::prelude::*;
 use std::path::Path;
 
-/// An RGB raster.
-pub struct Canvas {
-    w: usize,
-    h: usize,
-    px: Vec<u8>,
+/// Width and height of a summary picture, in pixels.
+pub const SIZE: (u32, u32) = (1400, 1060);
+
+const BLUE: RGBColor = RGBColor(30, 90, 200);
+const RED: RGBColor = RGBColor(200, 30, 60);
+
+/// Writes the summary of `pts` (in `[0, extent[0]) × [0, extent[1])`) and
+/// its spectrum `s` to `path` as a PNG titled `title`.
+pub fn summary(path: &Path, title: &str, pts: &[Point], extent: [f64; 2], s: &Spectrum) -> Result<(), String> {
+    super::chart::fonts()?;
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+    let root = BitMapBackend::new(path, SIZE).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let heading = format!("{title}: {} points (ν_eff {:.3})", pts.len(), s.effective_nyquist());
+    let root = root.titled(&heading, ("sans-serif", 30)).map_err(|e| err(&e))?;
+    let areas = root.split_evenly((2, 2));
+    // Frequencies in units of the spectrum's own √n (never 0).
+    let sqrt_n = (s.n.max(1) as f64).sqrt();
+    points_panel(&square(&areas[0]), pts, extent).map_err(|e| err(&e))?;
+    periodogram_panel(&square(&areas[1]), s, sqrt_n).map_err(|e| err(&e))?;
+    let radial = curve(&s.radial, sqrt_n);
+    let nu_eff = s.effective_nyquist();
+    curve_panel(
+        &areas[2],
+        "Radial power",
+        "P(ν), white noise = 1",
+        &radial,
+        (0.0, 3.0),
+        (1.0, "P = 1 (white noise)"),
+        Some(nu_eff),
+    )
+    .map_err(|e| err(&e))?;
+    let aniso = curve(&s.anisotropy, sqrt_n);
+    curve_panel(
+        &areas[3],
+        "Anisotropy",
+        "anisotropy (dB)",
+        &aniso,
+        (-10.0, 20.0),
+        (0.0, "0 dB (isotropic noise)"),
+        None,
+    )
+    .map_err(|e| err(&e))?;
+    root.present().map_err(|e| err(&e))
 }
 
-/// An RGB colour.
-pub type Rgb = [u8; 3];
-const WHITE: Rgb = [255, 255, 255];
-const BLACK: Rgb = [0, 0, 0];
-const GREY: Rgb = [170, 170, 170];
-const BLUE: Rgb = [30, 80, 200];
-
-impl Canvas {
-    /// A white canvas.
-    pub fn new(w: usize, h: usize) -> Canvas {
-        Canvas { w, h, px: vec![255; w * h * 3] }
-    }
-    /// Sets one pixel; outside the canvas is ignored.
-    pub fn set(&mut self, x: i64, y: i64, c: Rgb) {
-        if x >= 0 && y >= 0 && (x as usize) < self.w && (y as usize) < self.h {
-            let i = (y as usize * self.w + x as usize) * 3;
-            self.px[i..i + 3].copy_from_slice(&c);
-        }
-    }
-    /// Fills a rectangle.
-    pub fn rect(&mut self, x0: i64, y0: i64, w: i64, h: i64, c: Rgb) {
-        for y in y0..y0 + h {
-            for x in x0..x0 + w {
-                self.set(x, y, c);
-            }
-        }
-    }
-    /// A filled disk.
-    pub fn dot(&mut self, x: f64, y: f64, r: f64, c: Rgb) {
-        let ri = r.ceil() as i64;
-        let (cx, cy) = (x.round() as i64, y.round() as i64);
-        for dy in -ri..=ri {
-            for dx in -ri..=ri {
-                if ((dx * dx + dy * dy) as f64) <= r * r + 0.5 {
-                    self.set(cx + dx, cy + dy, c);
-                }
-            }
-        }
-    }
-    /// A line segment (DDA); `dash` > 0 draws dashes of that length.
-    pub fn line(&mut self, x0: f64, y0: f64, x1: f64, y1: f64, c: Rgb, dash: usize) {
-        let steps = (x1 - x0).abs().max((y1 - y0).abs()).ceil().max(1.0) as usize;
-        for s in 0..=steps {
-            if dash > 0 && (s / dash) % 2 == 1 {
-                continue;
-            }
-            let t = s as f64 / steps as f64;
-            self.set((x0 + t * (x1 - x0)).round() as i64, (y0 + t * (y1 - y0)).round() as i64, c);
-        }
-    }
-    /// Writes the canvas as an 8-bit RGB PNG.
-    pub fn save(&self, path: &Path) -> std::io::Result<()> {
-        if let Some(dir) = path.parent() {
-            std::fs::create_dir_all(dir)?;
-        }
-        let file = std::io::BufWriter::new(std::fs::File::create(path)?);
-        let mut enc = png::Encoder::new(file, self.w as u32, self.h as u32);
-        enc.set_color(png::ColorType::Rgb);
-        enc.set_depth(png::BitDepth::Eight);
-        let mut writer = enc.write_header().map_err(std::io::Error::other)?;
-        writer.write_image_data(&self.px).map_err(std::io::Error::other)?;
-        Ok(())
-    }
+/// (ν, value) of a per-ring series, ν = ring / √n, without the rings that
+/// have no value.
+fn curve(ys: &[f64], sqrt_n: f64) -> Vec<(f64, f64)> {
+    ys.iter().enumerate().filter(|(_, v)| v.is_finite()).map(|(i, &v)| (i as f64 / sqrt_n, v)).collect()
 }
 
-/// Draws points of `[0,w)×[0,h)` into the square panel at (x0, y0).
-pub fn draw_points(c: &mut Canvas, pts: &[Point], extent: [f64; 2], x0: i64, y0: i64, size: i64) {
-    c.rect(x0, y0, size, size, WHITE);
-    let scale = size as f64 / extent[0].max(extent[1]);
-    let r = (size as f64 / (pts.len() as f64).sqrt() / 6.0).clamp(0.6, 3.0);
-    for p in pts {
-        // y up, as in the thesis' figures.
-        c.dot(x0 as f64 + p[0] * scale, y0 as f64 + size as f64 - 1.0 - p[1] * scale, r, BLACK);
-    }
+type Area<'a> = DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>;
+
+/// The centred square of `area` whose plotting region is square (the
+/// caption and the x labels take 20 more pixels than the y labels).
+fn square<'a>(area: &Area<'a>) -> Area<'a> {
+    let (w, h) = area.dim_in_pixel();
+    let side = w.min(h + 20).saturating_sub(20);
+    area.clone().shrink(((w - side - 20) / 2, 0), (side + 20, side))
+}
+type DrawResult<'a> = Result<(), DrawingAreaErrorKind<<BitMapBackend<'a> as DrawingBackend>::ErrorType>>;
+
+fn points_panel<'a>(area: &Area<'a>, pts: &[Point], extent: [f64; 2]) -> DrawResult<'a> {
+    let mut chart = ChartBuilder::on(area)
+        .caption("Points", ("sans-serif", 22))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(55)
+        .build_cartesian_2d(0.0..extent[0], 0.0..extent[1])?;
+    chart.configure_mesh().disable_mesh().x_desc("x").y_desc("y").label_style(("sans-serif", 14)).draw()?;
+    let r = (420.0 / (pts.len().max(1) as f64).sqrt() / 5.0).clamp(1.0, 3.0) as u32;
+    chart.draw_series(pts.iter().map(|p| Circle::new((p[0], p[1]), r, BLACK.filled())))?;
+    Ok(())
 }
 
-/// Draws the periodogram, log-scaled (10^-2 black … 10^1 white), DC centred,
-/// for |k| up to `fimg`.
-pub fn draw_periodogram(c: &mut Canvas, s: &Spectrum, fimg: usize, x0: i64, y0: i64, size: i64) {
-    let fimg = fimg.min(s.fmax) as i64;
-    for py in 0..size {
-        for px in 0..size {
-            let kx = ((px as f64 + 0.5) / size as f64 * (2 * fimg + 1) as f64).floor() as i64 - fimg;
-            let ky = fimg - ((py as f64 + 0.5) / size as f64 * (2 * fimg + 1) as f64).floor() as i64;
-            let v = if kx == 0 && ky == 0 { None } else { s.power(kx, ky) };
-            let g = match v {
-                Some(p) => (((p.max(1e-2).log10() + 2.0) / 3.0).clamp(0.0, 1.0) * 255.0) as u8,
-                None => 0,
-            };
-            c.set(x0 + px, y0 + py, [g, g, g]);
-        }
-    }
+fn periodogram_panel<'a>(area: &Area<'a>, s: &Spectrum, sqrt_n: f64) -> DrawResult<'a> {
+    // 2.5√n either side of DC, as in the thesis' figures.
+    let f = ((2.5 * sqrt_n).ceil() as usize).min(s.fmax) as i64;
+    let reach = f as f64 / sqrt_n;
+    let mut chart = ChartBuilder::on(area)
+        .caption("Periodogram, log₁₀ P from −2 (black) to 1 (white)", ("sans-serif", 22))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(55)
+        .build_cartesian_2d(-reach..reach, -reach..reach)?;
+    chart.configure_mesh().disable_mesh().x_desc("kₓ / √n").y_desc("kᵧ / √n").label_style(("sans-serif", 14)).draw()?;
+    let cell = 1.0 / sqrt_n;
+    chart.draw_series((-f..=f).flat_map(|ky| (-f..=f).map(move |kx| (kx, ky))).map(|(kx, ky)| {
+        let g = match s.power(kx, ky) {
+            Some(p) if kx != 0 || ky != 0 => (((p.max(1e-2).log10() + 2.0) / 3.0).clamp(0.0, 1.0) * 255.0) as u8,
+            _ => 0,
+        };
+        let (x, y) = (kx as f64 * cell, ky as f64 * cell);
+        Rectangle::new([(x - cell / 2.0, y - cell / 2.0), (x + cell / 2.0, y + cell / 2.0)], RGBColor(g, g, g).filled())
+    }))?;
+    Ok(())
 }
 
-/// Draws `ys` against ν = index/√n in a panel, with y in `[lo, hi]` and a
-/// dashed reference at `reference`.
 #[allow(clippy::too_many_arguments)]
-pub fn draw_curve(
-    c: &mut Canvas,
-    ys: &[f64],
-    sqrt_n: f64,
-    lo: f64,
-    hi: f64,
-    reference: f64,
-    x0: i64,
-    y0: i64,
-    w: i64,
-    h: i64,
-) {
-    c.rect(x0, y0, w, h, WHITE);
-    let numax = (ys.len().saturating_sub(1)) as f64 / sqrt_n;
-    let to_x = |nu: f64| x0 as f64 + nu / numax * (w - 1) as f64;
-    let to_y = |v: f64| y0 as f64 + (h - 1) as f64 * (1.0 - ((v - lo) / (hi - lo)).clamp(0.0, 1.0));
-    c.line(to_x(0.0), to_y(reference), to_x(numax), to_y(reference), GREY, 4);
+fn curve_panel<'a>(
+    area: &Area<'a>,
+    caption: &str,
+    y_desc: &str,
+    line: &[(f64, f64)],
+    (lo, hi): (f64, f64),
+    (level, level_name): (f64, &str),
+    nu_eff: Option<f64>,
+) -> DrawResult<'a> {
+    let numax = line.last().map_or(1.0, |p| p.0).max(1.0);
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, ("sans-serif", 22))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(55)
+        .build_cartesian_2d(0.0..numax, lo..hi)?;
+    chart
+        .configure_mesh()
+        .x_desc("ν = |k| / √n (ν = 1 is the mean spacing's frequency)")
+        .y_desc(y_desc)
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 16))
+        .draw()?;
+    let grey = BLACK.mix(0.45);
+    chart
+        .draw_series(DashedLineSeries::new(vec![(0.0, level), (numax, level)], 6, 4, grey.stroke_width(2)))?
+        .label(level_name)
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], grey.stroke_width(2)));
     let mut nu = 1.0;
     while nu < numax {
-        c.line(to_x(nu), y0 as f64, to_x(nu), (y0 + h - 1) as f64, GREY, 2);
+        chart.draw_series(LineSeries::new(vec![(nu, lo), (nu, hi)], BLACK.mix(0.15)))?;
+        chart.draw_series(std::iter::once(Text::new(
+            format!("ν = {nu:.0}"),
+            (nu + 0.03, lo + 0.04 * (hi - lo)),
+            ("sans-serif", 14).into_font(),
+        )))?;
         nu += 1.0;
     }
-    let mut last: Option<(f64, f64)> = None;
-    for (i, &v) in ys.iter().enumerate() {
-        if v.is_nan() {
-            last = None;
-            continue;
-        }
-        let p = (to_x(i as f64 / sqrt_n), to_y(v));
-        if let Some(q) = last {
-            c.line(q.0, q.1, p.0, p.1, BLUE, 0);
-        }
-        last = Some(p);
+    if let Some(v) = nu_eff.filter(|v| v.is_finite() && *v < numax) {
+        chart
+            .draw_series(LineSeries::new(vec![(v, lo), (v, hi)], RED.stroke_width(2)))?
+            .label(format!("ν_eff = {v:.3} (effective Nyquist frequency)"))
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED.stroke_width(2)));
     }
-    c.line(x0 as f64, (y0 + h - 1) as f64, (x0 + w - 1) as f64, (y0 + h - 1) as f64, BLACK, 0);
+    chart
+        .draw_series(LineSeries::new(line.iter().map(|&(x, y)| (x, y.clamp(lo, hi))), BLUE.stroke_width(2)))?
+        .label(caption.to_lowercase())
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE.stroke_width(2)));
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 15))
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()?;
+    Ok(())
 }
 
-/// The four-panel summary used by `eval --png` and the report: points,
-/// periodogram, radial power (0..3, reference 1) and anisotropy
-/// (−10..20 dB, reference 0).
-pub fn summary(pts: &[Point], extent: [f64; 2], s: &Spectrum) -> Canvas {
-    let mut c = Canvas::new(1024, 768);
-    let sqrt_n = (pts.len() as f64).sqrt();
-    draw_points(&mut c, pts, extent, 0, 0, 512);
-    draw_periodogram(&mut c, s, (2.5 * sqrt_n).ceil() as usize, 512, 0, 512);
-    draw_curve(&mut c, &s.radial, sqrt_n, 0.0, 3.0, 1.0, 0, 512, 512, 256);
-    draw_curve(&mut c, &s.anisotropy, sqrt_n, -10.0, 20.0, 0.0, 512, 512, 512, 256);
-    c.line(511.5, 0.0, 511.5, 767.0, BLACK, 0);
-    c.line(0.0, 511.5, 1023.0, 511.5, BLACK, 0);
-    c
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Decodes an RGB PNG: (width, height, pixels).
+    fn read(path: &Path) -> (u32, u32, Vec<u8>) {
+        let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
+        let mut reader = decoder.read_info().unwrap();
+        let mut buf = vec![0; reader.output_buffer_size()];
+        let info = reader.next_frame(&mut buf).unwrap();
+        (info.width, info.height, buf[..info.buffer_size()].to_vec())
+    }
+
+    /// Dark pixels in the rectangle [x0, x1) × [y0, y1).
+    fn ink(img: &(u32, u32, Vec<u8>), [x0, y0, x1, y1]: [u32; 4]) -> usize {
+        let (w, _, px) = img;
+        (y0..y1)
+            .flat_map(|y| (x0..x1).map(move |x| (x, y)))
+            .filter(|&(x, y)| px[((y * w + x) * 3) as usize] < 100)
+            .count()
+    }
+
+    #[test]
+    fn the_summary_has_a_title_and_four_drawn_panels() {
+        let pts = crate::analysis::peers::generate("jitter", 1024, 3).unwrap();
+        let s = crate::analysis::spectrum::spectrum(&pts, 200);
+        let dir = std::env::temp_dir().join(format!("bluegrid-plot-{}", std::process::id()));
+        let path = dir.join("summary.png");
+        summary(&path, "jitter", &pts, [1.0, 1.0], &s).unwrap();
+        let img = read(&path);
+        assert_eq!((img.0, img.1), SIZE);
+        let (w, h) = SIZE;
+        assert!(ink(&img, [w / 4, 0, 3 * w / 4, 40]) > 200, "the title is drawn");
+        // The points panel's plotting region (inside its axes).
+        let points = ink(&img, [w / 8, 90, 3 * w / 8, h / 2 - 80]);
+        assert!(points > 2000, "points drawn: {points} dark pixels");
+        for q in [
+            [w / 2 + 80, 90, w - 80, h / 2 - 80],
+            [80, h / 2 + 80, w / 2 - 40, h - 80],
+            [w / 2 + 80, h / 2 + 80, w - 40, h - 80],
+        ] {
+            assert!(ink(&img, q) > 200, "panel {q:?} is drawn");
+        }
+        // Negative control: with no points the points panel stays empty.
+        summary(&path, "none", &[], [1.0, 1.0], &s).unwrap();
+        assert!(ink(&read(&path), [w / 8, 90, 3 * w / 8, h / 2 - 80]) < points / 10);
+        let _ = std::fs::remove_dir_all(dir);
+    }
 }

@@ -73,7 +73,8 @@ pub fn run(a: EvalArgs) -> Result<(), String> {
         print!("{}", e.text());
     }
     if let Some(path) = a.png {
-        plot::summary(&pts, [1.0, 1.0], &e.spectrum).save(&path).map_err(|err| format!("{}: {err}", path.display()))?;
+        let title = a.file.file_name().map_or_else(|| "points".into(), |f| f.to_string_lossy().into_owned());
+        plot::summary(&path, &title, &pts, [1.0, 1.0], &e.spectrum)?;
         eprintln!("wrote {}", path.display());
     }
     Ok(())

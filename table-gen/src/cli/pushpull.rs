@@ -86,9 +86,7 @@ pub fn run(a: PushpullArgs) -> Result<(), String> {
     print!("{}", e.text());
     eprintln!("wrote {}", a.out.display());
     if let Some(path) = a.png {
-        plot::summary(o.positions(), [1.0, 1.0], &e.spectrum)
-            .save(&path)
-            .map_err(|err| format!("{}: {err}", path.display()))?;
+        plot::summary(&path, "push-pull", o.positions(), [1.0, 1.0], &e.spectrum)?;
         eprintln!("wrote {}", path.display());
     }
     Ok(())

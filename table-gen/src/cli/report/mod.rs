@@ -99,9 +99,7 @@ pub fn measure(name: &str, opts: &ReportOptions) -> Result<Row, String> {
     let domain = if samplers::is_toroidal(name) { Domain::UNIT_TORUS } else { Domain::UNIT_PLANE };
     let e = evaluate(&pts, domain, default_fmax(opts.n));
     let png = opts.out.join(format!("{name}.png"));
-    crate::analysis::plot::summary(&pts, [1.0, 1.0], &e.spectrum)
-        .save(&png)
-        .map_err(|err| format!("{}: {err}", png.display()))?;
+    crate::analysis::plot::summary(&png, name, &pts, [1.0, 1.0], &e.spectrum)?;
     let ns = [64, 256, 1024, 4096];
     let (_, slope) = error_study(
         |n, s| samplers::realisation(name, n, s).unwrap_or_default(),
