@@ -95,6 +95,21 @@ pub(crate) fn fonts() -> Result<(), String> {
     .clone()
 }
 
+/// The legend every chart draws: upper right, on a translucent white box
+/// with a black border, in `size`-pixel type.
+pub(crate) fn legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    size: u32,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", size))
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+}
+
 /// A tick label: plain decimals in the readable range, else 1e-5 style.
 fn tick(v: f64) -> String {
     let a = v.abs();
@@ -189,14 +204,7 @@ pub fn scatter_png(path: &Path, title: &str, note: &str, panels: &[Panel<'_>]) -
                             + Text::new(m.name.clone(), (m.radius as i32 + 3, -7), ("sans-serif", 13).into_font())
                     }))
                     .map_err(|e| err(&e))?;
-                chart
-                    .configure_series_labels()
-                    .background_style(WHITE.mix(0.85))
-                    .border_style(BLACK)
-                    .label_font(("sans-serif", 15))
-                    .position(SeriesLabelPosition::UpperRight)
-                    .draw()
-                    .map_err(|e| err(&e))?;
+                legend(&mut chart, 15).map_err(|e| err(&e))?;
             }};
         }
         match (p.x_log, p.y_log) {

@@ -160,14 +160,7 @@ fn curve_panel<'a>(
         .draw_series(LineSeries::new(line.iter().map(|&(x, y)| (x, y.clamp(lo, hi))), BLUE.stroke_width(2)))?
         .label(caption.to_lowercase())
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE.stroke_width(2)));
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 15))
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()?;
-    Ok(())
+    super::chart::legend(&mut chart, 15)
 }
 
 #[cfg(test)]

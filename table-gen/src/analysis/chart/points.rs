@@ -91,14 +91,7 @@ pub(super) fn points_png(
                     .legend(move |(x, y)| Circle::new((x + 8, y), 4, colour.filled()));
             }
             if ci == 0 {
-                chart
-                    .configure_series_labels()
-                    .background_style(WHITE.mix(0.85))
-                    .border_style(BLACK)
-                    .label_font(("sans-serif", 12))
-                    .position(SeriesLabelPosition::UpperRight)
-                    .draw()
-                    .map_err(|e| err(&e))?;
+                super::legend(&mut chart, 12).map_err(|e| err(&e))?;
             }
         }
     }
