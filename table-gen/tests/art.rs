@@ -102,8 +102,10 @@ fn snapped_points_coincide_bit_exactly_with_a_child_and_ranks_start_there() {
     use table_gen::samplers::art::{optimise, Environment, SUB};
     let env = Environment::new(21, 96).unwrap();
     assert_eq!((env.per_axis(), env.col.len()), (64, 96));
-    // One ranking pass: the structure, not the converged order.
-    let a = optimise(env.clone(), 4, [1, 1, 1], 7, |_, _| {}).unwrap();
+    // One ranking pass and no visit pass: the structure, not the
+    // converged orders (a visit pass alone takes a minute; the visit
+    // orders have their own tests on a small torus and on the shipped table).
+    let a = optimise(env.clone(), 4, [1, 1, 0], 7, |_, _| {}).unwrap();
     for (p, u) in a.points.iter().enumerate() {
         let (cx, cy) = ((u[0] >> 30) as usize, (u[1] >> 30) as usize);
         let c = a.points[env.child(p, cx, cy)];
@@ -117,7 +119,7 @@ fn snapped_points_coincide_bit_exactly_with_a_child_and_ranks_start_there() {
         assert_eq!(a.order[p][0] as usize, cy * SUB + cx, "rank 0 is the child holding the point");
     }
     // Same seed, same tiles.
-    let b = optimise(env, 4, [1, 1, 1], 7, |_, _| {}).unwrap();
+    let b = optimise(env, 4, [1, 1, 0], 7, |_, _| {}).unwrap();
     assert_eq!(a.points, b.points);
     assert_eq!(a.order, b.order);
 }
