@@ -3,6 +3,8 @@
 //! and bad input.
 #![cfg(feature = "aa-pushpull")]
 
+mod common;
+
 use bluegrid::aa::{alpha_fixed, check_alpha, Aa, AaError, AaPoint, AaWindow, FRAC_BITS, PUSHPULL};
 use proptest::prelude::*;
 
@@ -83,7 +85,7 @@ fn fast_path_equals_exact_arithmetic_at_extreme_origins() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(ProptestConfig::with_cases(common::cases(64)))]
     #[test]
     fn ids_equal_exact_arithmetic_for_random_i64(x in any::<i64>(), y in any::<i64>()) {
         let [dx, dy] = exact_indices(PUSHPULL.alpha_half(), x, y);
@@ -107,7 +109,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(200))]
+    #![proptest_config(ProptestConfig::with_cases(common::cases(200)))]
     /// The three-return skipping (Slater's theorem) holds for every α the
     /// constructor accepts, including near 1.5 and 2 where a row's gaps run
     /// to hundreds of steps.
@@ -241,10 +243,13 @@ fn reappears(a: u64, o: [i64; 2], side: i64, tau: (i64, i64)) -> bool {
 /// A window of side 2¹⁶ appears nowhere else within 2¹⁶ steps: the pattern
 /// has no period that short. (Smaller windows do recur — the pattern is
 /// quasi-periodic, a window of side L reappears about L steps away — so the
-/// window has to be as large as the translations.)
+/// window has to be as large as the translations.) Quick runs check a
+/// window of side 2¹³ against translations below 2¹² (at 2¹³ itself one
+/// recurs, as the quasi-periodicity says).
 #[test]
 fn no_translation_shorter_than_2_16_maps_a_large_window_onto_itself() {
-    let side = 1i64 << 16;
+    let (bits, reach) = if common::quick() { (13, 12) } else { (16, 16) };
+    let side = 1i64 << bits;
     let o = [1 << 31, -(1 << 29)];
     let plain = Aa::vanilla(PUSHPULL.alpha_half()).unwrap();
     let (mut lo, mut hi) = ([u64::MAX; 2], [0u64; 2]);
@@ -255,7 +260,7 @@ fn no_translation_shorter_than_2_16_maps_a_large_window_onto_itself() {
             hi[k] = hi[k].max(d[k]);
         }
     });
-    let c = candidates(plain.alpha_half(), lo, hi, 1 << 16);
+    let c = candidates(plain.alpha_half(), lo, hi, 1 << reach);
     assert!(c.contains(&(0, 0)), "the identity must pass the filter");
     for tau in c.into_iter().filter(|&t| t != (0, 0)) {
         assert!(!reappears(plain.alpha_half(), o, side, tau), "the window reappears at {tau:?}");

@@ -12,6 +12,8 @@
 //! the count, and golden hashes pin the bits, so the debug build (overflow
 //! checks on) and the release build must agree.
 
+mod common;
+
 use bluegrid::aa::{AaWindow, FPO, HEADROOM, MAX_SIDE};
 use bluegrid::art::{ArtWindow, FnDensity, ImageDensity, LLOYDFPO as ART};
 use bluegrid::ldbn::{LdbnHashed, Rect, Window, BALANCED, LLOYDFPO, PUSHPULL};
@@ -53,7 +55,7 @@ fn check_fill(len: usize, expect: usize, fill: impl FnOnce(&mut [[f32; 2]]) -> u
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: common::cases(256), ..ProptestConfig::default() })]
 
     #[test]
     fn ldbn_windows_at_the_limits(x in u32_origins(), y in u32_origins(), size in ldbn_sizes(),

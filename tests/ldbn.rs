@@ -9,6 +9,8 @@
 //! integer arithmetic, extreme coordinates, f32 edges, parity of the three
 //! access paths, golden bits of the shipped tables, and bad input.
 
+mod common;
+
 use bluegrid::grid::GridError;
 use bluegrid::ldbn::{
     Entries, Ldbn, LdbnError, LdbnHashed, Rect, Window, BALANCED, BALANCED64, LLOYDFPO, PUSHPULL, PVDC, STEP,
@@ -443,8 +445,10 @@ fn fill_equals_random_access_on_every_side_kind() {
         [1, u32::MAX - 2],
     ];
     let mut buf = vec![[0.0f32; 2]; 1 << 18];
+    // Quick runs: two trials per side kind, one of them shifted.
+    let trials = if common::quick() { [0, 2].as_slice() } else { [0, 1, 2, 3, 4, 5].as_slice() };
     for size in sizes {
-        for trial in 0..6 {
+        for &trial in trials {
             let origin = [next(), next()];
             let mut w = Window::new(origin, size).unwrap();
             if trial % 3 == 2 {

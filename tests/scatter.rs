@@ -14,6 +14,8 @@
 //! gives the whole bit for bit, the spacing holds across chunk borders,
 //! seeds differ, and bad input is an error.
 
+mod common;
+
 use bluegrid::aa::{self, AaWindow, FRAC_BITS, HEADROOM};
 use bluegrid::art;
 use bluegrid::ldbn::{Entries, Ldbn, BALANCED, BALANCED64, LLOYDFPO, PUSHPULL, STEP};
@@ -145,11 +147,13 @@ fn spacing_holds_across_chunk_borders_and_seeds_differ() {
     for (l, spacing) in [(BALANCED, 6.0), (PUSHPULL, 2.5), (BALANCED64, 0.1)] {
         let s = Scatter::with_spacing(&l, spacing, 5).unwrap();
         assert!(s.spacing().unwrap() >= spacing);
-        // Chunks of 64 units (or 64 spacings) side by side, collected.
+        // Chunks of 64 units (or 64 spacings) side by side, collected: 4×4,
+        // or 2×2 in quick runs (the seams are the same).
         let c = 64.0 * spacing / 6.0 * 6.0;
+        let k = if common::quick() { 2 } else { 4 };
         let mut pts = Vec::new();
-        for cy in 0..4 {
-            for cx in 0..4 {
+        for cy in 0..k {
+            for cx in 0..k {
                 let r =
                     WorldRect::new([cx as f64 * c, cy as f64 * c], [(cx + 1) as f64 * c, (cy + 1) as f64 * c]).unwrap();
                 s.for_each(&r, |p| pts.push(p)).unwrap();
@@ -158,7 +162,7 @@ fn spacing_holds_across_chunk_borders_and_seeds_differ() {
         let dmin = brute_dmin(&pts);
         assert!(dmin >= spacing, "spacing {spacing}: two points {dmin} apart");
         // Dense as promised: one point per stratum on average.
-        let expected = (4.0 * c) * (4.0 * c) * s.density();
+        let expected = (k as f64 * c) * (k as f64 * c) * s.density();
         assert!((pts.len() as f64 - expected).abs() < 0.02 * expected, "{} points, {expected} expected", pts.len());
     }
     let r = WorldRect::new([0.0, 0.0], [100.0, 100.0]).unwrap();
