@@ -27,7 +27,7 @@
 use core::f32::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
 
 #[cfg(feature = "glam")]
-pub use crate::integrations::vec;
+pub mod vec;
 
 /// Density of [`hemisphere_uniform`] per unit solid angle: 1/(2π).
 pub const HEMISPHERE_UNIFORM_PDF: f32 = 1.0 / TAU;
