@@ -85,7 +85,7 @@ pub(crate) const fn point_fixed(window: &Window, i: u32, j: u32, o: [u32; 2]) ->
     ]
 }
 
-/// [`Ldbn::point_f32`] of window column i, row j (both inside the window)
+/// [`Ldbn::point_f32`](crate::ldbn::Ldbn::point_f32) of window column i, row j (both inside the window)
 /// whose stratum has offsets `o`: the truncated exact point, or on a
 /// [`Window::scaled`] window [`scaled_f32`] on the sides that are not
 /// powers of two.
@@ -164,7 +164,7 @@ pub(crate) fn fill_offsets(window: &Window, out: &mut [[f32; 2]], offsets: impl 
 }
 
 /// How a fill maps one axis: column d's base, the next column's, and an
-/// offset within a column, to the f32 that [`Ldbn::point_f32`] gives.
+/// offset within a column, to the f32 that [`Ldbn::point_f32`](crate::ldbn::Ldbn::point_f32) gives.
 pub(crate) trait Map: Copy {
     /// Per column (row): what its strata share.
     type Base: Copy;

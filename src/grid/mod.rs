@@ -112,7 +112,7 @@ impl Window {
     /// A random origin rounded down, per axis, to a multiple of the side
     /// when that side is a power of two. Such a window is stratified, and
     /// exactly Latin when it is square, a power of two and at least the
-    /// sampler's chunk size m (see [`Ldbn::is_latin`]); below m a chunk's
+    /// sampler's chunk size m (see [`Ldbn::is_latin`](crate::ldbn::Ldbn::is_latin)); below m a chunk's
     /// permutation is cut, and the window is Latin only by chance.
     ///
     /// ```
@@ -181,7 +181,7 @@ impl Window {
         [self.span[0].wrap(i), self.span[1].wrap(j)]
     }
 
-    /// Whether [`Ldbn::point_f32`] and [`Ldbn::fill`] map the sides that are
+    /// Whether [`Ldbn::point_f32`](crate::ldbn::Ldbn::point_f32) and [`Ldbn::fill`](crate::ldbn::Ldbn::fill) map the sides that are
     /// not powers of two by f32 arithmetic ([`scaled_f32`]) rather than by
     /// truncating the exact point: both sides below 2²⁴ and no shift.
     pub(crate) const fn scaled(&self) -> bool {

@@ -33,7 +33,7 @@ impl Rect {
     }
 }
 
-/// One axis of a [`Rect`] as [`Ldbn::fill_rect`] maps into it: `[lo, end)`
+/// One axis of a [`Rect`] as [`Ldbn::fill_rect`](crate::ldbn::Ldbn::fill_rect) maps into it: `[lo, end)`
 /// with `end` exact in f64 and `hi` the largest f32 below it.
 pub(crate) struct Axis {
     lo: f32,
