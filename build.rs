@@ -27,7 +27,7 @@ use std::path::{Path, PathBuf};
 
 fn fail(path: &Path, what: &dyn std::fmt::Display) -> ! {
     eprintln!("error: table file {}: {what}", path.display());
-    eprintln!("       regenerate it with table-gen (see README.md, \"Tables and features\").");
+    eprintln!("       regenerate it with table-gen (see docs/table-format.md).");
     std::process::exit(1);
 }
 
@@ -95,8 +95,7 @@ fn main() {
     let shown: Vec<String> = chosen.iter().map(|e| format!("tables/{}.bin", e.table.id())).collect();
     let sources: Vec<codegen::Source<'_>> =
         chosen.iter().zip(&shown).map(|(e, path)| codegen::Source { path, table: &e.table }).collect();
-    let layout_of = |t: &format::Table| registry::Layout::of(t).unwrap_or(registry::Layout::Ldbn);
-    let mut code = codegen::generate(&sources, |t| registry::regenerate(t, layout_of(t)));
+    let mut code = codegen::generate(&sources, registry::regenerate);
     code.push('\n');
     code.push_str(&codegen::generate_profiles(&features, &entries, compiled));
     let out_dir = PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR"));

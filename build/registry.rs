@@ -107,9 +107,11 @@ pub fn sized(base: &str, size: u32, shipped: u32) -> String {
     }
 }
 
-/// The table-gen command that regenerates `table`'s file.
-pub fn regenerate(table: &Table, layout: Layout) -> String {
+/// The table-gen command that regenerates `table`'s file (a checked table,
+/// so its layout is known; any other gets the bare command).
+pub fn regenerate(table: &Table) -> String {
     let (base, size) = split_size(&table.header.profile);
+    let Ok(layout) = Layout::of(table) else { return "cargo run --release -p table-gen -- --help".into() };
     let args = match layout {
         Layout::Ldbn => {
             let t = size.map(|t| format!(" --t {t}")).unwrap_or_default();

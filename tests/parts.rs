@@ -112,4 +112,20 @@ fn compiled_tables_are_exactly_the_enabled_features() {
     let with_sampler: Vec<&str> =
         bluegrid::profile::PROFILES.iter().filter(|p| p.sampler.is_some()).map(|p| p.name).collect();
     assert_eq!(with_sampler, compiled);
+    // `first_ldbn` is the first of them that is LDBN, and None without one
+    // (CI runs this file with no table at all).
+    let first = bluegrid::profile::PROFILES.iter().find_map(|p| match p.sampler {
+        Some(bluegrid::profile::Sampler::Ldbn(l)) => Some(l),
+        _ => None,
+    });
+    let got = bluegrid::profile::first_ldbn();
+    assert_eq!(got.is_some(), first.is_some());
+    if let (Some(a), Some(b)) = (got, first) {
+        assert_eq!((a.table_size(), a.chunk(), a.min_distance()), (b.table_size(), b.chunk(), b.min_distance()));
+        let w = bluegrid::ldbn::Window::square([3, 9], 8).unwrap();
+        assert_eq!(a.point_f32(&w, 5, 6), b.point_f32(&w, 5, 6));
+    }
+    #[cfg(feature = "ldbn-balanced")]
+    assert!(bluegrid::profile::find("ldbn-balanced").is_some_and(|p| p.default && !p.doc.is_empty()));
+    assert!(bluegrid::profile::find("ldbn-nonesuch").is_none());
 }

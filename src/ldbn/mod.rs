@@ -126,10 +126,23 @@ pub const fn reverse_nibbles<const N: usize>(table: &[u8; N]) -> [u8; N] {
     let mut r = [0u8; N];
     let mut i = 0;
     while i < N {
-        r[i] = REV4[(table[i] & 15) as usize] | (REV4[(table[i] >> 4) as usize] << 4);
+        r[i] = reverse_nibble_pair(table[i]);
         i += 1;
     }
     r
+}
+
+/// One table byte in the [`Entries::Reversed`] form: both nibbles' bits
+/// reversed (what [`reverse_nibbles`] does to every byte, for a table read
+/// at run time).
+///
+/// ```
+/// use bluegrid::ldbn::reverse_nibble_pair;
+/// assert_eq!(reverse_nibble_pair(0x12), 0x84); // rev₄ 2 = 4 low, rev₄ 1 = 8 high
+/// ```
+#[must_use]
+pub const fn reverse_nibble_pair(b: u8) -> u8 {
+    REV4[(b & 15) as usize] | (REV4[(b >> 4) as usize] << 4)
 }
 
 impl Entries<'_> {

@@ -341,3 +341,33 @@ fn gpu_points_without_the_gpu_feature_says_so() {
     let r = run(&["gpu-points", "ldbn", "--n", "16"], Duration::from_secs(10));
     assert!(r.stderr.contains("--features gpu"), "{}", r.stderr);
 }
+
+/// `table-gen list` prints the registry as CI's loops read it: every
+/// profile in Cargo.toml's order, the GPU samplers (every LDBN and AA
+/// profile, none without a GPU path), and a bad flag pair is one line, exit 2.
+#[test]
+fn list_prints_the_registry() {
+    let t = Duration::from_secs(20);
+    let profiles = run(&["list", "--profiles"], t);
+    assert_eq!(profiles.code, Some(0), "{}", profiles.stderr);
+    let names: Vec<&str> = profiles.stdout.lines().map(|l| l.split('\t').next().unwrap()).collect();
+    let want: Vec<&str> = bluegrid::profile::PROFILES.iter().map(|p| p.name).collect();
+    assert_eq!(names, want);
+    assert!(profiles.stdout.lines().all(|l| l.split('\t').count() == 4), "name, layout, default, doc");
+    let gpu = run(&["list", "--gpu"], t);
+    assert_eq!(gpu.code, Some(0));
+    let gpu: Vec<&str> = gpu.stdout.lines().collect();
+    for p in &want {
+        let has_gpu = p.starts_with("ldbn-") || p.starts_with("aa-");
+        assert_eq!(gpu.contains(p), has_gpu, "{p}");
+    }
+    assert!(gpu.contains(&"ldbn-hashed") && gpu.contains(&"art-progressive"));
+    // Every name it lists is one `points` takes.
+    let all = run(&["list"], t);
+    for name in gpu {
+        assert!(all.stdout.lines().any(|l| l == name), "{name}");
+    }
+    let bad = run(&["list", "--gpu", "--scatter"], t);
+    assert_eq!(bad.code, Some(2));
+    assert_eq!(bad.stderr.lines().count(), 1, "{}", bad.stderr);
+}

@@ -113,3 +113,22 @@ fn ldbn_tables_read_at_run_time_are_the_baked_consts() {
     }
     assert!(compared >= 5, "table-gen compiles in five LDBN profiles");
 }
+
+/// The command each generated module names to regenerate its table, for
+/// every layout; a table of no known layout gets the bare command.
+#[test]
+fn regenerate_commands_name_the_builder_and_its_size() {
+    use table_gen::table::registry::regenerate;
+    let got: std::collections::HashMap<String, String> =
+        shipped().into_iter().map(|(_, t)| (t.id(), regenerate(&t))).collect();
+    let run = "cargo run --release -p table-gen -- ";
+    assert_eq!(got["ldbn-balanced"], format!("{run}ldbn --profile balanced --m 16"));
+    assert_eq!(got["ldbn-balanced64"], format!("{run}ldbn --profile balanced --t 64 --m 16"));
+    assert_eq!(got["aa-fpo"], format!("{run}aa --profile fpo"));
+    assert_eq!(got["aa-fpo16"], format!("{run}aa --profile fpo --ids 16"));
+    assert_eq!(got["art-lloydfpo"], format!("{run}art"));
+    assert_eq!(got["art-postopt"], format!("{run}art-postopt"));
+    assert_eq!(got["art-multiclass"], format!("{run}art-multiclass"));
+    let odd = table(SamplerKind::Ldbn, "x", vec![Array::from_u8("perm", vec![4], &[0; 4])]);
+    assert_eq!(regenerate(&odd), format!("{run}--help"));
+}

@@ -59,7 +59,7 @@ pub fn ldbn(name: &str) -> Option<Ldbn<'static>> {
         for e in entries().iter().filter(|e| e.layout == Layout::Ldbn) {
             let t = &e.table;
             let (Some(a), Some(size), Some(m)) = (t.array("entries"), t.param("t"), t.param("m")) else { continue };
-            let reversed: Vec<u8> = a.data.iter().map(|&b| reverse_nibbles(b)).collect();
+            let reversed: Vec<u8> = a.data.iter().map(|&b| bluegrid::ldbn::reverse_nibble_pair(b)).collect();
             let table: &'static [u8] = Box::leak(reversed.into_boxed_slice());
             let Ok(l) = Ldbn::new(Entries::Reversed(table), size as u32, m as u32) else { continue };
             let l = match crate::table::spacing::min_distance(t) {
@@ -71,12 +71,6 @@ pub fn ldbn(name: &str) -> Option<Ldbn<'static>> {
         v
     });
     loaded.iter().find(|(n, _)| *n == name).map(|(_, l)| *l)
-}
-
-/// rev₄ of both nibbles of a byte (`bluegrid::ldbn::reverse_nibbles` of one).
-fn reverse_nibbles(b: u8) -> u8 {
-    let rev4 = |v: u8| (v.reverse_bits() >> 4) & 15;
-    rev4(b & 15) | (rev4(b >> 4) << 4)
 }
 
 /// The default LDBN profile, which the name `ldbn` means: the first LDBN
