@@ -47,19 +47,27 @@ fn batched(c: &mut Criterion) {
     let w = Window::random(3, [64, 64]).unwrap();
     g.bench_function(BenchmarkId::new("ldbn_balanced_m16", BATCH), |b| {
         b.iter(|| {
-            BALANCED.fill(black_box(&w), &mut buf);
+            let _ = black_box(BALANCED.fill(black_box(&w), &mut buf));
             black_box(&buf);
         })
     });
     g.bench_function(BenchmarkId::new("ldbn_pushpull_m8", BATCH), |b| {
         b.iter(|| {
-            PUSHPULL.fill(black_box(&w), &mut buf);
+            let _ = black_box(PUSHPULL.fill(black_box(&w), &mut buf));
             black_box(&buf);
         })
     });
     g.bench_function(BenchmarkId::new("ldbn_lloydfpo_m16", BATCH), |b| {
         b.iter(|| {
-            LLOYDFPO.fill(black_box(&w), &mut buf);
+            let _ = black_box(LLOYDFPO.fill(black_box(&w), &mut buf));
+            black_box(&buf);
+        })
+    });
+    // The firmware-sized fill: the same points, one at a time (the size
+    // trade is .ci/firmware-size's).
+    g.bench_function(BenchmarkId::new("ldbn_balanced_m16_fill_compact", BATCH), |b| {
+        b.iter(|| {
+            let _ = black_box(BALANCED.fill_compact(black_box(&w), &mut buf));
             black_box(&buf);
         })
     });
@@ -67,7 +75,7 @@ fn batched(c: &mut Criterion) {
     let w0 = Window::square([0, 0], 64).unwrap();
     g.bench_function(BenchmarkId::new("ldbn_balanced_m16_origin", BATCH), |b| {
         b.iter(|| {
-            BALANCED.fill(black_box(&w0), &mut buf);
+            let _ = black_box(BALANCED.fill(black_box(&w0), &mut buf));
             black_box(&buf);
         })
     });
@@ -91,7 +99,7 @@ fn batched(c: &mut Criterion) {
     let [rlo, rhi] = rect.corners();
     g.bench_function(BenchmarkId::new("ldbn_fill_then_world_by_hand", count), |b| {
         b.iter(|| {
-            BALANCED.fill(black_box(&window), &mut buf);
+            let _ = black_box(BALANCED.fill(black_box(&window), &mut buf));
             let mut n = 0;
             for p in &buf {
                 let q = [rlo[0] + p[0] as f64 * side, rlo[1] + p[1] as f64 * side];
@@ -136,7 +144,7 @@ fn batched(c: &mut Criterion) {
     let hashed = LdbnHashed::new(16, 7).unwrap();
     g.bench_function(BenchmarkId::new("ldbn_hashed_alg4_1", BATCH), |b| {
         b.iter(|| {
-            hashed.fill(black_box(&w), &mut buf);
+            let _ = black_box(hashed.fill(black_box(&w), &mut buf));
             black_box(&buf);
         })
     });
@@ -148,7 +156,13 @@ fn batched(c: &mut Criterion) {
         g.throughput(Throughput::Elements(n));
         g.bench_function(BenchmarkId::new(format!("ldbn_balanced_{}x{}", size[0], size[1]), n), |b| {
             b.iter(|| {
-                BALANCED.fill(black_box(&odd), &mut buf);
+                let _ = black_box(BALANCED.fill(black_box(&odd), &mut buf));
+                black_box(&buf);
+            })
+        });
+        g.bench_function(BenchmarkId::new(format!("ldbn_balanced_{}x{}_fill_compact", size[0], size[1]), n), |b| {
+            b.iter(|| {
+                let _ = black_box(BALANCED.fill_compact(black_box(&odd), &mut buf));
                 black_box(&buf);
             })
         });
@@ -347,7 +361,7 @@ fn large_window(c: &mut Criterion) {
     let w = Window::random(3, [1 << 10, 1 << 10]).unwrap();
     g.bench_function(BenchmarkId::new("ldbn_pushpull_m8", N), |b| {
         b.iter(|| {
-            PUSHPULL.fill(black_box(&w), &mut buf);
+            let _ = black_box(PUSHPULL.fill(black_box(&w), &mut buf));
             black_box(&buf);
         })
     });
@@ -507,13 +521,13 @@ fn warps(c: &mut Criterion) {
     let mut dirs = vec![[0.0f32; 3]; BATCH];
     g.bench_function("ldbn_fill_only", |b| {
         b.iter(|| {
-            BALANCED.fill(black_box(&w), &mut buf);
+            let _ = black_box(BALANCED.fill(black_box(&w), &mut buf));
             black_box(&buf);
         })
     });
     g.bench_function("ldbn_disk_concentric", |b| {
         b.iter(|| {
-            BALANCED.fill(black_box(&w), &mut buf);
+            let _ = black_box(BALANCED.fill(black_box(&w), &mut buf));
             for p in buf.iter_mut() {
                 *p = warp::disk_concentric(*p);
             }
@@ -522,7 +536,7 @@ fn warps(c: &mut Criterion) {
     });
     g.bench_function("ldbn_hemisphere_cosine", |b| {
         b.iter(|| {
-            BALANCED.fill(black_box(&w), &mut buf);
+            let _ = black_box(BALANCED.fill(black_box(&w), &mut buf));
             for (d, p) in dirs.iter_mut().zip(&buf) {
                 *d = warp::hemisphere_cosine(*p);
             }

@@ -10,7 +10,7 @@ use rand::{Rng, SeedableRng};
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let window = Window::random(1, [32, 32])?;
     let mut ldbn = vec![[0.0f32; 2]; 1024];
-    PUSHPULL.fill(&window, &mut ldbn);
+    PUSHPULL.fill(&window, &mut ldbn)?;
     let mut rng = rand::rngs::SmallRng::seed_from_u64(1);
     let white: Vec<[f32; 2]> = (0..1024).map(|_| [rng.random(), rng.random()]).collect();
 

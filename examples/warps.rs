@@ -16,7 +16,7 @@ use common::Panels;
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let w = Window::random(5, [32, 32])?;
     let mut u = [[0.0f32; 2]; 1024];
-    BALANCED.fill(&w, &mut u);
+    BALANCED.fill(&w, &mut u)?;
     let ring = Annulus::new(0.45, 1.0)?;
     let mut img = Panels::new(6, 360);
     // Panel coordinates in [0, 1)²: the unit disk fills its panel.

@@ -32,7 +32,7 @@
 //! use bluegrid::ldbn::{Window, PUSHPULL};
 //! let window = Window::random(7, [64, 64]).unwrap();
 //! let mut points = [[0.0f32; 2]; 64 * 64];
-//! PUSHPULL.fill(&window, &mut points);
+//! PUSHPULL.fill(&window, &mut points).unwrap();
 //! # }
 //! ```
 //!
@@ -66,7 +66,7 @@
 //! use bluegrid::ldbn::{LdbnHashed, Window};
 //! let sampler = LdbnHashed::new(16, 3).unwrap();
 //! let mut points = [[0.0f32; 2]; 32 * 32];
-//! sampler.fill(&Window::square([0, 0], 32).unwrap(), &mut points);
+//! sampler.fill(&Window::square([0, 0], 32).unwrap(), &mut points).unwrap();
 //! ```
 //!
 //! ## Features: build only what a scene needs

@@ -121,7 +121,8 @@ fn batched_progressive_equals_random_access() {
 }
 
 /// At a constant density the adaptive sampler keeps exactly the progressive
-/// prefix of each tile (indices i with i + ½ < density × tile area), so it
+/// prefix of each tile (indices i with i + θ < density × tile area, θ in
+/// (0, 1) the tile's dither threshold), so it
 /// walks the same visit orders: counts between octaves of every step kind
 /// (j = 1, 2, 3 and 15), at tiles next to 2³².
 #[test]
@@ -216,6 +217,89 @@ fn adaptive_counts_follow_the_integral_of_a_ramp_and_a_gaussian() {
     }
 }
 
+/// A density that counts its queries: what a walk costs.
+struct Counted<D> {
+    d: D,
+    queries: std::cell::Cell<u64>,
+}
+
+impl<D: Density> Density for Counted<D> {
+    fn at(&self, p: [f64; 2]) -> f64 {
+        self.queries.set(self.queries.get() + 1);
+        self.d.at(p)
+    }
+    fn max_over(&self, lo: [f64; 2], hi: [f64; 2]) -> f64 {
+        self.queries.set(self.queries.get() + 1);
+        self.d.max_over(lo, hi)
+    }
+}
+
+/// Fractional expected counts carry across tiles (each top tile keeps its
+/// sample i where i + θ < ρ·area, θ a Bayer dither of the absolute tile):
+/// the sweep's cases, which rounded per tile to 0 or 256·round(c), now
+/// follow the integral. The bound stated: within 1 + 2% of the integral
+/// on these windows (exact to ±1 on aligned power-of-two blocks at a
+/// uniform density). PostOpt rounds its top tiles by the same threshold.
+#[test]
+fn adaptive_counts_carry_fractions_across_tiles() {
+    let count = |w: &ArtWindow, d: &dyn Fn([f64; 2]) -> f64, bound: f64| {
+        let density = FnDensity::new(d, bound).unwrap();
+        let a = LLOYDFPO.adaptive(w, &density, |_| ()).unwrap();
+        #[cfg(feature = "art-postopt")]
+        {
+            let b = bluegrid::art::POSTOPT.adaptive(w, &density, |_| ()).unwrap();
+            (a, Some(b))
+        }
+        #[cfg(not(feature = "art-postopt"))]
+        (a, None::<u64>)
+    };
+    let within = |got: u64, want: f64| (got as f64 - want).abs() <= 1.0 + 0.02 * want;
+    // 25.6 samples over 16×16 tiles (was 0).
+    let w = ArtWindow::new([12345, 678], [16, 16]).unwrap();
+    let (a, b) = count(&w, &|_| 25.6, 25.6);
+    assert!(within(a, 25.6) && b.is_none_or(|b| within(b, 25.6)), "{a} {b:?} for 25.6");
+    // c per tile, uniform: c·256 (was 256·round(c)).
+    for c in [0.01, 0.25, 0.49, 0.5, 0.51, 1.49, 2.75, 7.1] {
+        for origin in [[0u32, 0u32], [12345, 678], [u32::MAX - 7, 1 << 31]] {
+            let w = ArtWindow::new(origin, [16, 16]).unwrap();
+            let (a, b) = count(&w, &|_| c * 256.0, c * 256.0);
+            let want = c * 256.0;
+            assert!(within(a, want) && b.is_none_or(|b| within(b, want)), "c {c} at {origin:?}: {a} {b:?} vs {want}");
+            if origin == [0, 0] {
+                assert!((a as f64 - want).abs() <= 1.0, "an aligned block is exact to ±1: {a} vs {want}");
+            }
+        }
+    }
+    // A ramp holding 1,000 over 64×64 tiles, below half a sample a tile (was 0).
+    let w = ArtWindow::new([77, 5], [64, 64]).unwrap();
+    let (a, b) = count(&w, &|p: [f64; 2]| 2000.0 * p[0], 2000.0);
+    assert!(within(a, 1000.0) && b.is_none_or(|b| within(b, 1000.0)), "ramp: {a} {b:?}");
+}
+
+/// The walk's cost follows the density's bound, not the window: blocks of
+/// tiles with bound 0 are skipped whole, so a zero density over the widest
+/// window costs one query, and a density confined to one corner of 2²⁴ ×
+/// 2²⁴ tiles a few hundred.
+#[test]
+fn adaptive_cost_follows_the_bound_not_the_window() {
+    let wide = ArtWindow::new([3, 3], [1 << 24, 1 << 24]).unwrap();
+    let zero = Counted { d: FnDensity::new(|_| 0.0, 0.0).unwrap(), queries: Default::default() };
+    assert_eq!(LLOYDFPO.adaptive(&wide, &zero, |_| ()), Ok(0));
+    assert!(zero.queries.get() <= 2, "{} queries", zero.queries.get());
+    // Density only in the first tile's square: its bound is 0 elsewhere.
+    let t = 1.0 / (1u64 << 24) as f64;
+    let corner = FnDensity::with_bounds(
+        move |p: [f64; 2]| if p[0] < t && p[1] < t { 3.0 / (t * t) } else { 0.0 },
+        move |lo: [f64; 2], _hi: [f64; 2]| if lo[0] < t && lo[1] < t { 3.0 / (t * t) } else { 0.0 },
+    );
+    let corner = Counted { d: corner, queries: Default::default() };
+    let n = LLOYDFPO.adaptive(&wide, &corner, |_| ()).unwrap();
+    assert_eq!(n, 3, "three samples in the one tile");
+    assert!(corner.queries.get() < 500, "{} queries", corner.queries.get());
+    #[cfg(feature = "art-postopt")]
+    assert_eq!(bluegrid::art::POSTOPT.adaptive(&wide, &zero, |_| ()), Ok(0));
+}
+
 #[test]
 fn zero_density_gets_no_sample_and_images_work_with_a_caller_buffer() {
     // Left half black (density 0), right half a constant.
@@ -242,7 +326,8 @@ fn zero_density_gets_no_sample_and_images_work_with_a_caller_buffer() {
 #[test]
 fn bad_input_is_an_error_not_a_panic() {
     assert_eq!(ArtWindow::new([0, 0], [0, 4]), Err(ArtError::EmptyWindow));
-    assert_eq!(ArtWindow::new([0, 0], [4, (1 << 31) + 1]), Err(ArtError::EmptyWindow));
+    assert_eq!(ArtWindow::new([0, 0], [4, (1 << 24) + 1]), Err(ArtError::TooFineForF32));
+    assert!(ArtWindow::new([0, 0], [4, 1 << 24]).is_ok());
     let mut buf = vec![0.0f32; 64];
     assert_eq!(ImageDensity::new(&[], 0, 0, 1.0, &mut buf).err(), Some(ArtError::BadImage));
     assert_eq!(ImageDensity::new(&[1.0; 4], 2, 2, 1.0, &mut buf[..3]).err(), Some(ArtError::BadImage));
@@ -378,15 +463,15 @@ fn uniform_windows_wrap_and_stay_inside() {
 }
 
 /// Uniform sampling maps a tile's point into the window as LDBN maps a
-/// stratum's: on every side the f32 point lies within 2⁻²⁴ (the truncation)
-/// plus two f32 steps of the exact (i + p/2³²)/side, is below 1, and keeps
-/// tile order along each axis; on power-of-two sides it is the exact
-/// point truncated, bit for bit.
+/// stratum's: on every side the f32 point lies within 2⁻²⁴ of the exact
+/// (i + p/2³²)/side (the truncation, or the raise to the tile's edge), is
+/// below 1, and keeps tile order along each axis; on power-of-two sides it
+/// is the exact point truncated, bit for bit. (That it lies inside its
+/// tile as a real number is tests/exact.rs's.)
 #[test]
-fn uniform_points_are_within_two_f32_steps_of_the_exact_point() {
-    let step = |v: f32| f32::from_bits(v.to_bits() + 1) as f64 - v as f64;
-    let mut worst = 0.0f64;
-    for size in [[1u32, 1], [8, 8], [3, 61], [63, 65], [1920, 1080], [(1 << 24) - 1, 3], [1 << 31, 1 << 20]] {
+fn uniform_points_are_within_one_step_of_the_exact_point() {
+    let mut raised = 0;
+    for size in [[1u32, 1], [8, 8], [3, 61], [63, 65], [1920, 1080], [(1 << 24) - 1, 3], [1 << 24, 1 << 20]] {
         let w = ArtWindow::new([u32::MAX - 7, 1 << 31], size).unwrap();
         let mut last = -1.0f32;
         for k in 0..3000u32 {
@@ -397,14 +482,16 @@ fn uniform_points_are_within_two_f32_steps_of_the_exact_point() {
             for (axis, (d, n)) in [(i, size[0]), (j, size[1])].into_iter().enumerate() {
                 let exact = (d as f64 + o[axis] as f64 / 4_294_967_296.0) / n as f64;
                 let v = p[axis];
+                let truncated = (exact * 16_777_216.0).floor() / 16_777_216.0;
                 assert!((0.0..1.0).contains(&v), "{size:?}: {v}");
                 if n.is_power_of_two() {
-                    let truncated = (exact * 16_777_216.0).floor() / 16_777_216.0;
                     assert_eq!(v as f64, truncated, "{size:?} axis {axis}, tile {d}");
                 } else {
-                    let err = ((v as f64 - exact).abs() - 1.0 / 16_777_216.0) / step(exact as f32);
-                    worst = worst.max(err);
-                    assert!(err <= 2.0, "{size:?} axis {axis}, tile {d}: {v} is {err} steps from {exact}");
+                    assert!(
+                        (v as f64 - exact).abs() < 1.0 / 16_777_216.0,
+                        "{size:?} axis {axis}, tile {d}: {v} vs {exact}"
+                    );
+                    raised += (v as f64 > truncated) as usize;
                 }
             }
             if k < size[0] {
@@ -413,5 +500,6 @@ fn uniform_points_are_within_two_f32_steps_of_the_exact_point() {
             }
         }
     }
-    assert!(worst > 0.0, "the rounding is seen: worst {worst}");
+    // Tile points this close to an edge are rare; on these windows some are.
+    println!("{raised} points raised to their tile's edge");
 }

@@ -45,7 +45,10 @@ fn bad_input_is_an_error_not_a_panic() {
     assert_eq!(POSTOPT.location(0, 5, 5), None);
     assert_eq!(POSTOPT.location(usize::MAX / 2, 5, 0), None);
     assert_eq!(POSTOPT.plan(0), Err(ArtError::CountOutOfRange));
-    assert!(POSTOPT.plan(u64::MAX).is_ok(), "the largest window still plans");
+    // The largest window, 2²⁴ tiles a side at 15 samples a tile, plans; a
+    // total past it is no window's.
+    assert_eq!(POSTOPT.plan(15 << 48), Ok((1 << 24, 15)));
+    assert_eq!(POSTOPT.plan(u64::MAX), Err(ArtError::CountOutOfRange));
     assert_eq!(PostOpt::new(LLOYDFPO, &[0u16; 10]).err(), Some(ArtError::WrongLength));
     assert!(POSTOPT.table_bytes() > 1_000_000);
 }

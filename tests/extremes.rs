@@ -16,7 +16,7 @@ mod common;
 
 use bluegrid::aa::{AaWindow, FPO, HEADROOM, MAX_SIDE};
 use bluegrid::art::{ArtWindow, FnDensity, ImageDensity, LLOYDFPO as ART};
-use bluegrid::ldbn::{LdbnHashed, Rect, Window, BALANCED, LLOYDFPO, PUSHPULL};
+use bluegrid::ldbn::{LdbnError, LdbnHashed, Rect, Window, BALANCED, LLOYDFPO, PUSHPULL};
 use proptest::prelude::*;
 
 const SENTINEL: [f32; 2] = [-7.0, -7.0];
@@ -64,8 +64,20 @@ proptest! {
         let w = Window::new([x, y], [size, if seed % 2 == 0 { size } else { height }]).unwrap();
         let w = if seed % 3 == 0 { w.with_shift(seed) } else { w };
         let len = [0usize, 1, 31, 64, 1 << 12][pick];
+        if !w.resolves_f32() {
+            // A side above 2^24 strata: the f32 paths refuse, the exact ones serve.
+            let wide = [size > 1 << 24, w.size()[1] > 1 << 24];
+            for l in [BALANCED, PUSHPULL, LLOYDFPO] {
+                prop_assert_eq!(l.fill(&w, &mut [[0.0; 2]; 4]), Err(LdbnError::TooFineForF32));
+                let p = l.point_f32(&w, seed as u32, (seed >> 32) as u32);
+                prop_assert_eq!([p[0].is_nan(), p[1].is_nan()], wide);
+                let q = l.point_f64(&w, seed as u32, (seed >> 32) as u32);
+                prop_assert!((0.0..1.0).contains(&q[0]) && (0.0..1.0).contains(&q[1]));
+            }
+            return Ok(());
+        }
         for l in [BALANCED, PUSHPULL, LLOYDFPO] {
-            let pts = check_fill(len, w.len().min(usize::MAX as u64) as usize, |b| l.fill(&w, b));
+            let pts = check_fill(len, w.len().min(usize::MAX as u64) as usize, |b| l.fill(&w, b).unwrap());
             for (q, p) in pts.iter().enumerate() {
                 let (i, j) = ((q as u64 % size as u64) as u32, (q as u64 / size as u64) as u32);
                 prop_assert_eq!(*p, l.point_f32(&w, i, j));
@@ -77,7 +89,7 @@ proptest! {
             }
         }
         let h = LdbnHashed::new(1 << (seed % 32), seed as u32).unwrap();
-        check_fill(len, w.len().min(usize::MAX as u64) as usize, |b| h.fill(&w, b));
+        check_fill(len, w.len().min(usize::MAX as u64) as usize, |b| h.fill(&w, b).unwrap());
     }
 
     #[test]
@@ -131,10 +143,10 @@ proptest! {
 
     #[test]
     fn art_windows_and_indices_at_the_limits(x in u32_origins(), y in u32_origins(),
-                                             w in prop_oneof![Just(0u32), Just(1), Just(3), Just(1 << 31), Just((1 << 31) + 1), Just(u32::MAX)],
+                                             w in prop_oneof![Just(0u32), Just(1), Just(3), Just(1 << 24), Just((1 << 24) + 1), Just(1 << 31), Just(u32::MAX)],
                                              i in any::<u32>(), len in 0usize..300) {
         match ArtWindow::new([x, y], [w, 2]) {
-            Err(_) => prop_assert!(w == 0 || w > 1 << 31),
+            Err(_) => prop_assert!(w == 0 || w > 1 << 24),
             Ok(win) => {
                 check_fill(len, win.tiles().min(usize::MAX as u64) as usize, |b| ART.fill_uniform(&win, b));
                 check_fill(len, win.tiles().min(usize::MAX as u64) as usize, |b| ART.fill_uniform_periodic(&win, b));
@@ -190,11 +202,11 @@ fn hash(pts: &[[f32; 2]]) -> u64 {
 fn golden_hashes_at_the_extremes() {
     let mut buf = vec![[0.0f32; 2]; 4096];
     let mut all = Vec::new();
-    for (origin, size) in [([u32::MAX - 20, u32::MAX], 64u32), ([1 << 31, 0], 63), ([0, 0], 1 << 31), ([5, 5], 3)] {
+    for (origin, size) in [([u32::MAX - 20, u32::MAX], 64u32), ([1 << 31, 0], 63), ([0, 0], 1 << 24), ([5, 5], 3)] {
         let w = Window::square(origin, size).unwrap();
-        let n = PUSHPULL.fill(&w, &mut buf);
+        let n = PUSHPULL.fill(&w, &mut buf).unwrap();
         all.push(hash(&buf[..n]));
-        let n = LLOYDFPO.fill(&w.with_shift(9), &mut buf);
+        let n = LLOYDFPO.fill(&w.with_shift(9), &mut buf).unwrap();
         all.push(hash(&buf[..n]));
     }
     for origin in [[i64::MIN + HEADROOM, i64::MAX - HEADROOM - 300], [-(1 << 40), 1 << 50]] {
@@ -218,5 +230,8 @@ fn golden_hashes_at_the_extremes() {
 /// fill's; when ART's uniform sampling took LDBN's map (its GPU form), only
 /// the ART uniform fill's, 3a85541aefd138e9 to d49834eb324f852a; when ART
 /// took its visit orders between octaves, only the progressive fill's, to
-/// e3fd9f60abd65073.)
-const GOLDEN: u64 = 0xb86e_104e_c2c6_0567;
+/// e3fd9f60abd65073; when every f32 map became exact (raised to its
+/// stratum's edge), the shifted 64 window's, both 63 and 3 windows' and
+/// the wide window's, now 2²⁴ (f32 refuses 2³¹); the unshifted
+/// power-of-two, AA and ART hashes kept their bits.)
+const GOLDEN: u64 = 0xdf27_93f4_cdb9_e9da;

@@ -24,9 +24,10 @@ fn check<const W: usize>(name: &str, l: &Ldbn<'_>) {
             let origin = [origins[(sx % 7) as usize], origins[(sy % 5) as usize] ^ next()];
             let w = Window::new(origin, [sx, sy]).unwrap();
             let Some(gw) = w.gpu() else {
-                // Only a non-power-of-two side at or above 2²⁴ with the
-                // other side not both powers of two has no GPU form.
-                assert!(!(sx.is_power_of_two() && sy.is_power_of_two()) && (sx >= 1 << 24 || sy >= 1 << 24));
+                // Only a side above 2²⁴ (which f32 cannot resolve) has no
+                // GPU form.
+                assert!(sx > 1 << 24 || sy > 1 << 24);
+                assert!(!w.resolves_f32());
                 continue;
             };
             windows += 1;
@@ -50,7 +51,7 @@ fn check<const W: usize>(name: &str, l: &Ldbn<'_>) {
             }
         }
     }
-    assert!(windows > 1500, "{name}: {windows} windows");
+    assert!(windows > 1200, "{name}: {windows} windows");
 }
 
 #[test]
@@ -75,7 +76,7 @@ fn hashed_gpu_form_gives_the_cpu_bits() {
             for (origin, size) in [
                 ([0, 0], [64, 64]),
                 ([max - 3, 7], [1920, 1080]),
-                ([max, max], [1 << 31, 4]),
+                ([max, max], [1 << 24, 4]),
                 ([1 << 31, 0], [(1 << 24) - 1, 5]),
             ] {
                 let w = Window::new(origin, size).unwrap();
@@ -152,7 +153,7 @@ mod art {
             ([max, max], [1, 1]),
             ([1 << 31, max - 5], [63, 65]),
             ([7, 9], [(1 << 24) - 1, 3]),
-            ([max - 100, 0], [1 << 31, 1 << 31]),
+            ([max - 100, 0], [1 << 24, 1 << 24]),
             ([12345, 678], [1 << 24, 2]),
             ([0x9e37_79b9, 0x7f4a_7c15], [4096, 1 << 20]),
         ];
@@ -175,7 +176,7 @@ mod art {
                 assert_eq!(*p, g.uniform_point(&gw, q % size[0], q / size[0]));
             }
         }
-        assert!(ArtWindow::new([0, 0], [(1 << 24) + 1, 2]).unwrap().gpu().is_none());
+        assert_eq!(ArtWindow::new([0, 0], [(1 << 24) + 1, 2]), Err(bluegrid::art::ArtError::TooFineForF32));
         // At compile time: the wrong size is refused.
         const { assert!(GpuArt::<{ words_for(&LLOYDFPO) - 1 }>::new(&LLOYDFPO).is_none()) };
     }

@@ -169,7 +169,7 @@ fn per_point_batched_and_iterator_agree_bit_for_bit() {
     for w in [Window::square([3, 9], 61).unwrap(), Window::random(42, [64, 64]).unwrap().with_shift(7)] {
         let n = w.len() as usize;
         let mut batched = vec![[0.0f32; 2]; n];
-        assert_eq!(PUSHPULL.fill(&w, &mut batched), n);
+        assert_eq!(PUSHPULL.fill(&w, &mut batched), Ok(n));
         let iter: Vec<[f32; 2]> = PUSHPULL.points(&w).collect();
         let k = w.size()[0];
         let single: Vec<[f32; 2]> = (0..n as u32).map(|q| PUSHPULL.point_f32(&w, q % k, q / k)).collect();
@@ -188,9 +188,9 @@ fn per_point_batched_and_iterator_agree_bit_for_bit() {
     // A short buffer gets a prefix, a long one the whole window.
     let w = Window::square([0, 0], 8).unwrap();
     let mut short = [[0.0f32; 2]; 10];
-    assert_eq!(PUSHPULL.fill(&w, &mut short), 10);
+    assert_eq!(PUSHPULL.fill(&w, &mut short), Ok(10));
     let mut long = vec![[0.0f32; 2]; 100];
-    assert_eq!(PUSHPULL.fill(&w, &mut long), 64);
+    assert_eq!(PUSHPULL.fill(&w, &mut long), Ok(64));
 }
 
 /// A seeded 64-bit LCG's top 32 bits: origins and offsets for the tests.
@@ -201,20 +201,16 @@ fn lcg(mut state: u64) -> impl FnMut() -> u32 {
     }
 }
 
-/// The distance from `v` to the next f32 up, in f64.
-fn f32_step(v: f32) -> f64 {
-    (f32::from_bits(v.to_bits() + 1) as f64) - v as f64
-}
-
 /// Sides that are not powers of two, on an unshifted window below 2²⁴
-/// strata per side, map to f32 by f32 arithmetic: within 2⁻²⁴ (the
-/// truncation the exact map makes too) plus two f32 steps of the exact
-/// point, never 1.0, and in stratum order along each axis.
+/// strata per side: the f32 is the exact point truncated to a multiple of
+/// 2⁻²⁴, or the stratum's first multiple of 2⁻²⁴ where that truncation
+/// fell below its edge, so within 2⁻²⁴ of the exact point, never 1.0, and
+/// in stratum order along each axis. (That it lies inside its stratum as a
+/// real number is tests/exact.rs's.)
 #[test]
-fn f32_map_of_other_sides_is_within_two_steps_and_keeps_stratum_order() {
+fn f32_map_of_other_sides_is_within_one_step_and_keeps_stratum_order() {
     let mut next = lcg(0x2545_f491_4f6c_dd1du64);
     let sides = [3u32, 61, 63, 1080, 1920, 65_535, (1 << 23) + 1, (1 << 24) - 1];
-    let mut worst = 0.0f64;
     for &n in &sides {
         for _ in 0..4 {
             let w = Window::new([next(), next()], [n, 5]).unwrap();
@@ -226,11 +222,12 @@ fn f32_map_of_other_sides_is_within_two_steps_and_keeps_stratum_order() {
                 for i in cols {
                     for j in 0..5 {
                         let p = l.point_f32(&w, i, j);
-                        let exact = l.point_f64(&w, i, j)[0];
+                        let f = l.point_fixed(&w, i, j)[0];
                         assert!((0.0..1.0).contains(&p[0]), "n {n}: {} at column {i}", p[0]);
-                        let err = ((p[0] as f64 - exact).abs() - 1.0 / 16_777_216.0) / f32_step(exact as f32);
-                        worst = worst.max(err);
-                        assert!(err <= 2.0, "n {n}, column {i}: {} is {err} steps from {exact}", p[0]);
+                        // The 24-bit truncation, or one step above it at the edge.
+                        let t = (f >> 8) as f64 / 16_777_216.0;
+                        let edge = ((i as u64) << 24).div_ceil(n as u64) as f64 / 16_777_216.0;
+                        assert_eq!(p[0] as f64, t.max(edge), "n {n}, column {i}");
                         // Along a run of columns (the run ends where the
                         // end columns are appended).
                         if last[j as usize] >= 0.0 && i > start && i < start + n.min(2048) {
@@ -242,8 +239,6 @@ fn f32_map_of_other_sides_is_within_two_steps_and_keeps_stratum_order() {
             }
         }
     }
-    // The rounding is seen (the bound is not slack everywhere).
-    assert!(worst > 0.0, "worst {worst}");
 }
 
 /// FNV-1a over the fixed-point coordinates of the first 64×64 window.
@@ -406,7 +401,7 @@ fn rectangular_windows_of_any_size() {
         let mut buf = vec![[0.0f32; 2]; n];
         let mut strata = vec![[0.0f32; 2]; n];
         for l in [BALANCED, PUSHPULL] {
-            assert_eq!(l.fill(&w, &mut buf), n);
+            assert_eq!(l.fill(&w, &mut buf), Ok(n));
             assert_eq!(l.fill_strata(&w, &mut strata), n);
             for (q, (p, s)) in buf.iter().zip(&strata).enumerate() {
                 let (i, j) = ((q % size[0] as usize) as u32, (q / size[0] as usize) as u32);
@@ -416,7 +411,7 @@ fn rectangular_windows_of_any_size() {
                 assert!(s[0] >= i as f32 && s[0] < (i + 1) as f32 && s[1] >= j as f32 && s[1] < (j + 1) as f32);
             }
         }
-        assert_eq!(h.fill(&w, &mut buf), n);
+        assert_eq!(h.fill(&w, &mut buf), Ok(n));
         for (q, p) in buf.iter().enumerate().step_by(97) {
             let (i, j) = ((q % size[0] as usize) as u32, (q / size[0] as usize) as u32);
             assert_eq!(*p, h.point_f32(&w, i, j));
@@ -434,15 +429,13 @@ fn fill_equals_random_access_on_every_side_kind() {
     let sizes = [
         [3u32, 3u32],
         [63, 65],
-        [1, (1 << 26) - 1],
-        [(1 << 26) - 3, 1],
-        [1, (1 << 26) + 1],
-        [5, (1 << 26) - 5],
+        [1, (1 << 24) - 1],
+        [(1 << 24) - 3, 1],
+        [1, 1 << 24],
+        [5, (1 << 24) - 5],
         [(1 << 20) + 7, 2],
         [17, 1 << 20],
         [1 << 12, 4095],
-        [u32::MAX, 1],
-        [1, u32::MAX - 2],
     ];
     let mut buf = vec![[0.0f32; 2]; 1 << 18];
     // Quick runs: two trials per side kind, one of them shifted.
@@ -455,7 +448,7 @@ fn fill_equals_random_access_on_every_side_kind() {
                 w = w.with_shift(next() as u64);
             }
             for l in [BALANCED, PUSHPULL, LLOYDFPO, STEP] {
-                let n = l.fill(&w, &mut buf);
+                let n = l.fill(&w, &mut buf).unwrap();
                 assert_eq!(n as u64, w.len().min(buf.len() as u64));
                 for (q, p) in buf[..n].iter().enumerate() {
                     let (i, j) = ((q as u64 % size[0] as u64) as u32, (q as u64 / size[0] as u64) as u32);
@@ -469,13 +462,14 @@ fn fill_equals_random_access_on_every_side_kind() {
 /// Random access on an unshifted power-of-two window reads only the offset
 /// bits its f32 keeps (fewer table bytes the larger the window): it must
 /// still be the truncation of the exact point, for every side 2^k, on
-/// square and oblong windows, at origins that wrap, for every table kind.
+/// square and oblong windows, at origins that wrap, for every table kind
+/// (a side above 2²⁴, which f32 cannot resolve, is NaN).
 #[test]
 fn power_of_two_random_access_truncates_the_exact_point_at_every_side() {
     let mut next = lcg(0x5851_f42d_4c95_7f2d);
     for l in [BALANCED, BALANCED64, PUSHPULL, LLOYDFPO, STEP, PVDC] {
-        for kx in 0..32u32 {
-            for ky in [kx, (kx * 7 + 3) % 32] {
+        for kx in 0..25u32 {
+            for ky in [kx, (kx * 7 + 3) % 25] {
                 let origin = [next().wrapping_sub(1 << kx), u32::MAX - (next() & 0xff)];
                 let w = Window::new(origin, [1 << kx, 1 << ky]).unwrap();
                 for _ in 0..64 {

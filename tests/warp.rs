@@ -12,7 +12,7 @@ use std::f64::consts::PI;
 fn points() -> Vec<[f32; 2]> {
     let w = Window::square([0, 0], 1024).unwrap();
     let mut p = vec![[0.0f32; 2]; 1 << 20];
-    assert_eq!(BALANCED.fill(&w, &mut p), 1 << 20);
+    assert_eq!(BALANCED.fill(&w, &mut p), Ok(1 << 20));
     p
 }
 
@@ -108,7 +108,7 @@ fn measure_preserving_warps_keep_the_strata() {
     let k = 64u32;
     let w = Window::square([17, 33], k).unwrap();
     let mut u = vec![[0.0f32; 2]; (k * k) as usize];
-    BALANCED.fill(&w, &mut u);
+    BALANCED.fill(&w, &mut u).unwrap();
     let ring = Annulus::new(0.5, 1.0).unwrap();
     for kind in ["disk", "hemisphere", "sphere", "annulus"] {
         let mut seen = vec![0u32; (k * k) as usize];

@@ -313,11 +313,15 @@ pub unsafe extern "C" fn bluegrid_ldbn_fill(
 ) -> BluegridStatus {
     guard(|| {
         let (l, w) = (ldbn(profile)?, window(x0, y0, width, height)?);
+        // A side above 2^24 strata has strata with no float inside.
+        if !w.resolves_f32() {
+            return Err(BluegridStatus::BadWindow);
+        }
         let n = usize::try_from(u64::from(width) * u64::from(height)).map_err(|_| BluegridStatus::BadWindow)?;
         // SAFETY: the caller's promises on `count` and `xy`.
         unsafe { put(count, n)? };
         let out = unsafe { buffer(xy.cast::<[f32; 2]>(), capacity)? };
-        l.fill(&w, out);
+        l.fill(&w, out).map_err(|_| BluegridStatus::BadWindow)?;
         if capacity < n {
             Err(BluegridStatus::BufferTooShort)
         } else {

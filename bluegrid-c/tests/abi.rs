@@ -49,7 +49,7 @@ fn ldbn_fill_and_point_equal_the_rust_api_at_the_extremes() {
         ] {
             let w = Window::new(origin, size).unwrap();
             let mut want = vec![[0.0f32; 2]; (size[0] * size[1]) as usize];
-            l.fill(&w, &mut want);
+            l.fill(&w, &mut want).unwrap();
             let got = c_fill(profile, origin, size);
             assert!(got
                 .iter()

@@ -7,14 +7,22 @@ impl<'a> Art<'a> {
     /// `density`, given in expected samples per unit area of the window's
     /// [0, 1)² (so the expected count is its integral). The tiles act as an
     /// ordered-dither matrix with unbounded thresholds: the sample of
-    /// progressive index i in its top tile is kept where i + ½ < density ·
+    /// progressive index i in its top tile is kept where i + θ < density ·
     /// (tile area), and a subtree is skipped when the density's bound over
-    /// its cell cannot reach its first index. Values that are NaN or
-    /// negative count as 0. Calls `f` with positions in [0, 1)² and returns
-    /// how many it emitted.
+    /// its cell cannot reach its first index. θ ∈ (0, 1) is the top tile's
+    /// own threshold, a Bayer ordered dither over the absolute tile
+    /// coordinates (every aligned 2^k × 2^k block of tiles holds each
+    /// (r + ½)/4^k once), so fractional counts carry across tiles: a
+    /// uniform c per tile gives about c·tiles samples, not
+    /// round(c)·tiles, and the count follows the integral (within the
+    /// bound `tests/art.rs` states). Values that are NaN or negative count
+    /// as 0. Calls `f` with positions in [0, 1)² and returns how many it
+    /// emitted.
     ///
-    /// **Cost** follows the bounds, not the output: the walk visits about as
-    /// many cells as `max_over` allows samples. [`ImageDensity`]'s mip-map
+    /// **Cost** follows the bounds, not the output or the window: blocks of
+    /// top tiles whose density bound is 0 are skipped whole (halving the
+    /// window, so a window with no density costs a few bound queries), and
+    /// the walk visits about as many cells as `max_over` allows samples. [`ImageDensity`]'s mip-map
     /// bounds are tight, so its cost is proportional to the output; an
     /// [`FnDensity`] with one global bound visits bound × tile area cells
     /// per tile whatever its function returns (give it
@@ -47,36 +55,71 @@ impl<'a> Art<'a> {
             emitted += 1;
             f(p)
         };
-        self.top_tiles(w, density, |ids, cell, area| {
-            self.keep(w, density, area, ids[1] * self.n + ids[0], cell, 0, &mut emit);
-            self.descend(w, density, area, ids, cell, &mut emit)
+        self.top_tiles(w, density, |ids, cell, area, theta| {
+            let dither = Dither { area, theta };
+            self.keep(w, density, dither, ids[1] * self.n + ids[0], cell, 0, &mut emit);
+            self.descend(w, density, dither, ids, cell, &mut emit)
         })?;
         Ok(emitted)
     }
 
     /// What both adaptive samplers share: a density whose bound asks for
     /// more than [`MAX_TILE_SAMPLES`] in a tile is refused before any work,
-    /// then `visit(ids, root cell, tile area)` runs for every top-level
-    /// tile of the window, row by row.
+    /// then `visit(ids, root cell, tile area, θ)` runs for every top-level
+    /// tile of the window whose density bound is not 0, row by row, with
+    /// θ its [`tile_threshold`].
     pub(super) fn top_tiles(
         &self,
         w: &ArtWindow,
         density: &impl Density,
-        mut visit: impl FnMut([usize; 2], &Cell, f64),
+        mut visit: impl FnMut([usize; 2], &Cell, f64, f64),
     ) -> Result<(), ArtError> {
         let area = 1.0 / (w.size[0] as f64 * w.size[1] as f64);
-        let peak = clean(density.max_over([0.0, 0.0], [1.0, 1.0])) * area;
+        let bound = clean(density.max_over([0.0, 0.0], [1.0, 1.0]));
         // `clean` has removed NaN; an infinite bound is refused here too.
-        if peak > MAX_TILE_SAMPLES as f64 {
+        if bound * area > MAX_TILE_SAMPLES as f64 {
             return Err(ArtError::TooDense);
         }
-        for j in 0..w.size[1] {
-            for i in 0..w.size[0] {
-                let ids = [self.column_id(w.origin[0].wrapping_add(i)), self.column_id(w.origin[1].wrapping_add(j))];
-                visit(ids, &Cell { tile: [i, j], pos: [0, 0], depth: 0, bases: [0; MAX_VISIT] }, area);
-            }
+        if bound > 0.0 {
+            self.tile_blocks(w, density, area, [0, 0], w.size, &mut visit);
         }
         Ok(())
+    }
+
+    /// The tiles of block [lo, lo + size) whose density bound is not 0, in
+    /// row-major order: a block is halved by rows while taller than one,
+    /// then by columns, and a half with bound 0 is skipped whole.
+    fn tile_blocks(
+        &self,
+        w: &ArtWindow,
+        density: &impl Density,
+        area: f64,
+        lo: [u32; 2],
+        size: [u32; 2],
+        visit: &mut impl FnMut([usize; 2], &Cell, f64, f64),
+    ) {
+        if size[1] > 1 || size[0] > 1 {
+            let (a, b) = if size[1] > 1 {
+                let top = size[1] / 2;
+                (([lo[0], lo[1]], [size[0], top]), ([lo[0], lo[1] + top], [size[0], size[1] - top]))
+            } else {
+                let left = size[0] / 2;
+                (([lo[0], lo[1]], [left, 1]), ([lo[0] + left, lo[1]], [size[0] - left, 1]))
+            };
+            for (lo, size) in [a, b] {
+                let scale = [1.0 / w.size[0] as f64, 1.0 / w.size[1] as f64];
+                let from = [lo[0] as f64 * scale[0], lo[1] as f64 * scale[1]];
+                let to = [(lo[0] + size[0]) as f64 * scale[0], (lo[1] + size[1]) as f64 * scale[1]];
+                if clean(density.max_over(from, to)) > 0.0 {
+                    self.tile_blocks(w, density, area, lo, size, visit);
+                }
+            }
+            return;
+        }
+        let [i, j] = lo;
+        let [x, y] = [w.origin[0].wrapping_add(i), w.origin[1].wrapping_add(j)];
+        let ids = [self.column_id(x), self.column_id(y)];
+        visit(ids, &Cell { tile: [i, j], pos: [0, 0], depth: 0, bases: [0; MAX_VISIT] }, area, tile_threshold(x, y));
     }
 
     /// Emits the point of `pair` in `cell` if its progressive index passes
@@ -86,7 +129,7 @@ impl<'a> Art<'a> {
         &self,
         w: &ArtWindow,
         density: &impl Density,
-        area: f64,
+        d: Dither,
         pair: usize,
         cell: &Cell,
         index: u64,
@@ -94,7 +137,7 @@ impl<'a> Art<'a> {
     ) {
         let p = self.point(pair);
         let at = cell.frame(w).at([fx(p[0]), fx(p[1])]);
-        if (index as f64 + 0.5) < clean(density.at(at)) * area {
+        if (index as f64 + d.theta) < clean(density.at(at)) * d.area {
             f([at[0].min(ONE_BELOW), at[1].min(ONE_BELOW)]);
         }
     }
@@ -107,7 +150,7 @@ impl<'a> Art<'a> {
         &self,
         w: &ArtWindow,
         density: &impl Density,
-        area: f64,
+        d: Dither,
         ids: [usize; 2],
         cell: &Cell,
         f: &mut impl FnMut([f64; 2]),
@@ -118,17 +161,17 @@ impl<'a> Art<'a> {
         let pair = ids[1] * self.n + ids[0];
         let step = 16u64.pow(cell.depth);
         let (lo, hi) = cell.frame(w).bounds();
-        let bound = clean(density.max_over(lo, hi)) * area;
+        let bound = clean(density.max_over(lo, hi)) * d.area;
         // With no visit order the child orders serve as one.
         let levels = self.levels.clamp(1, MAX_VISIT);
         // Rank 0 shares this tile's point, already decided.
         for r in 1..16u32 {
             let index =
                 cell.bases[(r as usize).min(levels).saturating_sub(1) % MAX_VISIT].saturating_add(r as u64 * step);
-            if index as f64 + 0.5 < bound {
+            if index as f64 + d.theta < bound {
                 let c = self.ranked(pair, r);
                 let kid = self.child_ids(ids, c);
-                self.keep(w, density, area, kid[1] * self.n + kid[0], &cell.child(c, cell.bases), index, f);
+                self.keep(w, density, d, kid[1] * self.n + kid[0], &cell.child(c, cell.bases), index, f);
             }
         }
         // Only steps r with r·16^(depth+1) below the bound have samples
@@ -154,11 +197,34 @@ impl<'a> Art<'a> {
             }
             // The subtree's samples all come after its cells' first index
             // at the next depth.
-            if first.saturating_add(16 * step) as f64 + 0.5 < bound {
-                self.descend(w, density, area, self.child_ids(ids, c), &cell.child(c, bases), f);
+            if first.saturating_add(16 * step) as f64 + d.theta < bound {
+                self.descend(w, density, d, self.child_ids(ids, c), &cell.child(c, bases), f);
             }
         }
     }
+}
+
+/// A top tile's dither: its area in the window's unit square and its
+/// threshold θ ([`tile_threshold`]).
+#[derive(Clone, Copy)]
+pub(super) struct Dither {
+    pub(super) area: f64,
+    pub(super) theta: f64,
+}
+
+/// The ordered-dither threshold of top tile (x, y), in (0, 1): the Bayer
+/// matrix over absolute tile coordinates, (rev(interleave(x ⊕ y, y)) + ½)/2³²
+/// on the low 16 bits of each. Every aligned 2^k × 2^k block (k ≤ 16)
+/// holds each of its 4^k strata of (0, 1) once, so a count's fraction is
+/// carried across neighbouring tiles; a function of the absolute tile, so
+/// chunks agree.
+pub(super) fn tile_threshold(x: u32, y: u32) -> f64 {
+    let (a, b) = ((x ^ y) & 0xffff, y & 0xffff);
+    let mut m = 0u32;
+    for bit in 0..16 {
+        m |= ((b >> bit) & 1) << (2 * bit) | ((a >> bit) & 1) << (2 * bit + 1);
+    }
+    (m.reverse_bits() as f64 + 0.5) / 4_294_967_296.0
 }
 
 /// A tile of the subdivision: its top-level tile, its origin inside it

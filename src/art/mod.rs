@@ -66,7 +66,7 @@ pub enum ArtError {
     /// A child order is not a permutation of 0..16, or does not start with
     /// the child that holds the tile's point.
     NotPermutation,
-    /// A window of zero tiles, or wider than 2³¹ tiles.
+    /// A window of zero tiles.
     EmptyWindow,
     /// An image of zero size, or a mip-map buffer too small for it.
     BadImage,
@@ -81,6 +81,9 @@ pub enum ArtError {
     /// A class count a multi-class table does not hold
     /// ([`MultiClass::classes`]), or a class not below the count.
     ClassOutOfRange,
+    /// A window with more than 2²⁴ tiles on a side: its tiles are narrower
+    /// than f32's step below 1, so some would hold no f32 inside them.
+    TooFineForF32,
 }
 
 impl core::fmt::Display for ArtError {
@@ -89,16 +92,17 @@ impl core::fmt::Display for ArtError {
             ArtError::WrongLength => "an ART table has the wrong length for its number of IDs",
             ArtError::BadId => "an ART table names an ID that does not exist",
             ArtError::NotPermutation => "a child order is not a permutation of 0..16 starting at the point's child",
-            ArtError::EmptyWindow => "a window needs 1 to 2^31 tiles per side",
+            ArtError::EmptyWindow => "a window needs at least one tile per side",
             ArtError::BadImage => "an image needs a positive size and a mip-map buffer of ImageDensity::buffer_len",
             ArtError::BadDensity => "density values must be finite and non-negative",
             ArtError::TooDense => "the density's bound asks for more than 2^24 samples in one tile",
             ArtError::CountOutOfRange => {
-                "post-optimised ART holds 1 to 15 samples per tile, in windows of at most 2^31 tiles per side"
+                "post-optimised ART holds 1 to 15 samples per tile, in windows of at most 2^24 tiles per side"
             }
             ArtError::ClassOutOfRange => {
                 "the multi-class table does not hold that many classes, or the class is not below the count"
             }
+            ArtError::TooFineForF32 => "a window side above 2^24 tiles has tiles with no f32 inside",
         })
     }
 }

@@ -89,7 +89,7 @@ impl<'a> PostOpt<'a> {
             // ⌊√(n/k)⌋ = isqrt(⌊n/k⌋); the best side is it or the next.
             let root = (n / k as u64).isqrt();
             for side in [root, root + 1] {
-                if side == 0 || side > 1 << 31 {
+                if side == 0 || side > 1 << 24 {
                     continue;
                 }
                 let err = side.saturating_mul(side).saturating_mul(k as u64).abs_diff(n);
@@ -134,7 +134,8 @@ impl<'a> PostOpt<'a> {
     /// its area) rounds to at most 15 takes that many of its own
     /// locations; a denser cell is split into its 4×4 children. Children
     /// round by their rank as an ordered dither (rank r rounds up above
-    /// (r + ½)/16), so siblings keep their parent's count and the total
+    /// (r + ½)/16), so siblings keep their parent's count, and top tiles
+    /// round by [`Art::adaptive`]'s per-tile threshold θ, so the total
     /// follows the density's integral; neighbouring leaves of different
     /// counts or depths fit together by the table's coherence. Density and errors as in
     /// [`Art::adaptive`]; calls `f` with positions in the window's [0, 1)²
@@ -160,8 +161,9 @@ impl<'a> PostOpt<'a> {
             emitted += 1;
             f(p)
         };
-        self.art
-            .top_tiles(w, density, |ids, cell, area| self.leaf_or_split(w, density, area, ids, cell, 0.5, &mut emit))?;
+        self.art.top_tiles(w, density, |ids, cell, area, theta| {
+            self.leaf_or_split(w, density, area, ids, cell, theta, &mut emit)
+        })?;
         Ok(emitted)
     }
 

@@ -58,30 +58,32 @@ pub struct ArtWindow {
 }
 
 impl ArtWindow {
-    /// A window of `size` tiles at `origin`; indices wrap modulo 2³².
+    /// A window of `size` tiles at `origin`, at most 2²⁴ per side; indices
+    /// wrap modulo 2³².
     ///
     /// ```
     /// use bluegrid::art::{ArtError, ArtWindow};
     /// assert_eq!(ArtWindow::new([0, 0], [16, 9]).unwrap().tiles(), 144);
     /// assert_eq!(ArtWindow::new([0, 0], [0, 9]), Err(ArtError::EmptyWindow));
+    /// // Every sample lies inside its tile as a real number, so a side
+    /// // holds at most 2²⁴ tiles (a tile then spans an f32 step).
+    /// assert_eq!(ArtWindow::new([0, 0], [(1 << 24) + 1, 9]), Err(ArtError::TooFineForF32));
     /// ```
     pub const fn new(origin: [u32; 2], size: [u32; 2]) -> Result<ArtWindow, ArtError> {
-        if size[0] == 0 || size[1] == 0 || size[0] > 1 << 31 || size[1] > 1 << 31 {
-            return Err(ArtError::EmptyWindow);
-        }
         match crate::ldbn::Window::new(origin, size) {
-            Ok(grid) => Ok(ArtWindow { origin, size, grid }),
+            Ok(grid) if grid.resolves_f32() => Ok(ArtWindow { origin, size, grid }),
+            Ok(_) => Err(ArtError::TooFineForF32),
             Err(_) => Err(ArtError::EmptyWindow),
         }
     }
 
-    /// The window in GPU form (eight u32 words, the layout of LDBN's):
-    /// `None` unless both sides are powers of two or both are below 2²⁴.
+    /// The window in GPU form (eight u32 words, the layout of LDBN's);
+    /// every ART window has one (a side holds at most 2²⁴ tiles).
     ///
     /// ```
     /// use bluegrid::art::ArtWindow;
     /// assert!(ArtWindow::new([0, 0], [1920, 1080]).unwrap().gpu().is_some());
-    /// assert!(ArtWindow::new([0, 0], [(1 << 24) + 1, 2]).unwrap().gpu().is_none());
+    /// assert!(ArtWindow::new([0, 0], [1 << 24, 2]).unwrap().gpu().is_some());
     /// ```
     #[must_use]
     pub const fn gpu(&self) -> Option<crate::ldbn::gpu::GpuWindow> {

@@ -1,51 +1,64 @@
-//! How a fill maps each axis of a window: by shifts on a power-of-two side,
-//! by reciprocal multiplies elsewhere, or by f32 arithmetic on a scaled
-//! window, chosen once per call so that each combination is its own loop;
-//! and the row walk every fill shares.
+//! How a fill maps each axis of a window to f32, exactly: every point of
+//! stratum d of an n-strata side is an f32 in [d/n, (d + 1)/n) as a real
+//! number. A power-of-two side maps by shifts, another side of an
+//! unshifted window by [`npot24`] (f32 estimate, integer correction: u32 and
+//! f32 only, the GPU's form too), a shifted window's other sides by the
+//! reciprocal [`Span`]; chosen once per call so that each combination is
+//! its own loop. And the row walk every fill shares.
+//!
+//! Why "exactly" needs care: the f32 kept is the point's 24-bit fixed
+//! point (a multiple of 2⁻²⁴). Truncating the exact point can land one
+//! step below a stratum edge d/n that is not itself a multiple of 2⁻²⁴,
+//! and f32 arithmetic (`x * n`) then rounds back up and hides it. So each
+//! map raises the truncated point to the smallest multiple of 2⁻²⁴ at or
+//! above the edge, ⌈d·2²⁴/n⌉, which lies inside the stratum whenever
+//! n ≤ 2²⁴ ([`Window::resolves_f32`]); the truncated point never reaches
+//! the next edge.
 
 use super::{Span, Window};
 use crate::parts::to_f32;
 
 /// Runs `$body` with the two axis maps of `$window` bound to `$mx`, `$my`:
-/// a shift for power-of-two sides, otherwise [`Scaled`] on a
-/// [`Window::scaled`] window and the reciprocal [`Span`] elsewhere, so each combination is its own
-/// monomorphic loop.
+/// [`Shift`] for power-of-two sides, otherwise [`Npot`] on an unshifted
+/// window and the reciprocal [`Span`] on a shifted one, so each
+/// combination is its own monomorphic loop. The window must resolve in f32
+/// ([`Window::resolves_f32`]); the callers check.
 macro_rules! with_maps {
     ($window:expr, |$mx:ident, $my:ident| $body:expr) => {{
+        use $crate::grid::map::{AxisKind as K, Shift as S};
         let w = &$window;
-        match $crate::grid::map::AxisKind::of(w) {
-            [$crate::grid::map::AxisKind::Shift(a), $crate::grid::map::AxisKind::Shift(b)] => {
-                let ($mx, $my) = ($crate::grid::map::Shift(a), $crate::grid::map::Shift(b));
+        match K::of(w) {
+            [K::Shift(a), K::Shift(b)] => {
+                let ($mx, $my) = (S(a), S(b));
                 $body
             }
-            [$crate::grid::map::AxisKind::Shift(a), $crate::grid::map::AxisKind::Span(b)] => {
-                let ($mx, $my) = ($crate::grid::map::Shift(a), b);
+            [K::Shift(a), K::Span(b)] => {
+                let ($mx, $my) = (S(a), b);
                 $body
             }
-            [$crate::grid::map::AxisKind::Span(a), $crate::grid::map::AxisKind::Shift(b)] => {
-                let ($mx, $my) = (a, $crate::grid::map::Shift(b));
+            [K::Span(a), K::Shift(b)] => {
+                let ($mx, $my) = (a, S(b));
                 $body
             }
-            [$crate::grid::map::AxisKind::Span(a), $crate::grid::map::AxisKind::Span(b)] => {
+            [K::Span(a), K::Span(b)] => {
                 let ($mx, $my) = (a, b);
                 $body
             }
-            [$crate::grid::map::AxisKind::Scaled(a), $crate::grid::map::AxisKind::Scaled(b)] => {
+            [K::Npot(a), K::Npot(b)] => {
                 let ($mx, $my) = (a, b);
                 $body
             }
-            [$crate::grid::map::AxisKind::Scaled(a), $crate::grid::map::AxisKind::Shift(b)] => {
-                let ($mx, $my) = (a, $crate::grid::map::Shift(b));
+            [K::Npot(a), K::Shift(b)] => {
+                let ($mx, $my) = (a, S(b));
                 $body
             }
-            [$crate::grid::map::AxisKind::Shift(a), $crate::grid::map::AxisKind::Scaled(b)] => {
-                let ($mx, $my) = ($crate::grid::map::Shift(a), b);
+            [K::Shift(a), K::Npot(b)] => {
+                let ($mx, $my) = (S(a), b);
                 $body
             }
-            // A window is either scaled on every non-power-of-two axis or
-            // on none (`$crate::grid::map::AxisKind::of`), so the mixed pairs cannot occur.
-            [$crate::grid::map::AxisKind::Scaled(_), $crate::grid::map::AxisKind::Span(_)]
-            | [$crate::grid::map::AxisKind::Span(_), $crate::grid::map::AxisKind::Scaled(_)] => 0,
+            // A window is unshifted on both axes or on none
+            // (`AxisKind::of`), so the mixed pairs cannot occur.
+            [K::Npot(_), K::Span(_)] | [K::Span(_), K::Npot(_)] => 0,
         }
     }};
 }
@@ -56,19 +69,19 @@ pub(crate) use with_maps;
 pub(crate) enum AxisKind {
     Shift(u32),
     Span(Span),
-    Scaled(Scaled),
+    Npot(Npot),
 }
 
 impl AxisKind {
     #[inline(always)]
     pub(crate) fn of(w: &Window) -> [AxisKind; 2] {
-        // Scaled applies to every non-power-of-two axis or to none.
-        let scaled = w.scaled();
+        // Npot applies to every non-power-of-two axis or to none.
+        let unshifted = w.shift[0] == 0 && w.shift[1] == 0;
         core::array::from_fn(|axis| {
             let span = w.span[axis];
             match span.log2 {
                 Some(k) => AxisKind::Shift(k),
-                None if scaled => AxisKind::Scaled(Scaled { inv: f32::from_bits(span.inv) }),
+                None if unshifted => AxisKind::Npot(Npot { n: span.n.get(), inv: f32::from_bits(span.inv) }),
                 None => AxisKind::Span(span),
             }
         })
@@ -85,20 +98,88 @@ pub(crate) const fn point_fixed(window: &Window, i: u32, j: u32, o: [u32; 2]) ->
     ]
 }
 
-/// [`Ldbn::point_f32`](crate::ldbn::Ldbn::point_f32) of window column i, row j (both inside the window)
-/// whose stratum has offsets `o`: the truncated exact point, or on a
-/// [`Window::scaled`] window [`scaled_f32`] on the sides that are not
-/// powers of two.
-/// ART's uniform sampling maps its tiles with it too, so both samplers share
-/// one GPU form of the map.
+/// [`Ldbn::point_f32`](crate::ldbn::Ldbn::point_f32) of window column i,
+/// row j (both inside the window) whose stratum has offsets `o`: per axis
+/// [`axis_f32`], NaN on an axis f32 cannot resolve (more than 2²⁴ strata).
+/// ART's uniform sampling maps its tiles with it too, so both samplers
+/// share one map and one GPU form of it.
 #[inline(always)]
 pub(crate) const fn point_f32(window: &Window, i: u32, j: u32, o: [u32; 2]) -> [f32; 2] {
-    if window.scaled() {
-        [window.span[0].scaled_f32(i, o[0]), window.span[1].scaled_f32(j, o[1])]
-    } else {
-        let p = point_fixed(window, i, j, o);
-        [to_f32(p[0]), to_f32(p[1])]
+    [axis_f32(&window.span[0], i, o[0], window.shift[0]), axis_f32(&window.span[1], j, o[1], window.shift[1])]
+}
+
+/// Column d (inside the side) at offset o, shifted by `shift`, as the
+/// exact f32 of the module's rule; NaN when the side has more than 2²⁴
+/// strata, where no such f32 exists.
+#[inline(always)]
+pub(crate) const fn axis_f32(span: &Span, d: u32, o: u32, shift: u32) -> f32 {
+    let n = span.n.get();
+    if n > MAX_F32_SIDE {
+        return f32::NAN;
     }
+    match span.log2 {
+        None if shift == 0 => from24(npot24(d, o >> 8, n, f32::from_bits(span.inv))),
+        _ => raised_f32(span.unit(d, o), span.unit(d, 0), shift),
+    }
+}
+
+/// The most strata per side whose every stratum holds a multiple of 2⁻²⁴,
+/// and so an f32 inside it.
+pub(crate) const MAX_F32_SIDE: u32 = 1 << 24;
+
+/// The f32 of fixed point `u` in the stratum whose lower edge (as a
+/// fixed-point ceiling) is `lo`, shifted toroidally by `shift`: `u` raised
+/// to at least `lo + 255`, so that its truncation to 24 bits stays at or
+/// above the (shifted) edge. On an unshifted power-of-two side this is the
+/// plain truncation.
+#[inline(always)]
+pub(crate) const fn raised_f32(u: u32, lo: u32, shift: u32) -> f32 {
+    let r = lo.saturating_add(255);
+    to_f32((if u > r { u } else { r }).wrapping_add(shift))
+}
+
+/// A 24-bit fixed point (value / 2²⁴, below 2²⁴) as f32, exactly.
+#[inline(always)]
+pub(crate) const fn from24(v: u32) -> f32 {
+    v as f32 * (1.0 / 16_777_216.0)
+}
+
+/// Column d < n of a side of n < 2²⁴ strata (not a power of two) at 24-bit
+/// offset `o8` < 2²⁴, with `inv` = fl₃₂(1/n): the exact 24-bit point
+/// ⌊(d·2²⁴ + o8)/n⌋, raised to ⌈d·2²⁴/n⌉ where it falls below the
+/// stratum's edge. u32 and f32 only, so the GPU form runs it as is.
+///
+/// The f32 estimate fl(fl(d + o8·2⁻²⁴)·inv)·2²⁴ carries three roundings of
+/// relative error 2⁻²⁴ each on a value below 2²⁴, so it is within 3.0001
+/// of the exact quotient, and its truncation q within −4..=3 of the floor.
+/// The remainder d·2²⁴ + o8 − q·n is then below 2²⁷ in magnitude, so it is
+/// exact in wrapping u32 arithmetic, and three decrements and four
+/// increments make q the floor whatever the estimate's rounding.
+#[inline(always)]
+pub(crate) const fn npot24(d: u32, o8: u32, n: u32, inv: f32) -> u32 {
+    let v = (d as f32 + o8 as f32 * (1.0 / 16_777_216.0)) * inv;
+    let mut q = (v * 16_777_216.0) as u32;
+    let num = (d << 24).wrapping_add(o8);
+    let mut r = num.wrapping_sub(q.wrapping_mul(n)) as i32;
+    let n_i = n as i32;
+    let mut k = 0;
+    while k < 3 {
+        let neg = (r < 0) as u32;
+        q = q.wrapping_sub(neg);
+        r = r.wrapping_add(n_i & (neg as i32).wrapping_neg());
+        k += 1;
+    }
+    k = 0;
+    while k < 4 {
+        let over = (r >= n_i) as u32;
+        q = q.wrapping_add(over);
+        r = r.wrapping_sub(n_i & (over as i32).wrapping_neg());
+        k += 1;
+    }
+    // q·n < d·2²⁴ ⟺ q < ⌈d·2²⁴/n⌉ (then q + 1 is that ceiling, since q ≥
+    // ⌊d·2²⁴/n⌋); the difference is o8 − r, small, so exact wrapping.
+    let below = (q.wrapping_mul(n).wrapping_sub(d << 24) as i32) < 0;
+    q + below as u32
 }
 
 /// Splits the first `min(out.len(), size²)` slots of `out` into the
@@ -210,7 +291,8 @@ impl Map for Shift {
     }
     #[inline(always)]
     fn out(&self, b: u32, p: u32, shift: u32) -> f32 {
-        to_f32((b | p).wrapping_add(shift))
+        // b is the stratum's edge; p < 2^(32−k) with k ≤ 24, so ≥ 256.
+        raised_f32(b | p, b, shift)
     }
     type Row = u32;
     #[inline(always)]
@@ -240,7 +322,8 @@ impl Map for Span {
     }
     #[inline(always)]
     fn out(&self, b: [u32; 2], p: [u32; 2], shift: u32) -> f32 {
-        to_f32(Span::apply(self, b, p).wrapping_add(shift))
+        // The column's edge ⌈d·2³²/n⌉ from its base (⌊d·2³²/n⌋, remainder).
+        raised_f32(Span::apply(self, b, p), b[0].wrapping_add((b[1] > 0) as u32), shift)
     }
     type Row = [[u32; 2]; 16];
     #[inline(always)]
@@ -253,20 +336,21 @@ impl Map for Span {
     }
 }
 
-/// A non-power-of-two axis of a [`Window::scaled`] window, mapped to f32
-/// by [`scaled_f32`]: 4-lane f32 arithmetic on any SIMD unit, where the
-/// exact map needs 64-bit products.
+/// A non-power-of-two side of an unshifted window, mapped by [`npot24`]:
+/// 32-bit lanes only, so it vectorises on any SIMD unit, where the
+/// reciprocal map needs 64-bit products.
 #[derive(Clone, Copy)]
-pub(crate) struct Scaled {
+pub(crate) struct Npot {
+    pub(crate) n: u32,
     /// fl₃₂(1/n).
     pub(crate) inv: f32,
 }
 
-impl Map for Scaled {
-    // The column itself: an integer induction vectorises, an f32 one (in
-    // strict IEEE arithmetic) does not.
+impl Map for Npot {
+    // The column itself: an integer induction vectorises.
     type Base = u32;
-    type Pre = f32;
+    /// The offset's top 24 bits.
+    type Pre = u32;
     #[inline(always)]
     fn base(&self, d: u32) -> u32 {
         d
@@ -276,13 +360,13 @@ impl Map for Scaled {
         d.wrapping_add(1)
     }
     #[inline(always)]
-    fn pre(&self, o: u32) -> f32 {
-        offset_f32(o)
+    fn pre(&self, o: u32) -> u32 {
+        o >> 8
     }
     #[inline(always)]
-    fn out(&self, d: u32, p: f32, _shift: u32) -> f32 {
-        // A scaled window has no shift.
-        scaled_f32(d, p, self.inv)
+    fn out(&self, d: u32, o8: u32, _shift: u32) -> f32 {
+        // An Npot window has no shift.
+        from24(npot24(d, o8, self.n, self.inv))
     }
     type Row = u32;
     #[inline(always)]
@@ -290,33 +374,8 @@ impl Map for Scaled {
         ry
     }
     #[inline(always)]
-    fn row_pre(&self, ry: &u32, v: u32) -> f32 {
-        offset_f32(ry | v << 28)
-    }
-}
-
-/// The largest f32 below 1.
-pub(crate) const BELOW_ONE: f32 = 1.0 - 1.0 / 16_777_216.0;
-
-/// A 32-bit offset inside a stratum as an f32 fraction: its top 24 bits,
-/// exactly.
-#[inline(always)]
-pub(crate) const fn offset_f32(o: u32) -> f32 {
-    ((o >> 8) as i32 as f32) * (1.0 / 16_777_216.0)
-}
-
-/// The f32 map of column d < 2²⁴ of a side with fl₃₂(1/n) = `inv`, at
-/// fraction `p` (an [`offset_f32`]): fl(fl(d + p)·inv), kept below 1. Two
-/// correctly rounded operations (the conversions are exact), so the same
-/// bits on every IEEE-754 binary32 target, within two f32 steps of the
-/// exact point.
-#[inline(always)]
-pub(crate) const fn scaled_f32(d: u32, p: f32, inv: f32) -> f32 {
-    let v = (d as i32 as f32 + p) * inv;
-    if v < BELOW_ONE {
-        v
-    } else {
-        BELOW_ONE
+    fn row_pre(&self, ry: &u32, v: u32) -> u32 {
+        (ry | v << 28) >> 8
     }
 }
 

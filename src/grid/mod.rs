@@ -30,6 +30,9 @@ pub enum GridError {
     /// A rectangle too small for f32 to give every stratum of the window its
     /// own value (see [`crate::ldbn::Ldbn::fill_rect`]).
     RectTooFine,
+    /// A window with more than 2²⁴ strata on a side, which f32 cannot
+    /// resolve ([`Window::resolves_f32`]): use the fixed-point or f64 path.
+    TooFineForF32,
 }
 
 impl core::fmt::Display for GridError {
@@ -40,6 +43,9 @@ impl core::fmt::Display for GridError {
                 "a rectangle needs a finite origin, a positive finite width and height, and a far edge below f32::MAX"
             }
             GridError::RectTooFine => "the rectangle holds fewer f32 steps per axis than the window has strata",
+            GridError::TooFineForF32 => {
+                "a window side above 2^24 strata has strata with no f32 inside: use the fixed-point or f64 path"
+            }
         })
     }
 }
@@ -181,12 +187,30 @@ impl Window {
         [self.span[0].wrap(i), self.span[1].wrap(j)]
     }
 
-    /// Whether [`Ldbn::point_f32`](crate::ldbn::Ldbn::point_f32) and [`Ldbn::fill`](crate::ldbn::Ldbn::fill) map the sides that are
-    /// not powers of two by f32 arithmetic ([`scaled_f32`]) rather than by
-    /// truncating the exact point: both sides below 2²⁴ and no shift.
-    pub(crate) const fn scaled(&self) -> bool {
-        let max = 1 << 24;
-        self.shift[0] == 0 && self.shift[1] == 0 && self.span[0].n.get() < max && self.span[1].n.get() < max
+    /// Whether f32 can give every stratum of this window a value inside
+    /// it: both sides at most 2²⁴ strata (a stratum then spans at least one
+    /// multiple of 2⁻²⁴). The f32 paths refuse other windows
+    /// ([`GridError::TooFineForF32`], NaN from a `point_f32`); the fixed-point
+    /// and f64 paths serve every window.
+    ///
+    /// ```
+    /// use bluegrid::grid::Window;
+    /// assert!(Window::new([0, 0], [1 << 24, 1080]).unwrap().resolves_f32());
+    /// assert!(!Window::new([0, 0], [(1 << 24) + 1, 1080]).unwrap().resolves_f32());
+    /// ```
+    #[must_use]
+    pub const fn resolves_f32(&self) -> bool {
+        let max = map::MAX_F32_SIDE;
+        self.span[0].n.get() <= max && self.span[1].n.get() <= max
+    }
+
+    /// [`GridError::TooFineForF32`] unless [`Window::resolves_f32`].
+    pub(crate) const fn check_f32(&self) -> Result<(), GridError> {
+        if self.resolves_f32() {
+            Ok(())
+        } else {
+            Err(GridError::TooFineForF32)
+        }
     }
 
     /// Both axes a power of two: `Some([k_x, k_y])`.

@@ -1,8 +1,6 @@
 //! One axis of a window: its strata count and the fixed-point map of a
 //! column and an offset into the unit interval.
 
-use super::map::{offset_f32, scaled_f32};
-use crate::parts::to_f32;
 use core::num::NonZeroU32;
 
 /// One axis of a window: its strata count and how column (row) d with
@@ -22,8 +20,8 @@ pub(crate) struct Span {
     pub(crate) magic: [u64; 2],
     /// ⌊2³² / n⌋ and 2³² mod n: how a column's base advances.
     pub(crate) step: [u32; 2],
-    /// The bits of fl₃₂(1/n), for the f32 map of [`Window::scaled`]
-    /// windows (bits, so that `Span` stays `Eq`).
+    /// The bits of fl₃₂(1/n), the estimate of the f32 map on unshifted
+    /// windows (`map::npot24`; bits, so that `Span` stays `Eq`).
     pub(crate) inv: u32,
 }
 
@@ -31,17 +29,12 @@ impl Span {
     pub(crate) const fn new(n: u32) -> Option<Span> {
         let Some(nz) = NonZeroU32::new(n) else { return None };
         let log2 = if n.is_power_of_two() { Some(n.trailing_zeros()) } else { None };
-        let recip = u64::MAX / n as u64;
+        let recip = max_over(n);
         let m = recip.wrapping_add(1);
-        let wide = 1u64 << 32;
-        Some(Span {
-            n: nz,
-            log2,
-            recip,
-            magic: [m >> 32, m & 0xffff_ffff],
-            step: [(wide / n as u64) as u32, (wide % n as u64) as u32],
-            inv: (1.0 / n as f32).to_bits(),
-        })
+        // 2³² = q·n + r + 1 with (q, r) = (2³² − 1) div n: a 32-bit divide.
+        let (q, r) = (u32::MAX / n, u32::MAX % n);
+        let step = if r + 1 == n { [q.wrapping_add(1), 0] } else { [q, r + 1] };
+        Some(Span { n: nz, log2, recip, magic: [m >> 32, m & 0xffff_ffff], step, inv: (1.0 / n as f32).to_bits() })
     }
 
     /// Index taken modulo n; nearly always already inside, and then no
@@ -75,16 +68,6 @@ impl Span {
                 }
                 (if u * n < (d as u64) << 32 { u + 1 } else { u }) as u32
             }
-        }
-    }
-
-    /// Column d's f32 with offset `o` on a [`Window::scaled`] window: the
-    /// truncated exact point on a power-of-two side, else [`scaled_f32`].
-    #[inline(always)]
-    pub(crate) const fn scaled_f32(&self, d: u32, o: u32) -> f32 {
-        match self.log2 {
-            Some(_) => to_f32(self.unit(d, o)),
-            None => scaled_f32(d, offset_f32(o), f32::from_bits(self.inv)),
         }
     }
 
@@ -123,6 +106,28 @@ impl Span {
     }
 }
 
+/// ⌊(2⁶⁴ − 1)/n⌋ with 32-bit divides and shifts only: a window made at
+/// run time on a 32-bit target then calls no 64-bit division helper
+/// (`__aeabi_uldivmod`). The high word is (2³² − 1) div n; the low word is
+/// the remainder's long division by n, one bit at a time (32 steps, once
+/// per window).
+const fn max_over(n: u32) -> u64 {
+    let high = (u32::MAX / n) as u64;
+    let mut rem = (u32::MAX % n) as u64;
+    let mut low = 0u64;
+    let mut bit = 32;
+    while bit > 0 {
+        bit -= 1;
+        // The dividend's low word is all ones: bring down a one.
+        rem = rem << 1 | 1;
+        if rem >= n as u64 {
+            rem -= n as u64;
+            low |= 1 << bit;
+        }
+    }
+    high << 32 | low
+}
+
 /// ⌊a·b / 2⁶⁴⌋ from four 32×32→64 multiplies: one `umull` each on 32-bit
 /// targets, where a 128-bit product would call a helper. Exact.
 #[inline(always)]
@@ -133,4 +138,28 @@ pub(crate) const fn mul_high(a: u64, b: u64) -> u64 {
     let mid2 = al * bh;
     let carry = ((low >> 32) + (mid1 & 0xffff_ffff) + (mid2 & 0xffff_ffff)) >> 32;
     ah * bh + (mid1 >> 32) + (mid2 >> 32) + carry
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The division-free constructor gives what 64-bit division gives.
+    #[test]
+    fn span_constants_match_64_bit_division() {
+        let mut x = 0x9e37_79b9_7f4a_7c15u64;
+        let ns = (1..3000u32).chain([u32::MAX, u32::MAX - 1, 1 << 31, (1 << 31) + 1, (1 << 24) - 1, 1 << 24]);
+        let ns = ns.chain((0..3000).map(|_| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x as u32).max(1)
+        }));
+        for n in ns {
+            let s = Span::new(n).unwrap();
+            let wide = 1u64 << 32;
+            assert_eq!(s.recip, u64::MAX / n as u64, "n = {n}");
+            assert_eq!(s.step, [(wide / n as u64) as u32, (wide % n as u64) as u32], "n = {n}");
+        }
+    }
 }

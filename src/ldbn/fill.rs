@@ -2,30 +2,36 @@
 //! the baked tables, and a fill into a rectangle.
 
 use super::{fill_with, with_maps, Entries, Ldbn, LdbnError, Rect, Window};
-use crate::grid::map::Map;
+use crate::grid::map::{for_rows, Map};
 use crate::grid::rect::Axis;
 
 impl Ldbn<'_> {
     /// Writes the window's points, row by row, into `out`; returns how many
     /// were written (`min(out.len(), size²)`); nothing past that is touched.
+    /// Each is [`Ldbn::point_f32`]'s, inside its stratum as a real number.
+    /// A window with a side above 2²⁴ strata, which f32 cannot resolve, is
+    /// [`LdbnError::TooFineForF32`].
     ///
     /// ```
     /// # #[cfg(feature = "ldbn-pushpull")] {
     /// use bluegrid::ldbn::{Window, PUSHPULL};
     /// let w = Window::square([0, 0], 8).unwrap();
     /// let mut short = [[9.0f32; 2]; 10];
-    /// assert_eq!(PUSHPULL.fill(&w, &mut short), 10); // the first 10 of 64
+    /// assert_eq!(PUSHPULL.fill(&w, &mut short), Ok(10)); // the first 10 of 64
     /// assert_eq!(short[9], PUSHPULL.point_f32(&w, 1, 1));
+    /// let wide = Window::new([0, 0], [1 << 25, 1]).unwrap();
+    /// assert_eq!(PUSHPULL.fill(&wide, &mut short), Err(bluegrid::ldbn::LdbnError::TooFineForF32));
     /// # }
     /// ```
-    pub fn fill(&self, window: &Window, out: &mut [[f32; 2]]) -> usize {
+    pub fn fill(&self, window: &Window, out: &mut [[f32; 2]]) -> Result<usize, LdbnError> {
+        window.check_f32()?;
         // One match per call, not per point: each arm is its own loop.
-        match self.entries {
+        Ok(match self.entries {
             Entries::Reversed(e) if self.t_log2 >= 4 => {
                 with_maps!(window, |mx, my| self.fill_reversed(e, window, mx, my, out))
             }
             _ => with_maps!(window, |mx, my| fill_with(window, out, mx, my, |x, y| self.offsets(x, y))),
-        }
+        })
     }
 
     /// The hot path: a reversed-nibble table (t ≥ 16), any window. Bit
@@ -113,6 +119,42 @@ impl Ldbn<'_> {
         n
     }
 
+    /// [`Ldbn::fill`] in the least code, for firmware: the same points,
+    /// bit for bit, one at a time through one out-of-line axis map, with
+    /// no vectorised block walk. On a Cortex-M4F (opt-level "s", LTO) it
+    /// is a few hundred bytes where [`Ldbn::fill`] is several kilobytes,
+    /// and it calls no 64-bit division helper and no panic path; on a
+    /// desktop it runs at a fraction of [`Ldbn::fill`]'s speed
+    /// (docs/benchmarks.md has both measures). Only the function called is
+    /// linked, so a firmware image that calls this one carries no fast fill.
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-balanced64")] {
+    /// use bluegrid::ldbn::{Window, BALANCED64};
+    /// let w = Window::new([3, 9], [50, 7]).unwrap();
+    /// let (mut small, mut fast) = ([[0.0f32; 2]; 350], [[0.0f32; 2]; 350]);
+    /// assert_eq!(BALANCED64.fill_compact(&w, &mut small), Ok(350));
+    /// BALANCED64.fill(&w, &mut fast).unwrap();
+    /// assert_eq!(small, fast);
+    /// # }
+    /// ```
+    pub fn fill_compact(&self, window: &Window, out: &mut [[f32; 2]]) -> Result<usize, LdbnError> {
+        window.check_f32()?;
+        let [x0, y0] = window.origin;
+        Ok(for_rows(window, out, |j, row| {
+            let mut i = 0u32;
+            for p in row {
+                let o = self.offsets(x0.wrapping_add(i), y0.wrapping_add(j));
+                *p = [
+                    compact_axis(&window.span[0], i, o[0], window.shift[0]),
+                    compact_axis(&window.span[1], j, o[1], window.shift[1]),
+                ];
+                i = i.wrapping_add(1);
+            }
+            true
+        }))
+    }
+
     /// Like [`Ldbn::fill`], mapped into `rect`: every point lies in
     /// `[x, x + width) × [y, y + height)`, exactly (it is the exact point
     /// rounded toward the rectangle's origin, then kept below its far edge).
@@ -154,6 +196,13 @@ impl Ldbn<'_> {
         }
         Ok(n)
     }
+}
+
+/// [`Ldbn::fill_compact`]'s axis map: `grid::map::axis_f32` kept out of
+/// line, so both axes share one copy.
+#[inline(never)]
+fn compact_axis(span: &crate::grid::Span, d: u32, o: u32, shift: u32) -> f32 {
+    crate::grid::map::axis_f32(span, d, o, shift)
 }
 
 /// 16 points of one aligned block of a row: table bytes `ent`, the x base

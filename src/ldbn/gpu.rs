@@ -20,7 +20,7 @@
 //! ```
 
 use super::{Entries, Ldbn, LdbnHashed, Window};
-use crate::grid::map::BELOW_ONE;
+use crate::grid::map::{from24, npot24};
 use core::num::NonZeroU32;
 
 /// The `log2` word of an axis whose side is not a power of two.
@@ -39,21 +39,21 @@ pub struct GpuWindow {
 
 impl Window {
     /// This window in GPU form, where it has one: no Cranley–Patterson
-    /// shift, and both sides powers of two or both below 2²⁴ (the windows
-    /// whose [`Ldbn::point_f32`] needs no 64-bit arithmetic). `None`
-    /// otherwise.
+    /// shift, and both sides at most 2²⁴ strata ([`Window::resolves_f32`]:
+    /// the windows whose [`Ldbn::point_f32`] needs no 64-bit arithmetic).
+    /// `None` otherwise.
     ///
     /// ```
     /// use bluegrid::ldbn::Window;
     /// assert!(Window::new([0, 0], [1920, 1080]).unwrap().gpu().is_some());
-    /// assert!(Window::new([0, 0], [1 << 30, 1 << 30]).unwrap().gpu().is_some());
+    /// assert!(Window::new([0, 0], [1 << 24, 1 << 24]).unwrap().gpu().is_some());
+    /// assert!(Window::new([0, 0], [1 << 30, 1 << 30]).unwrap().gpu().is_none());
     /// assert!(Window::new([0, 0], [(1 << 24) + 1, 4]).unwrap().gpu().is_none());
     /// assert!(Window::square([0, 0], 64).unwrap().with_shift(3).gpu().is_none());
     /// ```
     #[must_use]
     pub const fn gpu(&self) -> Option<GpuWindow> {
-        let pow2 = self.log2().is_some();
-        if self.shift[0] != 0 || self.shift[1] != 0 || !(pow2 || self.scaled()) {
+        if self.shift[0] != 0 || self.shift[1] != 0 || !self.resolves_f32() {
             return None;
         }
         Some(GpuWindow {
@@ -185,28 +185,26 @@ impl GpuWindow {
     /// sampling maps its tiles with it too.
     #[inline]
     pub(crate) const fn map(&self, i: u32, j: u32, o: [u32; 2]) -> [f32; 2] {
-        [axis_f32(i, o[0], self.log2[0], self.inv[0]), axis_f32(j, o[1], self.log2[1], self.inv[1])]
+        [
+            axis_f32(i, o[0], self.log2[0], self.size[0].get(), self.inv[0]),
+            axis_f32(j, o[1], self.log2[1], self.size[1].get(), self.inv[1]),
+        ]
     }
 }
 
-/// Column d at offset o on one axis. A side 2^k: the exact point
-/// (d + o/2³²)/2^k truncated to a multiple of 2⁻²⁴, built as the 24-bit
-/// integer (d·2^(24−k) + ⌊o/2^(8+k)⌋) and scaled (both exact); another
-/// side: fl(fl(d + ⌊o/2⁸⌋·2⁻²⁴)·inv), kept below 1, as `Ldbn::point_f32`
-/// maps it.
+/// Column d at offset o on one axis, `ldbn::point_f32`'s bits in u32 and
+/// f32 only. A side 2^k (k ≤ 24): the exact point truncated to a multiple
+/// of 2⁻²⁴, the 24-bit integer (d·2^(24−k) + ⌊o/2^(8+k)⌋) scaled (both
+/// exact); another side: `grid::map::npot24`, the exact point raised to
+/// its stratum's edge.
 #[inline]
-const fn axis_f32(d: u32, o: u32, log2: u32, inv: u32) -> f32 {
-    const SCALE: f32 = 1.0 / 16_777_216.0;
+const fn axis_f32(d: u32, o: u32, log2: u32, n: u32, inv: u32) -> f32 {
     if log2 < 24 {
-        ((d << (24 - log2)) | (o >> (8 + log2))) as f32 * SCALE
+        from24((d << (24 - log2)) | (o >> (8 + log2)))
     } else if log2 < NOT_POW2 {
-        (d >> (log2 - 24)) as f32 * SCALE
+        // A GPU window's power-of-two side is at most 2²⁴.
+        from24(d)
     } else {
-        let v = (d as f32 + (o >> 8) as f32 * SCALE) * f32::from_bits(inv);
-        if v < BELOW_ONE {
-            v
-        } else {
-            BELOW_ONE
-        }
+        from24(npot24(d, o >> 8, n, f32::from_bits(inv)))
     }
 }

@@ -38,7 +38,7 @@ impl LdbnHashed {
     /// let h = LdbnHashed::new(16, 7).unwrap();
     /// let w = Window::square([0, 0], 32).unwrap();
     /// let mut pts = [[0.0f32; 2]; 32 * 32];
-    /// assert_eq!(h.fill(&w, &mut pts), 1024);
+    /// assert_eq!(h.fill(&w, &mut pts), Ok(1024));
     /// assert_eq!(pts[33], h.point_f32(&w, 1, 1));
     /// ```
     pub const fn new(m: u32, seed: u32) -> Result<LdbnHashed, LdbnError> {
@@ -59,7 +59,8 @@ impl LdbnHashed {
         stratum_offsets(x, y, permute(x & mask, hx, mask), permute(y & mask, hy, mask), mask)
     }
 
-    /// Point `(i, j)` of `window` as `f32`.
+    /// Point `(i, j)` of `window` as `f32`, inside its stratum as
+    /// [`Ldbn::point_f32`] says (NaN on a side above 2²⁴ strata).
     #[inline]
     #[must_use]
     pub const fn point_f32(&self, window: &Window, i: u32, j: u32) -> [f32; 2] {
@@ -67,9 +68,12 @@ impl LdbnHashed {
         point_f32(window, i, j, self.offsets(window.origin[0].wrapping_add(i), window.origin[1].wrapping_add(j)))
     }
 
-    /// Writes the window's points row by row; returns the count written.
-    pub fn fill(&self, window: &Window, out: &mut [[f32; 2]]) -> usize {
-        with_maps!(window, |mx, my| fill_with(window, out, mx, my, |x, y| self.offsets(x, y)))
+    /// Writes the window's points row by row; returns the count written
+    /// ([`LdbnError::TooFineForF32`] on a side above 2²⁴ strata, as
+    /// [`Ldbn::fill`]).
+    pub fn fill(&self, window: &Window, out: &mut [[f32; 2]]) -> Result<usize, LdbnError> {
+        window.check_f32()?;
+        Ok(with_maps!(window, |mx, my| fill_with(window, out, mx, my, |x, y| self.offsets(x, y))))
     }
 }
 

@@ -22,7 +22,7 @@
 //! use bluegrid::ldbn::{Window, PUSHPULL};
 //! let w = Window::square([0, 0], 64).unwrap();
 //! let mut pts = [[0.0f32; 2]; 64 * 64];
-//! assert_eq!(PUSHPULL.fill(&w, &mut pts), 4096);
+//! assert_eq!(PUSHPULL.fill(&w, &mut pts), Ok(4096));
 //! assert!(pts.iter().all(|p| p[0] < 1.0 && p[1] < 1.0));
 //! # }
 //! ```
@@ -62,6 +62,9 @@ pub enum LdbnError {
     /// A rectangle too small for f32 to give every stratum of the window its
     /// own value (see [`Ldbn::fill_rect`]).
     RectTooFine,
+    /// A window with more than 2²⁴ strata on a side, which f32 cannot
+    /// resolve ([`Window::resolves_f32`]): use the fixed-point or f64 path.
+    TooFineForF32,
 }
 
 impl core::fmt::Display for LdbnError {
@@ -76,6 +79,9 @@ impl core::fmt::Display for LdbnError {
                 "a rectangle needs a finite origin, a positive finite width and height, and a far edge below f32::MAX"
             }
             LdbnError::RectTooFine => "the rectangle holds fewer f32 steps per axis than the window has strata",
+            LdbnError::TooFineForF32 => {
+                "a window side above 2^24 strata has strata with no f32 inside: use the fixed-point or f64 path"
+            }
         })
     }
 }
@@ -88,6 +94,7 @@ impl From<GridError> for LdbnError {
             GridError::EmptyWindow => LdbnError::EmptyWindow,
             GridError::BadRect => LdbnError::BadRect,
             GridError::RectTooFine => LdbnError::RectTooFine,
+            GridError::TooFineForF32 => LdbnError::TooFineForF32,
         }
     }
 }

@@ -25,23 +25,22 @@ impl<'a> Ldbn<'a> {
         point_fixed(window, i, j, self.offsets(window.origin[0].wrapping_add(i), window.origin[1].wrapping_add(j)))
     }
 
-    /// Point `(i, j)` of `window` in `[0,1)²` as `f32` (never 1.0).
+    /// Point `(i, j)` of `window` in `[0,1)²` as `f32` (never 1.0), inside
+    /// its stratum as a real number: the point of column i of a W-strata
+    /// side lies in `[i/W, (i + 1)/W)`, read in f64 or exactly, for every
+    /// side up to 2²⁴ strata, origin and shift (toroidally on a shifted
+    /// window).
     ///
-    /// * A power-of-two side maps by truncating the exact point; up to 2²⁴
-    ///   strata the f32 stays inside its stratum.
-    /// * Another side of a window with no shift and both sides below 2²⁴
-    ///   strata maps by f32 arithmetic, column d at offset o as
-    ///   fl(fl(d + ⌊o/2⁸⌋·2⁻²⁴)·fl(1/n)), kept below 1. That is within
-    ///   2⁻²⁴ plus two f32 steps of the exact point and keeps the strata in
-    ///   order along the axis; two rounded operations, so the same bits on
-    ///   every IEEE-754 binary32 target; and [`Ldbn::fill`] then runs at
-    ///   nearly its power-of-two speed.
-    /// * Any other side maps by truncating the exact point.
+    /// The f32 is the exact point truncated to a multiple of 2⁻²⁴, raised
+    /// to the first multiple of 2⁻²⁴ at or above the stratum's edge where
+    /// truncation fell below it (a side that is not a power of two has
+    /// edges between multiples of 2⁻²⁴). An unshifted window computes it
+    /// in u32 and f32 arithmetic only (the GPU form's), a shifted one from
+    /// the exact fixed point; both give the same bits on every target.
     ///
-    /// Stratum boundaries of a side that is not a power of two are not
-    /// representable in f32, so there a point can sit an f32 step or two
-    /// outside its stratum: use [`Ldbn::point_f64`], [`Ldbn::point_fixed`]
-    /// or [`Ldbn::point_strata`] where that matters.
+    /// A side of more than 2²⁴ strata has strata with no f32 inside: that
+    /// axis is NaN ([`Window::resolves_f32`]); use [`Ldbn::point_f64`] or
+    /// [`Ldbn::point_fixed`] there.
     ///
     /// ```
     /// # #[cfg(feature = "ldbn-lloydfpo")] {
@@ -71,7 +70,9 @@ impl<'a> Ldbn<'a> {
             // which depend only on bits 31..(8 + k) of o: reversing the low
             // 24 − k bits of the stratum index is enough (`offsets_top`). (A
             // shift is added below bit 8 and can carry from o's low bits.)
-            (Entries::Reversed(_), Some([kx, ky])) if window.shift[0] == 0 && window.shift[1] == 0 => {
+            (Entries::Reversed(_), Some([kx, ky]))
+                if window.shift[0] == 0 && window.shift[1] == 0 && kx <= 24 && ky <= 24 =>
+            {
                 // Inlined into the caller's loop, so kept small: the wrap is
                 // a mask, everything else is out of line.
                 let [i, j] = [i & low_mask(kx), j & low_mask(ky)];
@@ -111,12 +112,23 @@ impl<'a> Ldbn<'a> {
     }
 }
 
+/// Fixed point `p` scaled by a side of `n` strata, truncated: at or above
+/// the stratum index, which has at most 24 bits; NaN above 2²⁴ strata.
+const fn strata_f32(p: u32, n: u32) -> f32 {
+    if n > crate::grid::map::MAX_F32_SIDE {
+        f32::NAN
+    } else {
+        fixed_to_f32(p as u64 * n as u64)
+    }
+}
+
 impl<'a> Ldbn<'a> {
     /// Point `(i, j)` of `window` in stratum coordinates, `[0, W) × [0, H)`:
     /// the unit-square point scaled by the window's size, computed exactly
     /// and truncated to f32, so the point of pixel (i, j) of a W×H grid lies
-    /// in `[i, i + 1) × [j, j + 1)` whenever f32 can tell them apart (side
-    /// up to 2²⁴) and the window has no Cranley–Patterson shift.
+    /// in `[i, i + 1) × [j, j + 1)` as real numbers when the window has no
+    /// Cranley–Patterson shift. A side above 2²⁴ strata, whose indices f32
+    /// cannot hold, is NaN.
     ///
     /// ```
     /// # #[cfg(feature = "ldbn-balanced")] {
@@ -131,7 +143,7 @@ impl<'a> Ldbn<'a> {
     pub const fn point_strata(&self, window: &Window, i: u32, j: u32) -> [f32; 2] {
         let p = self.point_fixed(window, i, j);
         let [w, h] = window.size();
-        [fixed_to_f32(p[0] as u64 * w as u64), fixed_to_f32(p[1] as u64 * h as u64)]
+        [strata_f32(p[0], w), strata_f32(p[1], h)]
     }
 
     /// Writes the window's points in stratum coordinates (see

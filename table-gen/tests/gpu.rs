@@ -106,10 +106,10 @@ fn the_gpu_gives_the_cpu_bits_at_the_extremes() {
         ([7, max - 3], [1920, 1080]),
         ([max, 1 << 31], [(1 << 24) - 1, 3]),
         ([max - 100, max], [5, (1 << 24) - 1]),
-        ([1 << 31, max - 127], [1 << 31, 1 << 31]),
+        ([1 << 31, max - 127], [1 << 24, 1 << 24]),
         ([max - 1, 12345], [1 << 24, 1]),
         ([0x9e37_79b9, 0x7f4a_7c15], [1 << 12, 1 << 20]),
-        ([max, max], [256, 1 << 31]),
+        ([max, max], [256, 1 << 24]),
     ];
     // The table-free sampler, at three seeds.
     let kernel = Kernel::new(&gpu, wgsl::HASHED, N).unwrap();
@@ -200,7 +200,7 @@ fn the_gpu_gives_the_cpu_bits_of_art_uniform_at_the_extremes() {
         ([max, max], [1, 1]),
         ([1 << 31, max - 5], [63, 65]),
         ([7, 9], [(1 << 24) - 1, 3]),
-        ([max - 100, 0], [1 << 31, 1 << 31]),
+        ([max - 100, 0], [1 << 24, 1 << 24]),
         ([0x9e37_79b9, 0x7f4a_7c15], [4096, 1 << 20]),
     ];
     for (origin, size) in windows {

@@ -166,7 +166,21 @@ mod ldbn {
         len: usize,
     ) -> usize {
         let Some(w) = window(x, y, size, shift) else { return 0 };
-        L.fill(&w, buffer(out, len))
+        L.fill(&w, buffer(out, len)).unwrap_or(0)
+    }
+
+    /// The firmware-sized fill: the same points in the least code.
+    #[no_mangle]
+    pub extern "C" fn bluegrid_ldbn_fill_compact(
+        x: u32,
+        y: u32,
+        size: u32,
+        shift: u64,
+        out: *mut [f32; 2],
+        len: usize,
+    ) -> usize {
+        let Some(w) = window(x, y, size, shift) else { return 0 };
+        L.fill_compact(&w, buffer(out, len)).unwrap_or(0)
     }
 
     /// The fill mapped into a rectangle.
@@ -191,7 +205,7 @@ mod ldbn {
         if let Some(first) = buf.first_mut() {
             *first = h.point_f32(&w, m, seed);
         }
-        h.fill(&w, buf)
+        h.fill(&w, buf).unwrap_or(0)
     }
 }
 

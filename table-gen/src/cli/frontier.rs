@@ -165,10 +165,10 @@ fn fills() -> Result<Vec<(&'static str, &'static str, usize, Fill)>, String> {
     v.push(("pushpull", "peers", 0, Box::new(move |b| copy(samplers::pushpull(N, 3).unwrap_or_default(), b))));
     let wb = w;
     for (name, l) in crate::samplers::ldbn::shipped_tables() {
-        v.push((name, "LDBN", l.table_bytes(), Box::new(move |b| l.fill(&wb, b))));
+        v.push((name, "LDBN", l.table_bytes(), Box::new(move |b| l.fill(&wb, b).unwrap_or(0))));
     }
     let hashed = LdbnHashed::new(16, 7).map_err(|e| e.to_string())?;
-    v.push(("ldbn-hashed", "LDBN", 0, Box::new(move |b| hashed.fill(&wb, b))));
+    v.push(("ldbn-hashed", "LDBN", 0, Box::new(move |b| hashed.fill(&wb, b).unwrap_or(0))));
     // AA: tables read from tables/ (the same runtime code as the baked ones),
     // windows sized to hold about N points, far from the origin.
     for name in crate::samplers::aa_samplers() {

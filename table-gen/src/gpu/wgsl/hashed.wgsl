@@ -26,5 +26,5 @@ fn ldbn_hashed_point(w: LdbnWindow, seed: u32, i: u32, j: u32) -> vec2<f32> {
     let ii = i % w.size.x;
     let jj = j % w.size.y;
     let o = ldbn_hashed_offsets(w.origin.x + ii, w.origin.y + jj, seed);
-    return vec2<f32>(ldbn_axis(ii, o.x, w.log2.x, w.inv.x), ldbn_axis(jj, o.y, w.log2.y, w.inv.y));
+    return vec2<f32>(ldbn_axis(ii, o.x, w.log2.x, w.size.x, w.inv.x), ldbn_axis(jj, o.y, w.log2.y, w.size.y, w.inv.y));
 }

@@ -20,5 +20,5 @@ fn ldbn_point(w: LdbnWindow, i: u32, j: u32) -> vec2<f32> {
     let ii = i % w.size.x;
     let jj = j % w.size.y;
     let o = ldbn_offsets(w.origin.x + ii, w.origin.y + jj);
-    return vec2<f32>(ldbn_axis(ii, o.x, w.log2.x, w.inv.x), ldbn_axis(jj, o.y, w.log2.y, w.inv.y));
+    return vec2<f32>(ldbn_axis(ii, o.x, w.log2.x, w.size.x, w.inv.x), ldbn_axis(jj, o.y, w.log2.y, w.size.y, w.inv.y));
 }

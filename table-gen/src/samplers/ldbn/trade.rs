@@ -62,7 +62,7 @@ fn fill_rate(l: &Ldbn<'_>) -> f64 {
     while start.elapsed().as_secs_f64() < 0.05 {
         let t = std::time::Instant::now();
         for _ in 0..16 {
-            l.fill(std::hint::black_box(&w), &mut buf);
+            let _ = l.fill(std::hint::black_box(&w), &mut buf);
             std::hint::black_box(&buf);
         }
         best = best.min(t.elapsed().as_secs_f64() / 16.0);

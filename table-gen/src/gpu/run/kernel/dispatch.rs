@@ -25,7 +25,7 @@ impl Kernel {
     pub(super) fn run_window(&self, gpu: &Gpu, window: &Window, n: u32, mul: u32, seed: u32) -> Result<(), String> {
         let g = window
             .gpu()
-            .ok_or("this window has no GPU form (shifted, or a side of 2^24 or more that is not a power of two)")?;
+            .ok_or("this window has no GPU form (shifted, or a side above 2^24 strata, which f32 cannot resolve)")?;
         if n > self.capacity {
             return Err(format!("{n} points, but the kernel holds {}", self.capacity));
         }
