@@ -81,7 +81,7 @@ impl AxisKind {
             let span = w.span[axis];
             match span.log2 {
                 Some(k) => AxisKind::Shift(k),
-                None if unshifted => AxisKind::Npot(Npot { n: span.n.get(), inv: f32::from_bits(span.inv) }),
+                None if unshifted => AxisKind::Npot(Npot(span)),
                 None => AxisKind::Span(span),
             }
         })
@@ -110,7 +110,10 @@ pub(crate) const fn point_f32(window: &Window, i: u32, j: u32, o: [u32; 2]) -> [
 
 /// Column d (inside the side) at offset o, shifted by `shift`, as the
 /// exact f32 of the module's rule; NaN when the side has more than 2²⁴
-/// strata, where no such f32 exists.
+/// strata, where no such f32 exists. An unshifted side that is not a power
+/// of two takes [`Span`]'s map at 24 bits (the reciprocal, faster on a CPU
+/// than [`npot24`]'s correction steps, which the GPU form runs; both are
+/// exact, so their bits agree).
 #[inline(always)]
 pub(crate) const fn axis_f32(span: &Span, d: u32, o: u32, shift: u32) -> f32 {
     let n = span.n.get();
@@ -118,7 +121,7 @@ pub(crate) const fn axis_f32(span: &Span, d: u32, o: u32, shift: u32) -> f32 {
         return f32::NAN;
     }
     match span.log2 {
-        None if shift == 0 => from24(npot24(d, o >> 8, n, f32::from_bits(span.inv))),
+        None if shift == 0 => from24(span.apply(span.base24(d), span.pre(o >> 8))),
         _ => raised_f32(span.unit(d, o), span.unit(d, 0), shift),
     }
 }
@@ -336,46 +339,43 @@ impl Map for Span {
     }
 }
 
-/// A non-power-of-two side of an unshifted window, mapped by [`npot24`]:
-/// 32-bit lanes only, so it vectorises on any SIMD unit, where the
-/// reciprocal map needs 64-bit products.
+/// A non-power-of-two side of an unshifted window in a fill: the exact
+/// 24-bit point of [`npot24`], from a column base (⌊d·2²⁴/n⌋, d·2²⁴ mod n)
+/// that advances by an add and an offset's (⌊o₈/n⌋, o₈ mod n) by two
+/// 32×32-bit multiplies ([`Span::pre`]), which a row precomputes for the 16
+/// table nibbles: [`Span`]'s map at 24 bits, so the same bits as
+/// `npot24` with no correction steps.
 #[derive(Clone, Copy)]
-pub(crate) struct Npot {
-    pub(crate) n: u32,
-    /// fl₃₂(1/n).
-    pub(crate) inv: f32,
-}
+pub(crate) struct Npot(pub(crate) Span);
 
 impl Map for Npot {
-    // The column itself: an integer induction vectorises.
-    type Base = u32;
-    /// The offset's top 24 bits.
-    type Pre = u32;
+    type Base = [u32; 2];
+    type Pre = [u32; 2];
     #[inline(always)]
-    fn base(&self, d: u32) -> u32 {
-        d
+    fn base(&self, d: u32) -> [u32; 2] {
+        self.0.base24(d)
     }
     #[inline(always)]
-    fn next(&self, d: u32) -> u32 {
-        d.wrapping_add(1)
+    fn next(&self, b: [u32; 2]) -> [u32; 2] {
+        self.0.next_by(b, self.0.step24)
     }
     #[inline(always)]
-    fn pre(&self, o: u32) -> u32 {
-        o >> 8
+    fn pre(&self, o: u32) -> [u32; 2] {
+        self.0.pre(o >> 8)
     }
     #[inline(always)]
-    fn out(&self, d: u32, o8: u32, _shift: u32) -> f32 {
-        // An Npot window has no shift.
-        from24(npot24(d, o8, self.n, self.inv))
+    fn out(&self, b: [u32; 2], p: [u32; 2], _shift: u32) -> f32 {
+        // An Npot window has no shift; `apply` raises to the edge.
+        from24(self.0.apply(b, p))
     }
-    type Row = u32;
+    type Row = [[u32; 2]; 16];
     #[inline(always)]
-    fn row(&self, ry: u32) -> u32 {
-        ry
+    fn row(&self, ry: u32) -> [[u32; 2]; 16] {
+        core::array::from_fn(|v| self.0.pre((ry | (v as u32) << 28) >> 8))
     }
     #[inline(always)]
-    fn row_pre(&self, ry: &u32, v: u32) -> u32 {
-        (ry | v << 28) >> 8
+    fn row_pre(&self, row: &[[u32; 2]; 16], v: u32) -> [u32; 2] {
+        row[(v & 15) as usize]
     }
 }
 
@@ -387,4 +387,59 @@ pub(crate) const fn fixed_to_f32(v: u64) -> f32 {
     let m = (v >> shift) as f32;
     // 2^(shift − 32) with shift − 32 in −32..=8: a normal f32.
     m * f32::from_bits(((shift - 32 + 127) as u32) << 23)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The exact 24-bit point by 64-bit division: ⌊(d·2²⁴ + o₈)/n⌋ raised
+    /// to ⌈d·2²⁴/n⌉.
+    fn exact(d: u32, o8: u32, n: u32) -> u32 {
+        let (v, n) = (((d as u64) << 24) + o8 as u64, n as u64);
+        (v / n).max(((d as u64) << 24).div_ceil(n)) as u32
+    }
+
+    /// The GPU's estimate-and-correct map and the CPU's 24-bit reciprocal
+    /// map both give the exact point, at the ends of every range, where
+    /// the f32 estimate is furthest off.
+    #[test]
+    fn npot24_and_the_reciprocal_map_are_exact() {
+        let mut x = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        let mut raw_off = 0;
+        for k in 0..400_000u32 {
+            let n = match k % 4 {
+                0 => (next() % 1000) as u32 + 3,
+                1 => (1 << 24) - 1 - (next() % 4096) as u32,
+                _ => (next() % (1 << 24)) as u32 | 3,
+            };
+            if n.is_power_of_two() {
+                continue;
+            }
+            let d = match k % 3 {
+                0 => n - 1 - (next() % n.min(8) as u64) as u32,
+                1 => (next() % n.min(8) as u64) as u32,
+                _ => (next() % n as u64) as u32,
+            };
+            let o8 = match k % 5 {
+                0 => (1 << 24) - 1 - (next() % 300) as u32,
+                1 => (next() % 300) as u32,
+                _ => (next() % (1 << 24)) as u32,
+            };
+            let span = Span::new(n).unwrap();
+            let want = exact(d, o8, n);
+            // The control: the f32 estimate alone is off here and there.
+            let v = (d as f32 + o8 as f32 * (1.0 / 16_777_216.0)) * f32::from_bits(span.inv);
+            raw_off += ((v * 16_777_216.0) as u32 != want) as u32;
+            assert_eq!(npot24(d, o8, n, f32::from_bits(span.inv)), want, "n {n} d {d} o8 {o8}");
+            assert_eq!(span.apply(span.base24(d), span.pre(o8)), want, "n {n} d {d} o8 {o8}");
+        }
+        assert!(raw_off > 1000, "the estimate needs its corrections: {raw_off} off");
+    }
 }

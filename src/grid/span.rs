@@ -20,6 +20,9 @@ pub(crate) struct Span {
     pub(crate) magic: [u64; 2],
     /// ⌊2³² / n⌋ and 2³² mod n: how a column's base advances.
     pub(crate) step: [u32; 2],
+    /// ⌊2²⁴ / n⌋ and 2²⁴ mod n: the same at 24 bits, for the exact f32 map
+    /// of a fill (n < 2²⁴ where it is used).
+    pub(crate) step24: [u32; 2],
     /// The bits of fl₃₂(1/n), the estimate of the f32 map on unshifted
     /// windows (`map::npot24`; bits, so that `Span` stays `Eq`).
     pub(crate) inv: u32,
@@ -34,7 +37,9 @@ impl Span {
         // 2³² = q·n + r + 1 with (q, r) = (2³² − 1) div n: a 32-bit divide.
         let (q, r) = (u32::MAX / n, u32::MAX % n);
         let step = if r + 1 == n { [q.wrapping_add(1), 0] } else { [q, r + 1] };
-        Some(Span { n: nz, log2, recip, magic: [m >> 32, m & 0xffff_ffff], step, inv: (1.0 / n as f32).to_bits() })
+        let step24 = [(1 << 24) / n, (1 << 24) % n];
+        let magic = [m >> 32, m & 0xffff_ffff];
+        Some(Span { n: nz, log2, recip, magic, step, step24, inv: (1.0 / n as f32).to_bits() })
     }
 
     /// Index taken modulo n; nearly always already inside, and then no
@@ -81,11 +86,31 @@ impl Span {
 
     /// The base of column d + 1 from that of column d.
     #[inline(always)]
-    pub(crate) const fn next(&self, [c, r]: [u32; 2]) -> [u32; 2] {
+    pub(crate) const fn next(&self, b: [u32; 2]) -> [u32; 2] {
+        self.next_by(b, self.step)
+    }
+
+    /// A base advanced by `step` (⌊2^s/n⌋, 2^s mod n): the next column's.
+    #[inline(always)]
+    pub(crate) const fn next_by(&self, [c, r]: [u32; 2], step: [u32; 2]) -> [u32; 2] {
         // Branch-free: whether r wraps is quasi-random along a row.
-        let r = r as u64 + self.step[1] as u64;
+        let r = r as u64 + step[1] as u64;
         let over = (r >= self.n.get() as u64) as u32;
-        [c.wrapping_add(self.step[0]).wrapping_add(over), (r - (over as u64) * self.n.get() as u64) as u32]
+        [c.wrapping_add(step[0]).wrapping_add(over), (r - (over as u64) * self.n.get() as u64) as u32]
+    }
+
+    /// (⌊d·2²⁴/n⌋, d·2²⁴ mod n) for column d < n < 2²⁴: the 24-bit base
+    /// of the fill's exact f32 map, by the reciprocal (no division).
+    #[inline(always)]
+    pub(crate) const fn base24(&self, d: u32) -> [u32; 2] {
+        let v = (d as u64) << 24;
+        let n = self.n.get() as u64;
+        // v < n·2²⁴ < 2⁴⁸: the reciprocal's estimate is ⌊v/n⌋ or one less.
+        let mut c = mul_high(v, self.recip);
+        if (c + 1) * n <= v {
+            c += 1;
+        }
+        [c as u32, (v - c * n) as u32]
     }
 
     /// (⌊o/n⌋, o mod n) of a 32-bit offset, by two multiplies.
