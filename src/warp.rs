@@ -38,14 +38,17 @@ pub const SPHERE_UNIFORM_PDF: f32 = 1.0 / (2.0 * TAU);
 /// Why a warp could not be built.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum WarpError {
-    /// Radii must be finite with `0 ≤ inner < outer` and `outer²` finite.
+    /// Radii must be finite with `0 ≤ inner < outer`, `outer²` finite and
+    /// an area whose pdf is finite.
     BadRadii,
 }
 
 impl core::fmt::Display for WarpError {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.write_str(match self {
-            WarpError::BadRadii => "an annulus needs finite radii with 0 <= inner < outer (and outer² finite)",
+            WarpError::BadRadii => {
+                "an annulus needs finite radii with 0 <= inner < outer, outer² finite and an area whose pdf is finite"
+            }
         })
     }
 }
@@ -198,14 +201,25 @@ pub struct Annulus {
 }
 
 impl Annulus {
-    /// The annulus between radii `inner` and `outer`.
+    /// The annulus between radii `inner` and `outer`; an annulus whose
+    /// area or pdf f32 cannot hold (outer² overflows, or the area
+    /// π(outer² − inner²) is so small that its pdf is infinite) is
+    /// [`WarpError::BadRadii`].
+    ///
+    /// ```
+    /// use bluegrid::warp::{Annulus, WarpError};
+    /// assert_eq!(Annulus::new(0.0, 1.2e-38), Err(WarpError::BadRadii)); // pdf would be inf
+    /// assert!(Annulus::new(0.0, 1e-15).unwrap().pdf().is_finite());
+    /// ```
     pub fn new(inner: f32, outer: f32) -> Result<Annulus, WarpError> {
         let ok = inner.is_finite() && outer.is_finite() && inner >= 0.0 && inner < outer;
         let (inner2, outer2) = (inner * inner, outer * outer);
-        if !ok || !outer2.is_finite() {
+        let span2 = outer2 - inner2;
+        let pdf = 1.0 / (PI * span2);
+        if !ok || !outer2.is_finite() || span2.is_nan() || span2 <= 0.0 || !pdf.is_finite() {
             return Err(WarpError::BadRadii);
         }
-        Ok(Annulus { inner, outer, inner2, span2: outer2 - inner2 })
+        Ok(Annulus { inner, outer, inner2, span2 })
     }
 
     /// Inner and outer radius.

@@ -179,15 +179,26 @@ fn spacing_holds_across_chunk_borders_and_seeds_differ() {
 
 #[test]
 fn bad_input_is_an_error() {
-    for v in [0.0, -1.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY, f64::MIN_POSITIVE / 1e10] {
+    for v in [0.0, -1.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         let spacing = Scatter::with_spacing(&BALANCED, v, 0).err();
-        assert!(spacing.is_some() || v > 0.0, "spacing {v}");
-        if v <= 0.0 || !v.is_finite() {
+        {
             assert_eq!(spacing, Some(ScatterError::BadSpacing));
             assert_eq!(Scatter::with_density(&BALANCED, v, 0).err(), Some(ScatterError::BadSpacing));
         }
     }
-    assert_eq!(Scatter::with_density(&BALANCED, f64::MAX, 0).err(), None);
+    // Positive and finite, but a step f64 positions cannot serve: subnormal
+    // or tiny (duplicate points, an infinite density), or so large that
+    // positions 2³⁰ steps out overflow.
+    for v in [1e-310, 5e-324, 1e-200, 1e300, f64::MAX] {
+        assert_eq!(Scatter::with_spacing(&BALANCED, v, 0).err(), Some(ScatterError::StepOutOfRange), "spacing {v}");
+    }
+    for v in [f64::MAX, 1e305] {
+        assert_eq!(Scatter::with_density(&BALANCED, v, 0).err(), Some(ScatterError::StepOutOfRange), "density {v}");
+    }
+    for v in [1e-140, 1e140] {
+        let s = Scatter::with_spacing(&BALANCED, v, 0).unwrap();
+        assert!(s.density().is_finite() && s.density() > 0.0 && s.spacing().unwrap() >= v);
+    }
     for (lo, hi) in [
         ([0.0, 0.0], [0.0, 1.0]),
         ([1.0, 0.0], [0.0, 1.0]),
@@ -317,6 +328,41 @@ fn art_uniform_minimum_distance_holds_and_is_attained_and_scatters() {
 /// `fill` gives `for_each`'s points in its order, a prefix when the buffer
 /// is short (and says so), for every pattern, at the range's extremes and
 /// for buffer lengths around a block of 16.
+/// `max_count` is an O(1) upper bound of every family's count, close to
+/// it (the rim of candidate strata), and answers at once for rectangles
+/// no enumeration could finish.
+#[test]
+fn max_count_bounds_the_count_in_constant_time() {
+    let fams: [(&str, Scatter<'_>); 3] = [
+        ("ldbn", Scatter::with_spacing(&BALANCED, 1.7, 3).unwrap()),
+        ("aa", Scatter::with_spacing(&aa::FPO, 1.7, 3).unwrap()),
+        ("art", Scatter::with_spacing(&art::LLOYDFPO, 1.7, 3).unwrap()),
+    ];
+    for (name, s) in &fams {
+        for (lo, hi) in
+            [([0.0, 0.0], [1.0, 1.0]), ([-50.5, 10.0], [40.0, 90.25]), ([1e5, -3e4], [1e5 + 300.0, -3e4 + 7.0])]
+        {
+            let rect = WorldRect::new(lo, hi).unwrap();
+            let mut n = 0u64;
+            s.for_each(&rect, |_| n += 1).unwrap();
+            let bound = s.max_count(&rect).unwrap();
+            let area = (hi[0] - lo[0]) * (hi[1] - lo[1]) * s.density();
+            assert!(n <= bound, "{name} {lo:?}: {n} > {bound}");
+            // One per candidate stratum (LDBN, ART), or per lattice point
+            // within the displacement margin (AA).
+            let near = if *name == "aa" {
+                let m = 2.0 * aa::FPO.margin() as f64 + 5.0;
+                ((hi[0] - lo[0]) / s.step() + m) * ((hi[1] - lo[1]) / s.step() + m)
+            } else {
+                1.5 * area + 200.0
+            };
+            assert!((bound as f64) <= near, "{name} {lo:?}: bound {bound} for about {area:.0}");
+        }
+        let huge = WorldRect::new([-1e6, -1e6], [1e6, 1e6]).unwrap();
+        assert!(s.max_count(&huge).unwrap() as f64 >= 4e12 * s.density() * 0.99, "{name}");
+    }
+}
+
 #[test]
 fn fill_is_for_each_in_order_for_any_buffer() {
     let edge = (1u64 << 30) as f64 - 70.0;

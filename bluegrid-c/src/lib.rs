@@ -8,8 +8,15 @@
 //!   behaviour: null pointers, short buffers, empty or overflowing windows,
 //!   indices and pixels outside their range, profile numbers that name no
 //!   profile. The sampling paths are panic-free (`.ci/panic-free`), and
-//!   each call also runs under `catch_unwind`, so a bug would surface as
-//!   [`BluegridStatus::Internal`] rather than abort the host.
+//!   on a host (feature `std`, the default) each call also runs under
+//!   `catch_unwind`, so a bug would surface as [`BluegridStatus::Internal`]
+//!   rather than abort the host.
+//! * **Firmware: no std.** Without the `std` feature the library is
+//!   `#![no_std]` with no unwinding machinery: built with `panic =
+//!   "abort"` for `thumbv7em-none-eabihf` or `riscv32imc-unknown-none-elf`
+//!   it can bring its own panic handler (feature `panic-handler`: a spin
+//!   loop that no sampling path reaches) and links into a C firmware image
+//!   (CI builds it; docs/c.md has the sizes).
 //! * **Profiles are numbers** (`uint32_t`, one of [`BluegridProfile`]), so
 //!   a value from C that names no profile is an error, not an invalid enum.
 //!   A profile whose Cargo feature this build left out answers
@@ -22,6 +29,7 @@
 //! `table-gen points` (`examples/c/points.c` prints the lines of
 //! `table-gen points ldbn --n 4096`; CI compares them).
 
+#![cfg_attr(not(feature = "std"), no_std)]
 #![deny(unsafe_op_in_unsafe_fn)]
 #![deny(missing_docs)]
 
@@ -32,7 +40,20 @@ use bluegrid::pixel::{PixelError, PixelSampler};
 use bluegrid::profile::{Sampler, PROFILES};
 use bluegrid::scatter::{Pattern, Scatter, ScatterError, WorldRect};
 use core::ffi::c_char;
-use std::panic::{catch_unwind, AssertUnwindSafe};
+
+mod handles;
+pub use handles::*;
+
+/// The firmware build's panic handler: no sampling path can panic
+/// (`.ci/panic-free`), so this is never reached; it spins rather than
+/// return into C.
+#[cfg(all(feature = "panic-handler", not(feature = "std"), not(test)))]
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo<'_>) -> ! {
+    loop {
+        core::hint::spin_loop();
+    }
+}
 
 /// What a call did. `BLUEGRID_STATUS_OK` is 0; every other value is an
 /// error whose text [`bluegrid_status_message`] gives.
@@ -59,12 +80,14 @@ pub enum BluegridStatus {
     /// The profile is of another sampler family than the function takes
     /// (an AA profile for an LDBN function, say).
     WrongSampler = 6,
-    /// A window side of 0, or a window whose point count does not fit
-    /// `size_t`.
+    /// A window side of 0, a side above 2²⁴ where floats are asked (f32
+    /// cannot give every stratum a value inside it), or a window whose
+    /// point count does not fit `size_t`.
     BadWindow = 7,
     /// A point index, pixel or sample index outside its range.
     OutOfRange = 8,
-    /// A spacing that is not positive and finite.
+    /// A spacing that is not positive and finite, or whose grid step f64
+    /// positions cannot serve (below 2⁻⁵⁰⁰ or above 2⁵⁰⁰ world units).
     BadSpacing = 9,
     /// A rectangle that is empty, inverted or not finite.
     BadRect = 10,
@@ -75,6 +98,8 @@ pub enum BluegridStatus {
     /// A pixel grid too large for its sample count (W·2^L or H·2^L above
     /// 2³², with 4^L ≥ samples per pixel).
     GridTooLarge = 13,
+    /// A handle that `bluegrid_pixel_sampler_init` did not make.
+    BadHandle = 14,
     /// A panic was caught: a bug in bluegrid, please report it.
     Internal = 99,
 }
@@ -134,10 +159,13 @@ fn ldbn(profile: u32) -> Result<Ldbn<'static>, BluegridStatus> {
 
 /// Runs `f`, turning its error, or a panic, into a status.
 fn guard(f: impl FnOnce() -> Result<(), BluegridStatus>) -> BluegridStatus {
-    match catch_unwind(AssertUnwindSafe(f)) {
-        Ok(Ok(())) => BluegridStatus::Ok,
-        Ok(Err(s)) => s,
-        Err(_) => BluegridStatus::Internal,
+    #[cfg(feature = "std")]
+    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).unwrap_or(Err(BluegridStatus::Internal));
+    #[cfg(not(feature = "std"))]
+    let r = f();
+    match r {
+        Ok(()) => BluegridStatus::Ok,
+        Err(s) => s,
     }
 }
 
@@ -191,13 +219,14 @@ pub extern "C" fn bluegrid_status_message(status: i32) -> *const c_char {
         4 => c"no such profile",
         5 => c"this profile's table is not compiled into this build",
         6 => c"this profile belongs to another sampler family",
-        7 => c"a window side is 0, or the window's point count does not fit size_t",
+        7 => c"a window side is 0 or above 2^24 (for floats), or its point count does not fit size_t",
         8 => c"an index, pixel or sample index is outside its range",
-        9 => c"the spacing must be positive and finite",
+        9 => c"the spacing must be positive and finite, with a grid step within 2^-500..2^500",
         10 => c"a rectangle needs finite corners with x0 < x1 and y0 < y1",
         11 => c"the rectangle reaches more than 2^30 grid steps from the world origin",
         12 => c"samples per pixel must be in 1..=65536",
         13 => c"the pixel grid is too large for this sample count",
+        14 => c"this handle was not made by its init function",
         99 => c"internal error (a bug in bluegrid)",
         _ => c"unknown status",
     };
@@ -335,10 +364,13 @@ pub unsafe extern "C" fn bluegrid_ldbn_fill(
 /// `seed`: the points of `Scatter::with_spacing(profile, spacing,
 /// seed).for_each(rect)`, as x, y pairs into `xy` (`capacity` points,
 /// 2·`capacity` doubles). Any partition of a rectangle into smaller ones
-/// gives exactly the points of the whole. `*count` receives how many
-/// points the rectangle holds; if `capacity` is smaller, the first
-/// `capacity` are written and the status is
-/// `BLUEGRID_STATUS_BUFFER_TOO_SHORT`.
+/// gives exactly the points of the whole. When they all fit, `*count`
+/// receives how many were written. Otherwise (a null `xy` or a short
+/// buffer) the first `capacity` are written, `*count` receives an upper
+/// bound of the rectangle's points (`Scatter::max_count`, found in O(1)),
+/// and the status is `BLUEGRID_STATUS_BUFFER_TOO_SHORT`: allocate that
+/// many and call again. The work is bounded by `capacity` plus the
+/// rectangle's rim, whatever the rectangle.
 ///
 /// # Safety
 /// `xy` must be null or valid for 2·`capacity` writes of `double`; `count`
@@ -367,30 +399,24 @@ pub unsafe extern "C" fn bluegrid_scatter(
         if count.is_null() {
             return Err(BluegridStatus::NullPointer);
         }
+        let bound = scatter.max_count(&rect).map_err(scatter_status)?;
         // SAFETY: the caller's promise on `xy`.
         let out = unsafe { buffer(xy.cast::<[f64; 2]>(), capacity)? };
-        let mut n = 0usize;
-        scatter
-            .for_each(&rect, |p| {
-                if let Some(slot) = out.get_mut(n) {
-                    *slot = p;
-                }
-                n = n.saturating_add(1);
-            })
-            .map_err(scatter_status)?;
+        let (n, complete) = scatter.fill(&rect, out).map_err(scatter_status)?;
+        let total = if complete { n } else { usize::try_from(bound).unwrap_or(usize::MAX) };
         // SAFETY: the caller's promise on `count` (checked non-null above).
-        unsafe { put(count, n)? };
-        if capacity < n {
-            Err(BluegridStatus::BufferTooShort)
-        } else {
+        unsafe { put(count, total)? };
+        if complete {
             Ok(())
+        } else {
+            Err(BluegridStatus::BufferTooShort)
         }
     })
 }
 
 fn scatter_status(e: ScatterError) -> BluegridStatus {
     match e {
-        ScatterError::BadSpacing => BluegridStatus::BadSpacing,
+        ScatterError::BadSpacing | ScatterError::StepOutOfRange => BluegridStatus::BadSpacing,
         // Every baked profile knows its spacing.
         ScatterError::UnknownSpacing => BluegridStatus::Internal,
         ScatterError::BadRect => BluegridStatus::BadRect,

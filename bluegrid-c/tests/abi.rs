@@ -159,6 +159,25 @@ fn short_buffers_get_a_prefix_and_the_full_count() {
     let s = unsafe { bluegrid_scatter(0, 0.0, 0.0, 30.0, 30.0, 1.0, 1, xy.as_mut_ptr().cast(), 3, &mut n) };
     assert_eq!(s, BluegridStatus::BufferTooShort);
     assert!(n > 300);
+    // Count first: an upper bound in O(1), even over ±10⁶ m at 1 m (about
+    // 4·10¹² points, which enumerating would not finish); then the buffer
+    // it sizes takes every point, and the count is exact.
+    let s = unsafe { bluegrid_scatter(0, -1e6, -1e6, 1e6, 1e6, 1.0, 1, null_mut(), 0, &mut n) };
+    assert_eq!(s, BluegridStatus::BufferTooShort);
+    assert!(n as f64 > 4e12 * 0.5, "{n}");
+    for profile in 0..bluegrid_profile_count() {
+        let mut bound = 0usize;
+        let s = unsafe { bluegrid_scatter(profile, -7.0, 3.0, 40.0, 33.0, 1.5, 9, null_mut(), 0, &mut bound) };
+        if matches!(s, BluegridStatus::ProfileNotCompiled | BluegridStatus::WrongSampler) {
+            continue;
+        }
+        assert_eq!(s, BluegridStatus::BufferTooShort, "profile {profile}");
+        let mut all = vec![[0.0f64; 2]; bound];
+        let s =
+            unsafe { bluegrid_scatter(profile, -7.0, 3.0, 40.0, 33.0, 1.5, 9, all.as_mut_ptr().cast(), bound, &mut n) };
+        assert_eq!(s, BluegridStatus::Ok, "profile {profile}");
+        assert!(n <= bound && n > 0, "profile {profile}: {n} of {bound}");
+    }
 }
 
 #[test]
@@ -195,7 +214,7 @@ fn bad_input_is_a_status() {
         assert_eq!(bluegrid_ldbn_point(0, 0, 0, 4, 4, 4, 0, pp), OutOfRange);
         assert_eq!(bluegrid_ldbn_point(0, 0, 0, 4, 4, 0, u32::MAX, pp), OutOfRange);
         // Scatter.
-        for spacing in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        for spacing in [0.0, -1.0, f64::NAN, f64::INFINITY, 1e-310, 5e-324, 1e-200, 1e300] {
             assert_eq!(bluegrid_scatter(0, 0.0, 0.0, 1.0, 1.0, spacing, 0, null_mut(), 0, &mut n), BadSpacing);
         }
         for [x0, y0, x1, y1] in
@@ -216,7 +235,7 @@ fn bad_input_is_a_status() {
 
 #[test]
 fn every_status_has_its_own_message() {
-    let codes = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 99];
+    let codes = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 99];
     let text = |c: i32| {
         let p = bluegrid_status_message(c);
         assert_ne!(p, null());
@@ -228,7 +247,7 @@ fn every_status_has_its_own_message() {
     seen.dedup();
     assert_eq!(seen.len(), codes.len());
     assert_eq!(text(-1), "unknown status");
-    assert_eq!(text(14), "unknown status");
+    assert_eq!(text(15), "unknown status");
     let v = unsafe { CStr::from_ptr(bluegrid_version()) };
     assert_eq!(v.to_str().unwrap(), env!("CARGO_PKG_VERSION"));
 }

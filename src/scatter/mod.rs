@@ -107,6 +107,11 @@ pub enum ScatterError {
     BadRect,
     /// The rectangle reaches more than 2³⁰ grid steps from the origin.
     OutOfRange,
+    /// A positive, finite spacing or density whose grid step f64 cannot
+    /// serve: below 2⁻⁵⁰⁰ (positions near the origin would lose precision,
+    /// and the density would overflow) or above 2⁵⁰⁰ (the density would
+    /// vanish, and far positions overflow).
+    StepOutOfRange,
 }
 
 impl core::fmt::Display for ScatterError {
@@ -116,6 +121,9 @@ impl core::fmt::Display for ScatterError {
             ScatterError::UnknownSpacing => "this table has no known minimum distance; give a density",
             ScatterError::BadRect => "a rectangle needs finite corners with x0 < x1 and y0 < y1",
             ScatterError::OutOfRange => "the rectangle reaches more than 2^30 grid steps from the world origin",
+            ScatterError::StepOutOfRange => {
+                "the spacing (or density) gives a grid step outside 2^-500..2^500 world units, which f64 positions cannot serve"
+            }
         })
     }
 }
@@ -181,6 +189,13 @@ pub struct Scatter<'a> {
     pub(super) shift: [i64; 2],
 }
 
+/// The smallest grid step, 2⁻⁵⁰⁰: every position's f64 is then normal and
+/// the density (points per unit area, about 1/step²) finite.
+pub const MIN_STEP: f64 = 3.054936363499605e-151;
+/// The largest grid step, 2⁵⁰⁰: the density stays a normal f64 above 0,
+/// and positions 2³¹ steps out stay finite.
+pub const MAX_STEP: f64 = 3.273390607896142e150;
+
 impl<'a> Scatter<'a> {
     /// Points at least `spacing` apart (world units), as dense as the
     /// table allows: the step is `spacing / min_distance`, inflated by one
@@ -207,8 +222,13 @@ impl<'a> Scatter<'a> {
     }
 
     pub(super) fn with_step(pattern: Pattern<'a>, step: f64, seed: u64) -> Result<Scatter<'a>, ScatterError> {
-        if !(step > 0.0 && step.is_finite()) {
+        if step.is_nan() || step <= 0.0 {
             return Err(ScatterError::BadSpacing);
+        }
+        // Far from subnormal positions and an infinite density below, and
+        // from a vanishing density above: 2⁻⁵⁰⁰ ≤ step ≤ 2⁵⁰⁰.
+        if !(MIN_STEP..=MAX_STEP).contains(&step) {
+            return Err(ScatterError::StepOutOfRange);
         }
         let h = splitmix64(seed ^ 0x2545_f491_4f6c_dd1d);
         let g = splitmix64(h);

@@ -231,6 +231,42 @@ impl<'a> Scatter<'a> {
         Ok(())
     }
 
+    /// An upper bound of how many points `rect` holds, in O(1): the
+    /// strata (tiles) whose points can reach it, or for AA the lattice
+    /// points whose displaced points can (each gives at most one). Size a
+    /// buffer by it, then [`Scatter::fill`] writes them all.
+    ///
+    /// ```
+    /// # #[cfg(feature = "ldbn-balanced")] {
+    /// use bluegrid::ldbn::BALANCED;
+    /// use bluegrid::scatter::{Scatter, WorldRect};
+    /// let s = Scatter::with_spacing(&BALANCED, 2.0, 7).unwrap();
+    /// let rect = WorldRect::new([-50.0, 10.0], [50.0, 60.0]).unwrap();
+    /// let bound = s.max_count(&rect).unwrap();
+    /// let mut out = vec![[0.0f64; 2]; bound as usize];
+    /// let (n, complete) = s.fill(&rect, &mut out).unwrap();
+    /// assert!(complete && n as u64 <= bound && bound < n as u64 + 200);
+    /// // Even a rectangle of 2⁶⁰ strata answers at once.
+    /// let huge = WorldRect::new([-1e9, -1e9], [1e9, 1e9]).unwrap();
+    /// assert!(s.max_count(&huge).unwrap() > 1 << 56);
+    /// # }
+    /// ```
+    pub fn max_count(&self, rect: &WorldRect) -> Result<u64, ScatterError> {
+        let [x0, y0, x1, y1] = self.strata(rect)?;
+        let side = |a: i64, b: i64| (b - a + 1).max(0) as u64;
+        Ok(match &self.pattern {
+            Pattern::Aa(a) => {
+                let m = 2 * a.margin().max(0) as u64;
+                (side(x0, x1) + 2 + m).saturating_mul(side(y0, y1) + 2 + m)
+            }
+            _ => {
+                let ([xa, xb], [ya, yb]) =
+                    (self.trim(x0, x1, rect.lo[0], rect.hi[0]), self.trim(y0, y1, rect.lo[1], rect.hi[1]));
+                side(xa, xb).saturating_mul(side(ya, yb))
+            }
+        })
+    }
+
     /// Writes the points in `rect` into `out`, in [`Scatter::for_each`]
     /// order; returns how many were written (at most `out.len()`) and
     /// whether that was all of them. Slots past the count are scratch: an

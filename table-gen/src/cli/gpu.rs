@@ -71,7 +71,11 @@ pub struct GpuPointsArgs {
 /// Prints the GPU's points; the adapter on stderr.
 pub fn gpu_points(a: GpuPointsArgs) -> Result<(), String> {
     if !crate::samplers::names().contains(&a.sampler.as_str()) {
-        return Err(format!("unknown sampler {:?}; see table-gen points --list", a.sampler));
+        return Err(format!(
+            "unknown sampler {:?}; samplers with a GPU path: {}",
+            a.sampler,
+            wgsl::samplers().join(", ")
+        ));
     }
     if !wgsl::is_art(&a.sampler) && !wgsl::is_aa(&a.sampler) && a.sampler != wgsl::HASHED {
         wgsl::profile_table(&a.sampler)?;

@@ -2,6 +2,7 @@
 
 use super::in_range;
 use crate::analysis::{eval, plot, pointset, spectrum};
+use std::io::Read;
 use std::path::PathBuf;
 
 /// Most points `eval` reads: the exact star discrepancy is O(n²) (65,536
@@ -33,14 +34,26 @@ pub struct EvalArgs {
     allow_duplicates: bool,
 }
 
+/// The most bytes `eval` reads: 128 per point of [`MAX_POINTS`].
+const MAX_BYTES: u64 = 128 * MAX_POINTS as u64;
+
 /// Reads, checks and measures the file.
 pub fn run(a: EvalArgs) -> Result<(), String> {
     let file = &a.file;
-    let text = if file.as_os_str() == "-" {
-        std::io::read_to_string(std::io::stdin()).map_err(|e| format!("standard input: {e}"))?
+    let name = if file.as_os_str() == "-" { "standard input".to_string() } else { file.display().to_string() };
+    // At most MAX_BYTES are read (a device or a pipe may never end): a file
+    // of MAX_POINTS points fits with room to spare.
+    let mut bytes = Vec::new();
+    let read = if file.as_os_str() == "-" {
+        std::io::stdin().lock().take(MAX_BYTES + 1).read_to_end(&mut bytes)
     } else {
-        std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?
+        std::fs::File::open(file).and_then(|f| f.take(MAX_BYTES + 1).read_to_end(&mut bytes))
     };
+    read.map_err(|e| format!("{name}: {e}"))?;
+    if bytes.len() as u64 > MAX_BYTES {
+        return Err(format!("{name}: more than {MAX_BYTES} bytes; eval reads at most that ({MAX_POINTS} points)"));
+    }
+    let text = String::from_utf8(bytes).map_err(|_| format!("{name}: not UTF-8 text"))?;
     let (pts, lines) = pointset::parse_points(&text, 3).map_err(|e| format!("{}: {e}", file.display()))?;
     if pts.len() > MAX_POINTS {
         return Err(format!("{}: {} points; eval measures at most {MAX_POINTS}", file.display(), pts.len()));

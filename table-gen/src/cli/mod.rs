@@ -139,6 +139,25 @@ pub fn write_file(path: &Path, bytes: impl AsRef<[u8]>) -> Result<(), String> {
     std::fs::write(path, bytes).map_err(|e| format!("{}: {e}", path.display()))
 }
 
+/// Fails, naming the path, unless `path` can be written: its directory is
+/// made (as [`write_file`] would) and a probe file created and removed in
+/// it, and an existing `path` must open for writing. Called before long
+/// work, so that a bad `--out`/`--out-dir` costs no minutes.
+pub fn writable(path: &Path) -> Result<(), String> {
+    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    if path.is_dir() {
+        return Err(format!("{}: is a directory", path.display()));
+    }
+    if path.exists() {
+        std::fs::OpenOptions::new().append(true).open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        return Ok(());
+    }
+    let probe = dir.join(format!(".table-gen-probe-{}", std::process::id()));
+    std::fs::write(&probe, b"").map_err(|e| format!("{}: {e}", dir.display()))?;
+    std::fs::remove_file(&probe).map_err(|e| format!("{}: {e}", probe.display()))
+}
+
 /// A progress bar with `template` (indicatif syntax), on stderr.
 pub fn bar(len: u64, template: &str) -> indicatif::ProgressBar {
     let bar = indicatif::ProgressBar::new(len);

@@ -66,6 +66,10 @@ pub fn run(a: PushpullArgs) -> Result<(), String> {
     params.validate().map_err(|e| e.to_string())?;
     let n = in_range("n", a.n, 3, MAX_POINTS)?;
     let stages = in_range("stages", a.stages, 1, MAX_STAGES)?;
+    super::writable(&a.out)?;
+    if let Some(p) = &a.png {
+        super::writable(p)?;
+    }
     let pts = match a.init {
         Init::Random => start::random(n, a.seed),
         Init::Jitter => start::jitter(n, a.seed),

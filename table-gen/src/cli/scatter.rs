@@ -74,9 +74,11 @@ fn scatter(a: &ScatterArgs, pattern: Pattern<'_>) -> Result<(), String> {
     }
     let whole = WorldRect::new([x0, y0], [x0 + w, y0 + h]).map_err(|e| format!("--rect: {e}"))?;
     let s = Scatter::with_spacing(pattern, a.spacing, a.seed).map_err(|e| format!("--spacing: {e}"))?;
-    let expected = w * h * s.density();
-    if expected.is_nan() || expected > MAX_POINTS {
-        return Err(format!("about {expected:.3e} points requested; at most {MAX_POINTS}"));
+    // The O(1) upper bound of the count, in strata: no product of a huge
+    // area and a tiny density (or the reverse) to overflow or vanish.
+    let bound = s.max_count(&whole).map_err(|e| format!("--rect: {e}"))?;
+    if bound as f64 > MAX_POINTS {
+        return Err(format!("up to {bound} points requested; at most {MAX_POINTS}"));
     }
     if !(a.chunk >= 0.0 && a.chunk.is_finite()) {
         return Err(format!("--chunk must be 0 or a positive side, got {}", a.chunk));

@@ -2,7 +2,7 @@
 //! study. Each writes `tables/<sampler>-<profile>.bin` (or the folder given),
 //! deterministically from its seed.
 
-use super::{bar, in_range, write_file};
+use super::{bar, in_range, writable, write_file};
 use crate::analysis::{eval, plot, pointset, spectrum};
 use std::path::PathBuf;
 
@@ -173,6 +173,10 @@ pub fn ldbn(a: LdbnArgs) -> Result<(), String> {
     if !pow2(t) || !pow2(m) || m > t || m > 16 {
         return Err(format!("t and m must be powers of two with m <= t and m <= 16 (got t = {t}, m = {m})"));
     }
+    // Table sizes other than 128 suffix the name (`balanced64`).
+    let name = crate::table::registry::sized(&profile, t as u32, 128);
+    let path = out_dir.join(format!("ldbn-{name}.bin"));
+    writable(&path)?;
     let bar = bar(1, "{bar:30} {msg} [{elapsed}]");
     bar.set_message(format!("optimising the {t}x{t} {profile} reference"));
     let reference = ldbn::reference(&profile, t, seed, |i, k| {
@@ -220,10 +224,7 @@ pub fn ldbn(a: LdbnArgs) -> Result<(), String> {
         sl.effective_nyquist(),
         spectrum::radial_distance(&sr, &sl)
     );
-    // Table sizes other than 128 suffix the name (`balanced64`).
-    let name = crate::table::registry::sized(&profile, t as u32, 128);
     let bytes = ldbn::encode(&name, t, m, seed, &entries, ldbn::ReferenceMeasures::of(&reference, t))?;
-    let path = out_dir.join(format!("ldbn-{name}.bin"));
     write_file(&path, bytes)?;
     println!("wrote {}", path.display());
     Ok(())
@@ -241,6 +242,11 @@ pub fn aa(a: AaArgs) -> Result<(), String> {
         None => aa::Limit::Ids(ids),
     };
     let opts = aa::Options { profile: aa::Profile::parse(&profile)?, ids, limit, context, min_points, seed };
+    let path = out_dir.join(format!("aa-{}.bin", opts.table_name()));
+    writable(&path)?;
+    if let Some(p) = &png {
+        writable(p)?;
+    }
     let bar = bar(1, "{bar:30} {pos}/{len} {msg} [{elapsed}]");
     bar.set_message(format!("Algorithm 3.2, {}", opts.profile.describe()));
     let t = std::time::Instant::now();
@@ -269,7 +275,6 @@ pub fn aa(a: AaArgs) -> Result<(), String> {
         reference.dmin, reference.nu_eff, out.n, out.dmin, out.nu_eff, out.anisotropy, runtime.table_bytes()
     );
     let bytes = aa::encode(&made, &opts, &reference)?;
-    let path = out_dir.join(format!("aa-{}.bin", opts.table_name()));
     write_file(&path, bytes)?;
     if let Some(img) = png {
         let s = spectrum::spectrum(&pts, spectrum::default_fmax(pts.len()));

@@ -69,7 +69,7 @@ pub fn profile_table(name: &str) -> Result<Ldbn<'static>, String> {
         "art-multiclass" => {
             format!("{name} has no GPU path yet (its 16-bit class locations have no module; art has one)")
         }
-        _ => format!("no GPU path for {name:?}; profiles with one: {}", profiles().join(", ")),
+        _ => format!("no GPU path for {name:?}; samplers with one: {}", samplers().join(", ")),
     })
 }
 

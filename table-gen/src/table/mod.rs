@@ -27,5 +27,30 @@ pub mod spacing;
 pub fn shipped_table(id: &str) -> Result<format::Table, String> {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("tables").join(format!("{id}.bin"));
     let bytes = std::fs::read(&path).map_err(|e| format!("{}: {e} (regenerate it with table-gen)", path.display()))?;
-    format::decode(&bytes).map_err(|e| format!("{}: {e}", path.display()))
+    decode_as(&bytes, id, &path)
+}
+
+/// Decodes `bytes`, read from `path`, as table `id`. The build refuses a
+/// file whose header names another table; so does the run-time loader, or
+/// `points aa-step` would print FPO's points from a misnamed copy.
+pub fn decode_as(bytes: &[u8], id: &str, path: &std::path::Path) -> Result<format::Table, String> {
+    let table = format::decode(bytes).map_err(|e| format!("{}: {e}", path.display()))?;
+    if table.id() != id {
+        return Err(format!("{}: holds table {:?}, not {id:?}", path.display(), table.id()));
+    }
+    Ok(table)
+}
+
+#[cfg(test)]
+mod tests {
+    /// A table's bytes under another table's name are refused, naming the
+    /// file; under its own they load.
+    #[test]
+    fn a_misnamed_table_is_refused() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../tables/aa-fpo.bin");
+        let bytes = std::fs::read(&path).unwrap();
+        let e = super::decode_as(&bytes, "aa-step", std::path::Path::new("tables/aa-step.bin")).unwrap_err();
+        assert!(e.contains("tables/aa-step.bin") && e.contains("aa-fpo"), "{e}");
+        assert!(super::decode_as(&bytes, "aa-fpo", &path).is_ok());
+    }
 }

@@ -11,6 +11,9 @@ pub fn art(a: ArtArgs) -> Result<(), String> {
     in_range("period", period, 1, 256)?;
     in_range("iterations", iterations, 0, 1000)?;
     in_range("visit-orders", visit_orders, 1, 15)?;
+    let profile = "lloydfpo";
+    let path = out_dir.join(format!("art-{profile}.bin"));
+    writable(&path)?;
     let env = art::Environment::new(ids_bits, period)?;
     if !art::StringIds::prefix_holds_all_factors(period, ids_bits + 2) {
         return Err(format!("a {period}-letter torus misses some pairs of neighbouring {ids_bits}-letter IDs"));
@@ -32,9 +35,7 @@ pub fn art(a: ArtArgs) -> Result<(), String> {
         q.anisotropy,
         t.elapsed().as_secs_f64()
     );
-    let profile = "lloydfpo";
     let bytes = art::encode(&tiles, profile, iterations, seed, &q)?;
-    let path = out_dir.join(format!("art-{profile}.bin"));
     write_file(&path, bytes)?;
     println!("wrote {}", path.display());
     Ok(())
@@ -45,6 +46,9 @@ pub fn art(a: ArtArgs) -> Result<(), String> {
 pub fn art_postopt(a: ArtPostoptArgs) -> Result<(), String> {
     use crate::samplers::art;
     let ArtPostoptArgs { iterations, sigma, blend, spacing, seed, out_dir, dry_run } = a;
+    if !dry_run {
+        writable(&out_dir.join("art-postopt.bin"))?;
+    }
     in_range("iterations", iterations, 0, 1000)?;
     in_range("sigma", sigma, 0.1, 8.0)?;
     in_range("blend", blend, 0.0, 1.0)?;
@@ -93,6 +97,9 @@ pub fn art_postopt(a: ArtPostoptArgs) -> Result<(), String> {
 pub fn art_multiclass(a: ArtMulticlassArgs) -> Result<(), String> {
     use crate::samplers::art;
     let ArtMulticlassArgs { iterations, class_target, union_target, seed, out_dir, dry_run } = a;
+    if !dry_run {
+        writable(&out_dir.join("art-multiclass.bin"))?;
+    }
     in_range("iterations", iterations, 0, 1000)?;
     for (name, v) in [("class-target", class_target), ("union-target", union_target)] {
         if !(0.0..1.0).contains(&v) {
@@ -148,6 +155,7 @@ pub fn art_multiclass(a: ArtMulticlassArgs) -> Result<(), String> {
 pub fn ldbn_trade(a: TradeArgs) -> Result<(), String> {
     let TradeArgs { t_max, out } = a;
     in_range("t-max", t_max, 32, MAX_LDBN_T)?;
+    writable(&out)?;
     let ts: Vec<usize> = [32, 64, 128, 256, 512].into_iter().filter(|&t| t <= t_max).collect();
     if ts.is_empty() {
         return Err(format!("--t-max must be at least 32, got {t_max}"));
