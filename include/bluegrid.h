@@ -383,7 +383,7 @@ enum BluegridStatus bluegrid_art_fill_uniform(uint32_t profile,
                                               size_t *count);
 
 // Warps the unit-square point (u0, u1) by `warp` (a `BluegridWarp`
-// number) into `out[0..3]` (a disk point has out[2] = 0): the bits of the
+// number) into `out[0..3]` (a disk point has `out[2] = 0`): the bits of the
 // Rust function.
 //
 // # Safety

@@ -318,7 +318,7 @@ pub enum BluegridWarp {
 }
 
 /// Warps the unit-square point (u0, u1) by `warp` (a `BluegridWarp`
-/// number) into `out[0..3]` (a disk point has out[2] = 0): the bits of the
+/// number) into `out[0..3]` (a disk point has `out[2] = 0`): the bits of the
 /// Rust function.
 ///
 /// # Safety
