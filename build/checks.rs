@@ -11,6 +11,28 @@ pub fn check(table: &Table) -> Result<(), String> {
     Layout::of(table)?.check(table)
 }
 
+/// The names the generated module gives a table's parameters and arrays
+/// (upper-cased, beside `MIN_DISTANCE`): each a Rust identifier, none
+/// twice, so a crafted table fails here, naming its file, rather than in
+/// the compiler (E0428).
+pub fn check_names(table: &Table) -> Result<(), String> {
+    let mut seen = vec!["MIN_DISTANCE".to_string()];
+    let params = table.header.params.iter().map(|p| ("parameter", &p.name));
+    for (kind, name) in params.chain(table.arrays.iter().map(|a| ("array", &a.name))) {
+        let ok = name.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
+            && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+        if !ok {
+            return Err(format!("{kind} name {name:?} is not an identifier (ASCII letters, digits and _)"));
+        }
+        let upper = name.to_uppercase();
+        if seen.contains(&upper) {
+            return Err(format!("{kind} `{name}` would be a second `{upper}` in the generated module"));
+        }
+        seen.push(upper);
+    }
+    Ok(())
+}
+
 fn param(table: &Table, name: &str) -> Result<i64, String> {
     table.param(name).ok_or_else(|| format!("missing parameter `{name}`"))
 }

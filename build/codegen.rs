@@ -133,7 +133,14 @@ pub fn generate_consts(module: &str, entries: &[&Entry], base: impl Fn(&Entry) -
         let _ = writeln!(out, "pub const {}: {}<'static> = {{", const_name(&e.table), e.layout.rust_type());
         let _ = writeln!(out, "    use crate::tables::{} as t;", id.replace('-', "_"));
         let _ = writeln!(out, "    match {}!({args}) {{", e.layout.constructor());
-        out.push_str("        Ok(v) => v,\n        Err(_) => panic!(\"build.rs validated this table\"),\n    }\n};\n");
+        // A table build.rs's checks passed but the runtime's constructor
+        // refuses: the compile error names the file (the checks must then
+        // learn what the constructor saw; docs/table-format.md).
+        let refused = format!(
+            "tables/{id}.bin: the runtime's constructor refuses this table, which build.rs's checks passed; \
+             regenerate it (docs/table-format.md)"
+        );
+        let _ = writeln!(out, "        Ok(v) => v,\n        Err(_) => panic!({}),\n    }}\n}};", literal(&refused));
     }
     out
 }

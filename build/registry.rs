@@ -79,6 +79,7 @@ impl Layout {
     /// What the runtime relies on, checked (`build/checks.rs`).
     pub fn check(self, table: &Table) -> Result<(), String> {
         use super::checks;
+        checks::check_names(table)?;
         match self {
             Layout::Ldbn => checks::check_ldbn(table),
             Layout::Aa => checks::check_aa(table),

@@ -53,4 +53,19 @@ mod tests {
         assert!(e.contains("tables/aa-step.bin") && e.contains("aa-fpo"), "{e}");
         assert!(super::decode_as(&bytes, "aa-fpo", &path).is_ok());
     }
+
+    /// A parameter whose generated constant would collide with an array's
+    /// (or that is no identifier) is refused by the checks build.rs runs,
+    /// not left to the compiler.
+    #[test]
+    fn colliding_or_odd_names_are_refused() {
+        let mut t = super::shipped_table("ldbn-balanced64").unwrap();
+        assert!(super::checks::check(&t).is_ok());
+        t.header.params.push(super::format::Param { name: "entries".into(), value: 1 });
+        let e = super::checks::check(&t).unwrap_err();
+        assert!(e.contains("ENTRIES"), "{e}");
+        t.header.params.pop();
+        t.header.params.push(super::format::Param { name: "min-distance".into(), value: 1 });
+        assert!(super::checks::check(&t).unwrap_err().contains("not an identifier"));
+    }
 }
