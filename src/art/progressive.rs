@@ -119,12 +119,14 @@ impl<'a> Art<'a> {
         }
         let step = 1u64 << (4 * level);
         let d = 2 * (depth + 1);
+        // One visit word for the 16 children (read once, not per child).
+        let order = self.visit_order(j, pair);
         for v in 0..16u64 {
             let idx = base + v * step;
             if idx >= n {
                 break;
             }
-            let (kid, kpos) = kid_at(self.visited(j, pair, v as u32));
+            let (kid, kpos) = kid_at((order >> (4 * v)) as u32 & 15);
             if level + 1 < depth {
                 self.fill_step(kid, kpos, level + 1, [depth, j], idx, out);
                 continue;

@@ -371,3 +371,30 @@ fn list_prints_the_registry() {
     assert_eq!(bad.code, Some(2));
     assert_eq!(bad.stderr.lines().count(), 1, "{}", bad.stderr);
 }
+
+/// An output that cannot be written is found before the work: one line,
+/// at once (a regular file stands where a directory is needed), for every
+/// command that writes a table or a file after minutes of optimising; and
+/// `eval` reads a bounded amount of an endless input.
+#[test]
+fn unwritable_outputs_and_endless_inputs_are_refused_at_once() {
+    let dir = scratch("unwritable");
+    let file = format!("{dir}/a-file");
+    std::fs::write(&file, "not a directory").unwrap();
+    let under = format!("{file}/sub");
+    let out = format!("{under}/out.md");
+    for args in [
+        vec!["ldbn", "--out-dir", &under],
+        vec!["aa", "--out-dir", &under],
+        vec!["art", "--out-dir", &under],
+        vec!["art-postopt", "--out-dir", &under],
+        vec!["art-multiclass", "--out-dir", &under],
+        vec!["ldbn-trade", "--out", &out],
+        vec!["pushpull", "--n", "64", "--out", &out],
+    ] {
+        refused(&args);
+    }
+    if std::path::Path::new("/dev/zero").exists() {
+        refused(&["eval", "/dev/zero"]);
+    }
+}

@@ -61,7 +61,13 @@ pub fn ldbn(name: &str) -> Option<Ldbn<'static>> {
             let (Some(a), Some(size), Some(m)) = (t.array("entries"), t.param("t"), t.param("m")) else { continue };
             let reversed: Vec<u8> = a.data.iter().map(|&b| bluegrid::ldbn::reverse_nibble_pair(b)).collect();
             let table: &'static [u8] = Box::leak(reversed.into_boxed_slice());
-            let Ok(l) = Ldbn::new(Entries::Reversed(table), size as u32, m as u32) else { continue };
+            let l = match Ldbn::new(Entries::Reversed(table), size as u32, m as u32) {
+                Ok(l) => l,
+                Err(err) => {
+                    eprintln!("warning: tables/{}.bin: {err}; the profile is left out", e.feature.name);
+                    continue;
+                }
+            };
             let l = match crate::table::spacing::min_distance(t) {
                 Some(d) => l.with_min_distance(d),
                 None => l,

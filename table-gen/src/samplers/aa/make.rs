@@ -290,7 +290,11 @@ impl Loaded {
 
     /// Reads `tables/aa-<profile>.bin` of the workspace.
     pub fn from_profile(profile: &str) -> Result<Loaded, String> {
-        Loaded::from_table(&crate::table::shipped_table(&format!("aa-{profile}"))?)
+        let named = |e: String| format!("tables/aa-{profile}.bin: {e}");
+        let loaded = Loaded::from_table(&crate::table::shipped_table(&format!("aa-{profile}"))?).map_err(named)?;
+        // What the runtime's constructor refuses, refused here with the file's name.
+        loaded.pattern().map_err(named)?;
+        Ok(loaded)
     }
 
     /// The runtime view of these arrays.

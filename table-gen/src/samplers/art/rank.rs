@@ -172,7 +172,11 @@ pub struct Loaded {
 impl Loaded {
     /// Reads `tables/art-<profile>.bin` of the workspace.
     pub fn from_profile(profile: &str) -> Result<Loaded, String> {
-        Loaded::from_table(crate::table::shipped_table(&format!("art-{profile}"))?)
+        let named = |e: String| format!("tables/art-{profile}.bin: {e}");
+        let loaded = Loaded::from_table(crate::table::shipped_table(&format!("art-{profile}"))?).map_err(named)?;
+        // What the runtime's constructor refuses, refused here with the file's name.
+        loaded.tiles().map_err(named)?;
+        Ok(loaded)
     }
 
     /// Reads an encoded ART table (what [`encode`] wrote).
