@@ -52,8 +52,11 @@ impl<'a> Art<'a> {
 
     /// The first `out.len()` samples of a tile, in [0, 1)² (sample i in
     /// `out[i]`, equal to [`Art::progressive`]); the prefix of length 16ᵏ is
-    /// the full octave at depth k. Walks the subdivision depth first, so
-    /// each sample costs one child step instead of a walk from the top.
+    /// the full octave at depth k. Walks the subdivision once, depth first,
+    /// cell by cell: a cell at depth k writes its 15 samples of that depth
+    /// (sample 16ᵏ·j + m is its rank-j child, m its place among the depth-k
+    /// cells in step j's visit order), so each sample costs its child's
+    /// point and no walk from the top.
     ///
     /// ```
     /// # #[cfg(feature = "art-lloydfpo")] {
@@ -64,84 +67,59 @@ impl<'a> Art<'a> {
     /// # }
     /// ```
     pub fn fill_progressive(&self, tile: [u32; 2], out: &mut [[f32; 2]]) -> usize {
-        let n = out.len() as u64;
-        if n == 0 {
-            return 0;
-        }
         let ids = [self.column_id(tile[0]), self.column_id(tile[1])];
-        if let Some(first) = out.first_mut() {
-            *first = self.point(ids[1] * self.n + ids[0]).map(crate::parts::to_f32);
-        }
-        // Depth by depth, step j by step j: sample j·16^depth + m is the
-        // rank-j child of the m-th cell in step j's visit order.
-        let (mut step, mut depth) = (1u64, 0);
-        while step < n && depth < MAX_DEPTH {
-            for j in 1..16u64 {
-                if j * step >= n {
-                    break;
-                }
-                self.fill_step(ids, [0, 0], 0, [depth, j as u32], j * step, out);
-            }
-            step <<= 4;
-            depth += 1;
-        }
+        let Some(first) = out.first_mut() else { return 0 };
+        *first = self.point(ids[1] * self.n + ids[0]).map(crate::parts::to_f32);
+        self.fill_cell(ids, [0, 0], 0, [0; 16], out);
         out.len()
     }
 
-    /// Writes step j's samples below a tile at depth `level` whose cell has
-    /// index `base` (the step's sample of its first descendant cell):
-    /// walks the cells of depth `depth` in visit order and writes each
-    /// one's rank-j child.
-    pub(super) fn fill_step(
-        &self,
-        ids: [usize; 2],
-        pos: [u32; 2],
-        level: u32,
-        [depth, j]: [u32; 2],
-        base: u64,
-        out: &mut [[f32; 2]],
-    ) {
+    /// The samples cell `ids` at `pos` and depth `depth` adds (its rank-j
+    /// children, j = 1..15, at indices 16^depth·j + m[j], with m[j] the
+    /// cell's place in step j's visit order), then its children's.
+    fn fill_cell(&self, ids: [usize; 2], pos: [u32; 2], depth: u32, m: [u64; 16], out: &mut [[f32; 2]]) {
         let n = out.len() as u64;
-        let pair = ids[1] * self.n + ids[0];
-        let shift = 30 - 2 * level;
-        let kid_at = |c: u32| (self.child_ids(ids, c), [pos[0] | ((c % SUB) << shift), pos[1] | ((c / SUB) << shift)]);
-        if level == depth {
-            let (kid, kpos) = kid_at(self.ranked(pair, j));
-            let p = self.point(kid[1] * self.n + kid[0]);
-            let d = 2 * (depth + 1);
-            if let Some(o) = out.get_mut(base as usize) {
-                *o = [
-                    crate::parts::to_f32(kpos[0] | p[0].checked_shr(d).unwrap_or(0)),
-                    crate::parts::to_f32(kpos[1] | p[1].checked_shr(d).unwrap_or(0)),
-                ];
-            }
+        let step = 1u64 << (4 * depth);
+        if depth >= MAX_DEPTH || step >= n {
             return;
         }
-        let step = 1u64 << (4 * level);
+        let pair = ids[1] * self.n + ids[0];
+        let order = self.t.order.get(pair).copied().unwrap_or(0);
+        let shift = 30 - 2 * depth;
         let d = 2 * (depth + 1);
-        // One visit word for the 16 children (read once, not per child).
-        let order = self.visit_order(j, pair);
-        for v in 0..16u64 {
-            let idx = base + v * step;
-            if idx >= n {
-                break;
-            }
-            let (kid, kpos) = kid_at((order >> (4 * v)) as u32 & 15);
-            if level + 1 < depth {
-                self.fill_step(kid, kpos, level + 1, [depth, j], idx, out);
-                continue;
-            }
-            // The cells' parents write their samples in one loop.
-            let g = self.ranked(kid[1] * self.n + kid[0], j);
-            let gid = self.child_ids(kid, g);
+        for j in 1..16u64 {
+            let idx = j * step + m[j as usize];
+            let Some(slot) = out.get_mut(idx as usize) else { continue };
+            let g = (order >> (4 * j)) as u32 & 15;
+            let gid = self.child_ids(ids, g);
             let p = self.point(gid[1] * self.n + gid[0]);
-            let gpos = [kpos[0] | ((g % SUB) << (shift - 2)), kpos[1] | ((g / SUB) << (shift - 2))];
-            if let Some(o) = out.get_mut(idx as usize) {
-                *o = [
-                    crate::parts::to_f32(gpos[0] | p[0].checked_shr(d).unwrap_or(0)),
-                    crate::parts::to_f32(gpos[1] | p[1].checked_shr(d).unwrap_or(0)),
-                ];
+            let gpos = [pos[0] | ((g % SUB) << shift), pos[1] | ((g / SUB) << shift)];
+            *slot = [crate::parts::to_f32(gpos[0] | (p[0] >> d)), crate::parts::to_f32(gpos[1] | (p[1] >> d))];
+        }
+        if step << 4 >= n || depth + 1 >= MAX_DEPTH {
+            return;
+        }
+        // The children's places: each one's rank in every step's visit
+        // order of this cell, the digit of `depth`.
+        let words: [u64; 16] = core::array::from_fn(|j| if j == 0 { 0 } else { self.visit_order(j as u32, pair) });
+        for c in 0..16u32 {
+            let mut mc = m;
+            for j in 1..16 {
+                mc[j] += (rank_of(words[j], c) as u64) << (4 * depth);
             }
+            let kpos = [pos[0] | ((c % SUB) << shift), pos[1] | ((c / SUB) << shift)];
+            self.fill_cell(self.child_ids(ids, c), kpos, depth + 1, mc, out);
         }
     }
+}
+
+/// The place of nibble `c` in `word`, a permutation of 0..16 packed as 16
+/// nibbles: the lowest zero nibble of word ⊕ c·0x1111…, by the SWAR test
+/// (exact for the lowest; a permutation holds c once).
+#[inline(always)]
+fn rank_of(word: u64, c: u32) -> u32 {
+    const ONES: u64 = 0x1111_1111_1111_1111;
+    let x = word ^ (ONES * (c as u64 & 15));
+    let zero = x.wrapping_sub(ONES) & !x & (ONES << 3);
+    (zero.trailing_zeros() / 4) & 15
 }
