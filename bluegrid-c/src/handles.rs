@@ -152,7 +152,7 @@ pub unsafe extern "C" fn bluegrid_pixel_sampler_init(
 ///
 /// # Safety
 /// `handle` must be null or point to a `BluegridPixelSampler`.
-unsafe fn pixel(handle: *const BluegridPixelSampler) -> Result<PixelSampler<'static>, BluegridStatus> {
+unsafe fn pixel<'h>(handle: *const BluegridPixelSampler) -> Result<&'h PixelSampler<'static>, BluegridStatus> {
     if handle.is_null() {
         return Err(BluegridStatus::NullPointer);
     }
@@ -162,8 +162,9 @@ unsafe fn pixel(handle: *const BluegridPixelSampler) -> Result<PixelSampler<'sta
         return Err(BluegridStatus::BadHandle);
     }
     // SAFETY: the magic says `bluegrid_pixel_sampler_init` wrote a
-    // `PixelHandle` here (or a copy of one).
-    Ok(unsafe { words.as_ptr().cast::<PixelHandle>().read() }.sampler)
+    // `PixelHandle` here (or a copy of one), aligned as the words are; it
+    // is read in place, not copied, and the caller keeps it for the call.
+    Ok(unsafe { &(*words.as_ptr().cast::<PixelHandle>()).sampler })
 }
 
 /// Sample `index` of pixel (px, py) for pair `pair` from a handle: the
