@@ -468,6 +468,15 @@ fn per_point(c: &mut Criterion) {
             black_box(&out);
         })
     });
+    // The sweep's measure: a random stratum of a 1024² window per call.
+    let w1k = Window::square([0, 0], 1 << 10).unwrap();
+    g.bench_function("ldbn_balanced_random_access_1024", |b| {
+        b.iter(|| {
+            let w = black_box(w1k);
+            per_index!(&mut k, &mut out, |q| BALANCED.point_f32(&w, q & 1023, q >> 22));
+            black_box(&out);
+        })
+    });
     // The pixel sampler: a 1920×1080 frame at 16 spp, sample 0 (one LDBN
     // lookup) and sample 5 (a second lookup in the finer window).
     let pixels = bluegrid::pixel::PixelSampler::new(&BALANCED, [1920, 1080], 16, 1).unwrap();
