@@ -2,7 +2,7 @@
 //! memory and sampled per call, seeded random windows with Rust's bits,
 //! the firmware-sized LDBN fill, AA and ART windows, and the warps.
 
-use super::{buffer, family, guard, ldbn, pixel_status, put, window, BluegridStatus, Family};
+use super::{buffer, family, fill_counted, guard, ldbn, pixel_status, put, window, BluegridStatus, Family};
 use bluegrid::aa::AaWindow;
 use bluegrid::art::ArtWindow;
 use bluegrid::ldbn::Window;
@@ -69,13 +69,10 @@ pub unsafe extern "C" fn bluegrid_ldbn_fill_compact(
         let (l, w) = (ldbn(profile)?, window(x0, y0, width, height)?);
         let n = usize::try_from(w.len()).map_err(|_| BluegridStatus::BadWindow)?;
         // SAFETY: the caller's promises on `xy` and `count`.
-        let out = unsafe { buffer(xy.cast::<[f32; 2]>(), capacity)? };
-        l.fill_compact(&w, out).map_err(|_| BluegridStatus::BadWindow)?;
-        unsafe { put(count, n)? };
-        if capacity < n {
-            Err(BluegridStatus::BufferTooShort)
-        } else {
-            Ok(())
+        unsafe {
+            fill_counted(n, xy, capacity, count, |out| {
+                l.fill_compact(&w, out).map(drop).map_err(|_| BluegridStatus::BadWindow)
+            })
         }
     })
 }
@@ -290,13 +287,11 @@ pub unsafe extern "C" fn bluegrid_art_fill_uniform(
         let w = ArtWindow::new([x0, y0], [width, height]).map_err(|_| BluegridStatus::BadWindow)?;
         let n = usize::try_from(w.tiles()).map_err(|_| BluegridStatus::BadWindow)?;
         // SAFETY: the caller's promises on `xy` and `count`.
-        let out = unsafe { buffer(xy.cast::<[f32; 2]>(), capacity)? };
-        a.fill_uniform(&w, out);
-        unsafe { put(count, n)? };
-        if capacity < n {
-            Err(BluegridStatus::BufferTooShort)
-        } else {
-            Ok(())
+        unsafe {
+            fill_counted(n, xy, capacity, count, |out| {
+                a.fill_uniform(&w, out);
+                Ok(())
+            })
         }
     })
 }

@@ -203,6 +203,30 @@ unsafe fn put<T>(out: *mut T, value: T) -> Result<(), BluegridStatus> {
     Ok(())
 }
 
+/// The shape every fill of a known count `n` shares: `*count` = n, the
+/// points `fill` writes into the caller's `capacity` slots, and
+/// `BufferTooShort` when they are fewer than n.
+///
+/// # Safety
+/// `xy` must be null or valid for 2·`capacity` writes of `float`; `count`
+/// null or valid for one write.
+unsafe fn fill_counted(
+    n: usize,
+    xy: *mut f32,
+    capacity: usize,
+    count: *mut usize,
+    fill: impl FnOnce(&mut [[f32; 2]]) -> Result<(), BluegridStatus>,
+) -> Result<(), BluegridStatus> {
+    // SAFETY: the caller's promises on `count` and `xy`.
+    unsafe { put(count, n)? };
+    fill(unsafe { buffer(xy.cast::<[f32; 2]>(), capacity)? })?;
+    if capacity < n {
+        Err(BluegridStatus::BufferTooShort)
+    } else {
+        Ok(())
+    }
+}
+
 fn window(x0: u32, y0: u32, width: u32, height: u32) -> Result<Window, BluegridStatus> {
     Window::new([x0, y0], [width, height]).map_err(|_| BluegridStatus::BadWindow)
 }
@@ -348,13 +372,8 @@ pub unsafe extern "C" fn bluegrid_ldbn_fill(
         }
         let n = usize::try_from(u64::from(width) * u64::from(height)).map_err(|_| BluegridStatus::BadWindow)?;
         // SAFETY: the caller's promises on `count` and `xy`.
-        unsafe { put(count, n)? };
-        let out = unsafe { buffer(xy.cast::<[f32; 2]>(), capacity)? };
-        l.fill(&w, out).map_err(|_| BluegridStatus::BadWindow)?;
-        if capacity < n {
-            Err(BluegridStatus::BufferTooShort)
-        } else {
-            Ok(())
+        unsafe {
+            fill_counted(n, xy, capacity, count, |out| l.fill(&w, out).map(drop).map_err(|_| BluegridStatus::BadWindow))
         }
     })
 }
