@@ -257,14 +257,27 @@ impl<'a> Scatter<'a> {
     }
 
     /// World position of the point of world stratum (tile) (sx, sy) whose
-    /// offsets inside it are `o` (32-bit fixed point).
+    /// offsets inside it are `o` (32-bit fixed point), kept below the next
+    /// stratum's edge fl((s + 1)·step): far from the origin fl(s + f) can
+    /// round up to s + 1, and a point would land on that edge, so a
+    /// rectangle starting there would have to scan the whole row below it
+    /// for such points ([`Scatter::trim`] now excludes that row).
     #[inline]
     pub(super) fn position(&self, sx: i64, sy: i64, o: [u32; 2]) -> [f64; 2] {
         let frac = 1.0 / 4_294_967_296.0;
         // Strata lie within 2³⁰ + 2 of the origin ([`RANGE`]), so the i32
         // conversion is exact, and it vectorises where i64's does not.
         let s = [sx as i32 as f64, sy as i32 as f64];
-        [(s[0] + o[0] as f64 * frac) * self.step, (s[1] + o[1] as f64 * frac) * self.step]
+        let axis = |s: f64, o: u32| {
+            let p = (s + o as f64 * frac) * self.step;
+            let edge = (s + 1.0) * self.step;
+            if p < edge {
+                p
+            } else {
+                edge.next_down()
+            }
+        };
+        [axis(s[0], o[0]), axis(s[1], o[1])]
     }
 
     /// The seeded stratum (tile) of world stratum (sx, sy), wrapping at 2³².

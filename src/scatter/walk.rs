@@ -31,12 +31,15 @@ impl<'a> Scatter<'a> {
     /// The strata `[a, b]` along one axis whose points can lie in `[lo,
     /// hi)`, exactly: [`Scatter::position`] rounds fl(s + f) into [s, s + 1]
     /// and then the product into [fl(s·step), fl((s + 1)·step)], both
-    /// monotonically, so stratum s holds a candidate only if fl((s + 1)·
-    /// step) ≥ lo and fl(s·step) < hi. Starts from the estimate `[a0 − 1,
+    /// monotonically, and a product at the top edge is moved just below
+    /// it, so stratum s holds a candidate only if fl((s + 1)·step) > lo and
+    /// fl(s·step) < hi: a row whose points all lie below a rectangle is not
+    /// scanned. Starts from the estimate `[a0 − 1,
     /// b0 + 1]` of [`Scatter::strata`].
     pub(super) fn trim(&self, a0: i64, b0: i64, lo: f64, hi: f64) -> [i64; 2] {
         let (mut a, mut b) = (a0 - 1, b0 + 1);
-        while a <= b && ((a + 1) as f64 * self.step) < lo {
+        // Positions stay below fl((s + 1)·step) ([`Scatter::position`]).
+        while a <= b && ((a + 1) as f64 * self.step) <= lo {
             a += 1;
         }
         while b >= a && (b as f64 * self.step) >= hi {
