@@ -189,6 +189,18 @@ pub struct Scatter<'a> {
     pub(super) shift: [i64; 2],
 }
 
+/// The largest f64 below finite `x` (`f64::next_down`, which the MSRV
+/// lacks).
+fn below(x: f64) -> f64 {
+    if x > 0.0 {
+        f64::from_bits(x.to_bits() - 1)
+    } else if x < 0.0 {
+        f64::from_bits(x.to_bits() + 1)
+    } else {
+        -f64::from_bits(1)
+    }
+}
+
 /// The smallest grid step, 2⁻⁵⁰⁰: every position's f64 is then normal and
 /// the density (points per unit area, about 1/step²) finite.
 pub const MIN_STEP: f64 = 3.054936363499605e-151;
@@ -274,7 +286,7 @@ impl<'a> Scatter<'a> {
             if p < edge {
                 p
             } else {
-                edge.next_down()
+                below(edge)
             }
         };
         [axis(s[0], o[0]), axis(s[1], o[1])]
