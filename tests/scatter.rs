@@ -442,7 +442,8 @@ fn points_on_an_edge_follow_the_half_open_rule() {
 #[test]
 fn short_fills_of_huge_rectangles_return_at_once() {
     let big = (1u64 << 30) as f64 - 10.0;
-    for s in [Scatter::with_spacing(&BALANCED, 1.0, 1).unwrap(), Scatter::with_spacing(&art::LLOYDFPO, 1.0, 1).unwrap()] {
+    for s in [Scatter::with_spacing(&BALANCED, 1.0, 1).unwrap(), Scatter::with_spacing(&art::LLOYDFPO, 1.0, 1).unwrap()]
+    {
         let e = big * s.step();
         let rect = WorldRect::new([-e, -e], [e, e]).unwrap();
         let mut out = [[0.0f64; 2]; 64];

@@ -270,6 +270,13 @@ pub(crate) trait Map: Copy {
     fn map(&self, b: Self::Base, o: u32, shift: u32) -> f32 {
         self.out(b, self.pre(o), shift)
     }
+    /// What the bases of the columns q = 0…16 after one share, so that a
+    /// block of 16 columns gets each one's base at once ([`Map::lane`])
+    /// instead of by 16 dependent [`Map::next`] steps.
+    type Lanes: Copy;
+    fn lanes(&self) -> Self::Lanes;
+    /// The base of the column q ≤ 16 after the one of base `b`.
+    fn lane(&self, b: Self::Base, l: &Self::Lanes, q: usize) -> Self::Base;
 }
 
 /// A power-of-two axis of 2^k strata: ⌊(d·2³² + o) / 2^k⌋ by shifts.
@@ -294,8 +301,14 @@ impl Map for Shift {
     }
     #[inline(always)]
     fn out(&self, b: u32, p: u32, shift: u32) -> f32 {
-        // b is the stratum's edge; p < 2^(32−k) with k ≤ 24, so ≥ 256.
-        raised_f32(b | p, b, shift)
+        // b is the stratum's edge, a multiple of 2^(32−k) ≥ 2⁸: unshifted,
+        // the truncation never falls below it (the raise would change
+        // nothing, and costs a vector max without SSE4.1).
+        if shift == 0 {
+            to_f32(b | p)
+        } else {
+            raised_f32(b | p, b, shift)
+        }
     }
     type Row = u32;
     #[inline(always)]
@@ -305,6 +318,13 @@ impl Map for Shift {
     #[inline(always)]
     fn row_pre(&self, ry: &u32, v: u32) -> u32 {
         (ry | v << 28) >> self.0
+    }
+    type Lanes = ();
+    #[inline(always)]
+    fn lanes(&self) {}
+    #[inline(always)]
+    fn lane(&self, b: u32, _: &(), q: usize) -> u32 {
+        b.wrapping_add((((1u64 << 32) >> self.0) as u32).wrapping_mul(q as u32))
     }
 }
 
@@ -336,6 +356,15 @@ impl Map for Span {
     #[inline(always)]
     fn row_pre(&self, row: &[[u32; 2]; 16], v: u32) -> [u32; 2] {
         row[(v & 15) as usize]
+    }
+    type Lanes = [[u32; 2]; 17];
+    #[inline(always)]
+    fn lanes(&self) -> [[u32; 2]; 17] {
+        self.lane_steps(self.step)
+    }
+    #[inline(always)]
+    fn lane(&self, b: [u32; 2], l: &[[u32; 2]; 17], q: usize) -> [u32; 2] {
+        self.lane_at(b, l, q)
     }
 }
 
@@ -376,6 +405,15 @@ impl Map for Npot {
     #[inline(always)]
     fn row_pre(&self, row: &[[u32; 2]; 16], v: u32) -> [u32; 2] {
         row[(v & 15) as usize]
+    }
+    type Lanes = [[u32; 2]; 17];
+    #[inline(always)]
+    fn lanes(&self) -> [[u32; 2]; 17] {
+        self.0.lane_steps(self.0.step24)
+    }
+    #[inline(always)]
+    fn lane(&self, b: [u32; 2], l: &[[u32; 2]; 17], q: usize) -> [u32; 2] {
+        self.0.lane_at(b, l, q)
     }
 }
 

@@ -99,6 +99,29 @@ impl Span {
         [c.wrapping_add(step[0]).wrapping_add(over), (r - (over as u64) * self.n.get() as u64) as u32]
     }
 
+    /// q columns' advance for q = 0…16 by `step` (⌊2^s/n⌋, 2^s mod n):
+    /// (⌊q·2^s/n⌋, q·2^s mod n), by adds with a carry (no division, so no
+    /// 64-bit helper on a 32-bit target).
+    pub(crate) const fn lane_steps(&self, step: [u32; 2]) -> [[u32; 2]; 17] {
+        let mut out = [[0u32; 2]; 17];
+        let mut q = 1;
+        while q < 17 {
+            out[q] = self.next_by(out[q - 1], step);
+            q += 1;
+        }
+        out
+    }
+
+    /// The base q columns after base `b`, from [`Span::lane_steps`]: one
+    /// add and one carry, independent across q (so 16 lanes vectorise).
+    #[inline(always)]
+    pub(crate) const fn lane_at(&self, [c, r]: [u32; 2], l: &[[u32; 2]; 17], q: usize) -> [u32; 2] {
+        let [dc, dr] = if q < 17 { l[q] } else { [0, 0] };
+        let r = r as u64 + dr as u64;
+        let over = (r >= self.n.get() as u64) as u32;
+        [c.wrapping_add(dc).wrapping_add(over), (r - (over as u64) * self.n.get() as u64) as u32]
+    }
+
     /// (⌊d·2²⁴/n⌋, d·2²⁴ mod n) for column d < n < 2²⁴: the 24-bit base
     /// of the fill's exact f32 map, by the reciprocal (no division).
     #[inline(always)]

@@ -58,6 +58,7 @@ impl Ldbn<'_> {
         let low = (x0 & 15) as usize;
         let cols: [u32; 16] = core::array::from_fn(|q| (((low + q) & 15) as u32 & hi).reverse_bits());
         let first: [u32; 16] = core::array::from_fn(|q| if low + q < 16 { u32::MAX } else { 0 });
+        let lanes = mx.lanes();
         // Rows are walked over the whole output, not row slices: a row's
         // short last block is written 16 wide where the output has room,
         // and the next row overwrites the excess.
@@ -101,12 +102,12 @@ impl Ldbn<'_> {
                     head.get_mut(at_out..at_out + 16).and_then(|s| <&mut [[f32; 2]; 16]>::try_from(s).ok())
                 {
                     // A short block's `xb` is not used after.
-                    xb = block16(mx, my, ent, xb, &px, yb, &ycol, shift, full);
+                    xb = block16(mx, my, ent, (xb, &lanes), &px, yb, &ycol, shift, full);
                 } else {
                     // The output's last, short block.
                     let Some(slots) = head.get_mut(at_out..at_out + seg) else { return k };
                     let mut tmp = [[0.0f32; 2]; 16];
-                    block16(mx, my, ent, xb, &px, yb, &ycol, shift, &mut tmp);
+                    block16(mx, my, ent, (xb, &lanes), &px, yb, &ycol, shift, &mut tmp);
                     for (d, s) in slots.iter_mut().zip(tmp.iter()) {
                         *d = *s;
                     }
@@ -215,7 +216,7 @@ fn block16<X: Map, Y: Map>(
     mx: X,
     my: Y,
     ent: &[u8; 16],
-    mut xb: X::Base,
+    (xb, lanes): (X::Base, &X::Lanes),
     row: &X::Row,
     yb: Y::Base,
     ycol: &[u32; 16],
@@ -224,10 +225,9 @@ fn block16<X: Map, Y: Map>(
 ) -> X::Base {
     for q in 0..16 {
         let b = ent[q] as u32;
-        let u = mx.out(xb, mx.row_pre(row, b >> 4), sx);
+        let u = mx.out(mx.lane(xb, lanes, q), mx.row_pre(row, b >> 4), sx);
         let v = my.map(yb, ycol[q] | b << 28, sy);
-        xb = mx.next(xb);
         out[q] = [u, v];
     }
-    xb
+    mx.lane(xb, lanes, 16)
 }
