@@ -115,11 +115,9 @@ impl Span {
     /// The base q columns after base `b`, from [`Span::lane_steps`]: one
     /// add and one carry, independent across q (so 16 lanes vectorise).
     #[inline(always)]
-    pub(crate) const fn lane_at(&self, [c, r]: [u32; 2], l: &[[u32; 2]; 17], q: usize) -> [u32; 2] {
-        let [dc, dr] = if q < 17 { l[q] } else { [0, 0] };
-        let r = r as u64 + dr as u64;
-        let over = (r >= self.n.get() as u64) as u32;
-        [c.wrapping_add(dc).wrapping_add(over), (r - (over as u64) * self.n.get() as u64) as u32]
+    pub(crate) const fn lane_at(&self, b: [u32; 2], l: &[[u32; 2]; 17], q: usize) -> [u32; 2] {
+        // An advance of q columns is a step like any other.
+        self.next_by(b, if q < 17 { l[q] } else { [0, 0] })
     }
 
     /// (⌊d·2²⁴/n⌋, d·2²⁴ mod n) for column d < n < 2²⁴: the 24-bit base
