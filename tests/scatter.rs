@@ -435,15 +435,20 @@ fn points_on_an_edge_follow_the_half_open_rule() {
     }
 }
 
-/// A short fill of a rectangle 2³⁰ steps wide returns at once for LDBN and
-/// ART: the row below the rectangle, whose points f64 used to round onto
-/// its edge, is not scanned (before, 9 s in a release build; a regression
-/// makes this test take minutes). Its points are the first of `for_each`.
+/// A short fill of a rectangle 2³⁰ steps wide returns at once for LDBN,
+/// ART and AA: the row below the rectangle, whose points f64 used to round
+/// onto its edge, is not scanned (before, 9 s in a release build), nor an
+/// AA margin row whose displaced samples cannot reach it (before, 5.7 s);
+/// a regression makes this test take minutes. Its points are the first of
+/// `for_each`.
 #[test]
 fn short_fills_of_huge_rectangles_return_at_once() {
     let big = (1u64 << 30) as f64 - 10.0;
-    for s in [Scatter::with_spacing(&BALANCED, 1.0, 1).unwrap(), Scatter::with_spacing(&art::LLOYDFPO, 1.0, 1).unwrap()]
-    {
+    for s in [
+        Scatter::with_spacing(&BALANCED, 1.0, 1).unwrap(),
+        Scatter::with_spacing(&art::LLOYDFPO, 1.0, 1).unwrap(),
+        Scatter::with_spacing(&aa::FPO, 1.0, 1).unwrap(),
+    ] {
         let e = big * s.step();
         let rect = WorldRect::new([-e, -e], [e, e]).unwrap();
         let mut out = [[0.0f64; 2]; 64];

@@ -43,10 +43,12 @@ impl<'a> Aa<'a> {
     }
 
     /// As [`Aa::for_each`], stopping as soon as `f` returns false. The work
-    /// is then the rows scanned so far, each across the window's width (the
-    /// first 2·margin + 1 rows, whose samples mostly fall outside, included),
-    /// not the whole window: a short buffer from a tall window returns at
-    /// once, and from a wide one after a few rows of its width.
+    /// is then the rows scanned so far, not the whole window. A row below
+    /// or above the window whose samples' displacements cannot reach it
+    /// costs one pass over its row ID's displacements, not the window's
+    /// width, so a short buffer returns at once from a tall window, and
+    /// from a wide one after the samples it asked for (a margin row's few
+    /// samples inside are spread along it).
     ///
     /// ```
     /// # #[cfg(feature = "aa-fpo")] {
@@ -93,6 +95,14 @@ impl<'a> Aa<'a> {
                 continue;
             };
             let row = Row { y, ry: (y - oy) << FRAC_BITS, row: self.id_of_index(dy) };
+            // A row near the clip's bottom or top edge whose samples cannot
+            // reach it is skipped, not scanned across the window's width:
+            // otherwise a short buffer from a wide window would wait for
+            // every margin row.
+            if (y < oy + cy0 + m || y >= oy + cy1 - m) && !self.row_reaches(row.row, row.ry, clip[1]) {
+                y += 1;
+                continue;
+            }
             let (x_lo, x_hi) = (ox - m, ox + sx + m);
             let mut x = x_lo + ((x_lo ^ parity) & 1);
             let step = self.a.wrapping_mul(2);
@@ -116,6 +126,18 @@ impl<'a> Aa<'a> {
             }
             y += 1;
         }
+    }
+
+    /// Whether a sample of row ID `row` at relative height `ry` can lie in
+    /// `[y0, y1)`: the y displacements of the row's column IDs span it.
+    fn row_reaches(&self, row: u16, ry: i64, [y0, y1]: [i64; 2]) -> bool {
+        let ids = self.ids as usize;
+        let base = 2 * row as usize * ids;
+        let disp = self.tables.displacements.get(base..base + 2 * ids).unwrap_or(&[]);
+        let (lo, hi) = disp.iter().skip(1).step_by(2).fold((i64::MAX, i64::MIN), |(lo, hi), &v| {
+            (lo.min(v as i64), hi.max(v as i64))
+        });
+        ry + hi >= y0 && ry + lo < y1
     }
 
     /// Emits the set points of one row from (x, d) up to `x_end`, testing

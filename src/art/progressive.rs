@@ -70,14 +70,19 @@ impl<'a> Art<'a> {
         let ids = [self.column_id(tile[0]), self.column_id(tile[1])];
         let Some(first) = out.first_mut() else { return 0 };
         *first = self.point(ids[1] * self.n + ids[0]).map(crate::parts::to_f32);
-        self.fill_cell(ids, [0, 0], 0, [0; 16], out);
+        // Sample indices stop at 16^MAX_DEPTH = 2³², so they fit in u32.
+        let n = out.len().min(1 << (4 * MAX_DEPTH as u64).min(usize::BITS as u64 - 1));
+        let out = &mut out[..n];
+        let base: [u32; 16] = core::array::from_fn(|j| j as u32);
+        self.fill_cell(ids, [0, 0], 0, &base, out);
         out.len()
     }
 
-    /// The samples cell `ids` at `pos` and depth `depth` adds (its rank-j
-    /// children, j = 1..15, at indices 16^depth·j + m[j], with m[j] the
-    /// cell's place in step j's visit order), then its children's.
-    fn fill_cell(&self, ids: [usize; 2], pos: [u32; 2], depth: u32, m: [u64; 16], out: &mut [[f32; 2]]) {
+    /// The samples cell `ids` at `pos` and depth `depth` adds, then its
+    /// children's: its rank-j child (j = 1..15) is sample `base[j]`, which
+    /// is 16^depth·j plus the cell's place among the depth's cells in step
+    /// j's visit order.
+    fn fill_cell(&self, ids: [usize; 2], pos: [u32; 2], depth: u32, base: &[u32; 16], out: &mut [[f32; 2]]) {
         let n = out.len() as u64;
         let step = 1u64 << (4 * depth);
         if depth >= MAX_DEPTH || step >= n {
@@ -87,28 +92,35 @@ impl<'a> Art<'a> {
         let order = self.t.order.get(pair).copied().unwrap_or(0);
         let shift = 30 - 2 * depth;
         let d = 2 * (depth + 1);
-        for j in 1..16u64 {
-            let idx = j * step + m[j as usize];
+        // The four child columns and rows, and their origins, once per
+        // cell rather than once per sample.
+        let kid = |id: usize, c: usize| self.t.kids.get(4 * id + c).copied().unwrap_or(0) as usize;
+        let kc: [usize; 4] = core::array::from_fn(|c| kid(ids[0], c));
+        let kr: [usize; 4] = core::array::from_fn(|c| kid(ids[1], c));
+        let rows: [usize; 4] = core::array::from_fn(|c| kr[c] * self.n);
+        let px: [u32; 4] = core::array::from_fn(|c| pos[0] | ((c as u32) << shift));
+        let py: [u32; 4] = core::array::from_fn(|c| pos[1] | ((c as u32) << shift));
+        let mut o = order;
+        for &idx in &base[1..] {
+            o >>= 4;
+            let (gx, gy) = (o as usize & 3, (o as usize >> 2) & 3);
             let Some(slot) = out.get_mut(idx as usize) else { continue };
-            let g = (order >> (4 * j)) as u32 & 15;
-            let gid = self.child_ids(ids, g);
-            let p = self.point(gid[1] * self.n + gid[0]);
-            let gpos = [pos[0] | ((g % SUB) << shift), pos[1] | ((g / SUB) << shift)];
-            *slot = [crate::parts::to_f32(gpos[0] | (p[0] >> d)), crate::parts::to_f32(gpos[1] | (p[1] >> d))];
+            let p = self.point(rows[gy] + kc[gx]);
+            *slot = [crate::parts::to_f32(px[gx] | (p[0] >> d)), crate::parts::to_f32(py[gy] | (p[1] >> d))];
         }
         if step << 4 >= n || depth + 1 >= MAX_DEPTH {
             return;
         }
-        // The children's places: each one's rank in every step's visit
-        // order of this cell, the digit of `depth`.
+        // A child's bases: 16^(depth+1)·j, plus the cell's place scaled
+        // up a digit, plus the child's rank in step j's visit order.
+        let up: [u32; 16] = core::array::from_fn(|j| (base[j] as u64 + 15 * j as u64 * step) as u32);
         let words: [u64; 16] = core::array::from_fn(|j| if j == 0 { 0 } else { self.visit_order(j as u32, pair) });
+        let s = 4 * depth;
         for c in 0..16u32 {
-            let mut mc = m;
-            for j in 1..16 {
-                mc[j] += (rank_of(words[j], c) as u64) << (4 * depth);
-            }
-            let kpos = [pos[0] | ((c % SUB) << shift), pos[1] | ((c / SUB) << shift)];
-            self.fill_cell(self.child_ids(ids, c), kpos, depth + 1, mc, out);
+            let child: [u32; 16] =
+                core::array::from_fn(|j| up[j].wrapping_add(if j == 0 { 0 } else { rank_of(words[j], c) << s }));
+            let kpos = [px[(c % SUB) as usize], py[(c / SUB) as usize]];
+            self.fill_cell([kc[(c % SUB) as usize], kr[(c / SUB) as usize]], kpos, depth + 1, &child, out);
         }
     }
 }
