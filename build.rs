@@ -6,7 +6,11 @@
 //! (`<sampler>-<profile>`) is enabled are emitted: a firmware build carries
 //! exactly the profiles it names.
 
-// table-gen uses all of them; the build script only reads.
+// table-gen uses all of them; the build script only reads. `check` is
+// the runtime's own table check, shared so both accept the same tables.
+#[path = "src/check.rs"]
+#[allow(dead_code)]
+mod check;
 #[path = "build/checks.rs"]
 #[allow(dead_code)]
 mod checks;
@@ -85,6 +89,11 @@ fn main() {
         let Some(base) = registry::postopt_base(&entries, &e.table) else {
             fail(&file, &"made from an ART tile set no table file holds; regenerate it");
         };
+        // The constructor checks the locations against the tile set's IDs.
+        let ids = |t: &format::Table| t.param("ids");
+        if ids(&base.table) != ids(&e.table) {
+            fail(&file, &format!("has {:?} IDs but its tile set {:?}", ids(&e.table), ids(&base.table)));
+        }
         if compiled(e) && !compiled(base) {
             fail(&file, &format!("needs feature `{}` (its tile set) in the same build", base.table.id()));
         }

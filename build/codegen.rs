@@ -133,9 +133,9 @@ pub fn generate_consts(module: &str, entries: &[&Entry], base: impl Fn(&Entry) -
         let _ = writeln!(out, "pub const {}: {}<'static> = {{", const_name(&e.table), e.layout.rust_type());
         let _ = writeln!(out, "    use crate::tables::{} as t;", id.replace('-', "_"));
         let _ = writeln!(out, "    match {}!({args}) {{", e.layout.constructor());
-        // A table build.rs's checks passed but the runtime's constructor
-        // refuses: the compile error names the file (the checks must then
-        // learn what the constructor saw; docs/table-format.md).
+        // Unreachable: build.rs ran the constructor's own check
+        // (src/check.rs). Should a constructor ever check more, the
+        // compile error names the file.
         let refused = format!(
             "tables/{id}.bin: the runtime's constructor refuses this table, which build.rs's checks passed; \
              regenerate it (docs/table-format.md)"

@@ -104,6 +104,9 @@
 
 pub mod aa;
 pub mod art;
+// Also a module of build.rs and table-gen, which use all of it.
+#[allow(dead_code)]
+mod check;
 pub mod grid;
 mod integrations;
 pub mod ldbn;

@@ -143,3 +143,38 @@ fn warps_give_the_rust_bits() {
     assert_eq!(unsafe { bluegrid_warp(5, 0.5, 0.5, out.as_mut_ptr()) }, BluegridStatus::OutOfRange);
     assert_eq!(unsafe { bluegrid_warp(0, 0.5, 0.5, null_mut()) }, BluegridStatus::NullPointer);
 }
+
+/// The header's thread-safety promise: threads sampling one handle at once,
+/// and filling at once, get the bits a single thread gets (the functions
+/// keep no state and the handle is only read).
+#[test]
+fn threads_share_one_handle_and_get_the_single_thread_bits() {
+    let Some(p) = number("ldbn-balanced") else { return };
+    let mut h = BluegridPixelSampler::default();
+    assert_eq!(unsafe { bluegrid_pixel_sampler_init(&mut h, p, 1920, 1080, 16, 3, 5) }, BluegridStatus::Ok);
+    let work = |h: &BluegridPixelSampler, k: u32| -> (Vec<[f32; 2]>, Vec<[f32; 2]>) {
+        let mut samples = Vec::new();
+        for q in 0..20_000u32 {
+            let v = q.wrapping_mul(2_654_435_761).wrapping_add(k);
+            let mut s = [0.0f32; 2];
+            let st =
+                unsafe { bluegrid_pixel_sampler_sample_2d(h, v % 1920, (v >> 11) % 1080, v % 16, 0, s.as_mut_ptr()) };
+            assert_eq!(st, BluegridStatus::Ok);
+            samples.push(s);
+        }
+        let mut fill = vec![[0.0f32; 2]; 4096];
+        let mut n = 0;
+        let st = unsafe { bluegrid_ldbn_fill(p, k, 2 * k, 64, 64, fill.as_mut_ptr().cast(), 4096, &mut n) };
+        assert_eq!((st, n), (BluegridStatus::Ok, 4096));
+        (samples, fill)
+    };
+    let alone: Vec<_> = (0..4).map(|k| work(&h, k)).collect();
+    let together: Vec<_> = std::thread::scope(|s| {
+        let h = &h;
+        let handles: Vec<_> = (0..4).map(|k| s.spawn(move || work(h, k))).collect();
+        handles.into_iter().map(|t| t.join().unwrap()).collect()
+    });
+    assert_eq!(alone, together);
+    // Being read from four threads left the handle as it was.
+    assert_eq!((0..4).map(|k| work(&h, k)).collect::<Vec<_>>(), alone);
+}

@@ -40,7 +40,7 @@ mod pattern;
 mod walk;
 mod window;
 
-use walk::{return_steps, unit_scale_f32};
+use walk::unit_scale_f32;
 pub use window::{AaPoint, AaWindow};
 
 /// Fractional bits of a stored displacement: `i16` in units of 2⁻¹² grid
@@ -168,31 +168,23 @@ pub const fn alpha_fixed(alpha: f64) -> Result<u64, AaError> {
 /// (see [`AaError::NearlyRational`]), by its continued fraction in exact
 /// integer arithmetic.
 pub const fn check_alpha(a: u64) -> Result<(), AaError> {
-    if a <= 3 << 62 {
-        return Err(AaError::AlphaOutOfRange);
+    match crate::check::aa_alpha(a) {
+        Ok(()) => Ok(()),
+        Err(f) => Err(AaError::of(f)),
     }
-    // α = a / 2^63 = [1; a1, a2, ...]; |α − p_k/q_k| < 1/(a_{k+1}·q_k²).
-    // Everything fits u64: remainders are below 2⁶³, denominators below 2³².
-    let mut den = HALF;
-    let mut r = a % den;
-    let (mut q_prev, mut q) = (0u64, 1u64);
-    loop {
-        if r == 0 {
-            return Err(AaError::NearlyRational { q: q as u32 });
+}
+
+impl AaError {
+    /// The error of a table fault ([`crate::check`]).
+    pub(crate) const fn of(f: crate::check::Fault) -> AaError {
+        use crate::check::Fault;
+        match f {
+            Fault::AlphaOutOfRange => AaError::AlphaOutOfRange,
+            Fault::NearlyRational { q } => AaError::NearlyRational { q },
+            Fault::BadThresholds => AaError::BadThresholds,
+            Fault::BadDisplacements => AaError::BadDisplacements,
+            _ => AaError::BadBuckets,
         }
-        let next = den / r;
-        if next >= 1 << 16 {
-            return Err(AaError::NearlyRational { q: q as u32 });
-        }
-        let q_next = next * q + q_prev;
-        if q_next >= 1 << 16 {
-            return Ok(());
-        }
-        let r_next = den % r;
-        den = r;
-        r = r_next;
-        q_prev = q;
-        q = q_next;
     }
 }
 

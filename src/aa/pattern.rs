@@ -5,56 +5,20 @@ use super::*;
 impl<'a> Aa<'a> {
     /// The pattern AA(2a/2⁶⁴) with `tables`; checks α and every table.
     pub const fn new(a: u64, tables: AaTables<'a>) -> Result<Aa<'a>, AaError> {
-        if let Err(e) = check_alpha(a) {
-            return Err(e);
-        }
+        let steps = match crate::check::aa(
+            a,
+            tables.thresholds,
+            tables.bucket_bits,
+            tables.bucket_base,
+            tables.bucket_thr,
+            tables.displacements,
+        ) {
+            Ok(s) => s,
+            Err(f) => return Err(AaError::of(f)),
+        };
         let t = a - HALF;
-        let th = tables.thresholds;
-        let mut i = 0;
-        while i < th.len() {
-            if th[i] == 0 || th[i] >= t || (i > 0 && th[i] <= th[i - 1]) {
-                return Err(AaError::BadThresholds);
-            }
-            i += 1;
-        }
-        let ids = th.len() + 1;
-        if ids > u16::MAX as usize {
-            return Err(AaError::BadThresholds);
-        }
-        if tables.displacements.len() != 2 * ids * ids {
-            return Err(AaError::BadDisplacements);
-        }
-        let b = tables.bucket_bits;
-        if b == 0 || b > 24 {
-            return Err(AaError::BadBuckets);
-        }
-        let shift = 64 - b;
-        let nb = (t >> shift) as usize + 1;
-        if tables.bucket_base.len() != nb || tables.bucket_thr.len() != nb {
-            return Err(AaError::BadBuckets);
-        }
-        // Every bucket must name the ID at its lower edge and its one
-        // threshold, so the lookup equals counting thresholds ≤ index.
-        let mut k = 0;
-        let mut j = 0;
-        while k < nb {
-            let lo = (k as u64) << shift;
-            while j < th.len() && th[j] <= lo {
-                j += 1;
-            }
-            if tables.bucket_base[k] as usize != j {
-                return Err(AaError::BadBuckets);
-            }
-            let hi = if k + 1 < nb { ((k + 1) as u64) << shift } else { t };
-            let inside = j < th.len() && th[j] < hi;
-            if (inside && tables.bucket_thr[k] != th[j]) || (!inside && tables.bucket_thr[k] != u64::MAX) {
-                return Err(AaError::BadBuckets);
-            }
-            if inside && j + 1 < th.len() && th[j + 1] < hi {
-                return Err(AaError::BadBuckets);
-            }
-            k += 1;
-        }
+        let ids = tables.thresholds.len() + 1;
+        let shift = 64 - tables.bucket_bits;
         let mut margin = 0i64;
         let mut m = 0;
         while m < tables.displacements.len() {
@@ -66,10 +30,6 @@ impl<'a> Aa<'a> {
             }
             m += 1;
         }
-        let steps = match return_steps(t) {
-            Some(s) => s,
-            None => return Err(AaError::NearlyRational { q: 0 }),
-        };
         Ok(Aa { a, t, ids: ids as u16, tables, shift, margin, steps, min_distance: None })
     }
 

@@ -134,9 +134,11 @@ impl<'a> Aa<'a> {
         let ids = self.ids as usize;
         let base = 2 * row as usize * ids;
         let disp = self.tables.displacements.get(base..base + 2 * ids).unwrap_or(&[]);
-        let (lo, hi) = disp.iter().skip(1).step_by(2).fold((i64::MAX, i64::MIN), |(lo, hi), &v| {
-            (lo.min(v as i64), hi.max(v as i64))
-        });
+        let (lo, hi) = disp
+            .iter()
+            .skip(1)
+            .step_by(2)
+            .fold((i64::MAX, i64::MIN), |(lo, hi), &v| (lo.min(v as i64), hi.max(v as i64)));
         ry + hi >= y0 && ry + lo < y1
     }
 
@@ -261,37 +263,4 @@ pub(super) struct Row {
     pub(super) y: i64,
     pub(super) ry: i64,
     pub(super) row: u16,
-}
-
-/// Longest search for the two basic returns; α that needs more is treated
-/// as nearly rational.
-pub(super) const MAX_RETURN: u64 = 1 << 22;
-
-/// The first-return times of a row's set points (x strides of 2, index step
-/// s = 2a ≡ 2t mod 1) to the set range [0, t). By Slater's theorem they take
-/// at most three values: k_a, the first k with {k·s} in [0, t) (a small
-/// forward shift), k_b, the first with {k·s} in (1 − t, 1) (a small backward
-/// shift), and k_a + k_b. The next set point is the smallest of the three
-/// that lands in [0, t).
-pub(super) const fn return_steps(t: u64) -> Option<[(u64, u64); 3]> {
-    let s = t.wrapping_mul(2);
-    let (mut ka, mut kb) = (0u64, 0u64);
-    let mut k = 1u64;
-    let mut off = s;
-    while (ka == 0 || kb == 0) && k <= MAX_RETURN {
-        if ka == 0 && off < t {
-            ka = k;
-        }
-        if kb == 0 && off != 0 && off.wrapping_neg() < t {
-            kb = k;
-        }
-        k += 1;
-        off = off.wrapping_add(s);
-    }
-    if ka == 0 || kb == 0 {
-        return None;
-    }
-    let (a, b) = (s.wrapping_mul(ka), s.wrapping_mul(kb));
-    let (lo, hi) = if ka < kb { ((a, ka), (b, kb)) } else { ((b, kb), (a, ka)) };
-    Some([lo, hi, (a.wrapping_add(b), ka + kb)])
 }

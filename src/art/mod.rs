@@ -86,6 +86,20 @@ pub enum ArtError {
     TooFineForF32,
 }
 
+impl ArtError {
+    /// The error of a table fault ([`crate::check`]).
+    pub(crate) const fn of(f: crate::check::Fault) -> ArtError {
+        use crate::check::Fault;
+        match f {
+            Fault::BadId => ArtError::BadId,
+            Fault::OrderNotPermutation { .. } | Fault::OwnChildNotFirst { .. } | Fault::VisitNotPermutation { .. } => {
+                ArtError::NotPermutation
+            }
+            _ => ArtError::WrongLength,
+        }
+    }
+}
+
 impl core::fmt::Display for ArtError {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.write_str(match self {
@@ -144,16 +158,6 @@ pub struct Art<'a> {
     min_distance: Option<f64>,
 }
 
-/// Whether the 16 nibbles of `o` are a permutation of 0..16.
-pub(super) const fn permutation(o: u64) -> bool {
-    let (mut seen, mut r) = (0u32, 0);
-    while r < 16 {
-        seen |= 1 << ((o >> (4 * r)) & 15);
-        r += 1;
-    }
-    seen == 0xffff
-}
-
 /// The ID of column `x` by the 32×4 table of §5.3 (`[x mod 32][2·T(q−1) +
 /// T(q)]`, q = x/32): two parities and a lookup; 0 for an entry that
 /// names no ID below `n` (combinations that never occur).
@@ -167,21 +171,6 @@ pub(super) fn column_id_in(table: &[u8], n: usize, x: u32) -> usize {
     } else {
         0
     }
-}
-
-/// Checks a 32×4 column-ID table: every entry an ID below `n`, or 255.
-pub(super) const fn column_ids_valid(table: &[u8], n: usize) -> Result<(), ArtError> {
-    if table.len() != 128 {
-        return Err(ArtError::WrongLength);
-    }
-    let mut i = 0;
-    while i < 128 {
-        if table[i] as usize >= n && table[i] != u8::MAX {
-            return Err(ArtError::BadId);
-        }
-        i += 1;
-    }
-    Ok(())
 }
 
 // Unused when no table of this sampler is enabled.

@@ -41,14 +41,12 @@ pub struct MultiClass<'a> {
     pub(super) max_classes: u32,
 }
 
-/// First location slot of K classes: K = 2 starts at 0, then 2, 5, 9, …
-pub(super) const fn multiclass_slot(k: u32) -> usize {
-    (k * (k - 1) / 2 - 1) as usize
-}
+// First location slot of K classes: K = 2 starts at 0, then 2, 5, 9, …
+pub(super) use crate::check::multiclass_slot;
 
 impl<'a> MultiClass<'a> {
     /// Most classes a multi-class table may hold.
-    pub const MAX_CLASSES: u32 = 8;
+    pub const MAX_CLASSES: u32 = crate::check::MAX_CLASSES;
 
     /// The tables of `table-gen art-multiclass`: the 32×4 column-ID table of
     /// `ids` IDs per axis, and `locations` (`[pair][slot][x, y]`, the K
@@ -59,14 +57,8 @@ impl<'a> MultiClass<'a> {
         max_classes: u32,
         locations: &'a [u16],
     ) -> Result<MultiClass<'a>, ArtError> {
-        if ids == 0 || ids > 255 || max_classes < 2 || max_classes > Self::MAX_CLASSES {
-            return Err(ArtError::WrongLength);
-        }
-        if let Err(e) = column_ids_valid(column_ids, ids) {
-            return Err(e);
-        }
-        if locations.len() != ids * ids * multiclass_slot(max_classes + 1) * 2 {
-            return Err(ArtError::WrongLength);
+        if let Err(f) = crate::check::art_multiclass(column_ids, ids, max_classes, locations.len()) {
+            return Err(ArtError::of(f));
         }
         Ok(MultiClass { column_ids, loc: locations, n: ids, max_classes })
     }

@@ -6,7 +6,7 @@ use super::*;
 /// (m − 1 for 4×4 subdivision; 16 is the next octave).
 pub const POSTOPT_COUNTS: u32 = 15;
 /// Locations per ID pair of a post-optimised table: 1 + 2 + … + 15.
-pub(super) const POSTOPT_SLOTS: usize = 120;
+pub(super) use crate::check::POSTOPT_SLOTS;
 
 /// Post-optimised ART (thesis §5.6.2), for a density known in advance:
 /// every ID pair has its own k sample locations for each count k of 1…15
@@ -43,8 +43,8 @@ impl<'a> PostOpt<'a> {
     /// The post-optimised locations `locations` (`[pair][120][x, y]`, as
     /// `table-gen art-postopt` writes them) of the tile set `art`.
     pub const fn new(art: Art<'a>, locations: &'a [u16]) -> Result<PostOpt<'a>, ArtError> {
-        if locations.len() != art.n * art.n * POSTOPT_SLOTS * 2 {
-            return Err(ArtError::WrongLength);
+        if let Err(f) = crate::check::art_postopt(art.n, locations.len()) {
+            return Err(ArtError::of(f));
         }
         Ok(PostOpt { art, loc: locations })
     }

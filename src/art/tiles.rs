@@ -5,53 +5,10 @@ use super::*;
 impl<'a> Art<'a> {
     /// Checks and wraps the tables.
     pub const fn new(t: ArtTables<'a>) -> Result<Art<'a>, ArtError> {
-        let n = t.kids.len() / SUB as usize;
-        if n == 0 || n > 255 || t.kids.len() != SUB as usize * n || t.column_ids.len() != 128 {
-            return Err(ArtError::WrongLength);
-        }
-        let levels = t.visit.len() / (n * n);
-        if t.points.len() != 2 * n * n || t.order.len() != n * n || t.visit.len() != levels * n * n {
-            return Err(ArtError::WrongLength);
-        }
-        if levels > MAX_VISIT {
-            return Err(ArtError::WrongLength);
-        }
-        let mut i = 0;
-        while i < t.kids.len() {
-            if t.kids[i] as usize >= n {
-                return Err(ArtError::BadId);
-            }
-            i += 1;
-        }
-        if t.torus_ids.is_empty() {
-            return Err(ArtError::WrongLength);
-        }
-        i = 0;
-        while i < t.torus_ids.len() {
-            if t.torus_ids[i] as usize >= n {
-                return Err(ArtError::BadId);
-            }
-            i += 1;
-        }
-        if let Err(e) = column_ids_valid(t.column_ids, n) {
-            return Err(e);
-        }
-        let mut p = 0;
-        while p < n * n {
-            let o = t.order[p];
-            let own = ((t.points[2 * p + 1] >> 30) << 2) | (t.points[2 * p] >> 30);
-            if !permutation(o) || (o & 15) as u32 != own {
-                return Err(ArtError::NotPermutation);
-            }
-            p += 1;
-        }
-        p = 0;
-        while p < t.visit.len() {
-            if !permutation(t.visit[p]) {
-                return Err(ArtError::NotPermutation);
-            }
-            p += 1;
-        }
+        let (n, levels) = match crate::check::art(t.column_ids, t.torus_ids, t.kids, t.points, t.order, t.visit) {
+            Ok(v) => v,
+            Err(f) => return Err(ArtError::of(f)),
+        };
         Ok(Art { t, n, levels, min_distance: None })
     }
 

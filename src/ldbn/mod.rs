@@ -67,6 +67,19 @@ pub enum LdbnError {
     TooFineForF32,
 }
 
+impl LdbnError {
+    /// The error of a table fault ([`crate::check`]).
+    pub(crate) const fn of(f: crate::check::Fault) -> LdbnError {
+        use crate::check::Fault;
+        match f {
+            Fault::NotPowerOfTwo => LdbnError::NotPowerOfTwo,
+            Fault::ChunkTooLarge => LdbnError::ChunkTooLarge,
+            Fault::NotPermutation { .. } => LdbnError::NotPermutation,
+            _ => LdbnError::WrongLength,
+        }
+    }
+}
+
 impl core::fmt::Display for LdbnError {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.write_str(match self {
@@ -243,13 +256,16 @@ pub struct Ldbn<'a> {
 #[allow(unused_macros)]
 macro_rules! ldbn_from_tables {
     ($t:ident) => {
-        // Shipped tables use m ≤ 16, one byte per stratum (build.rs checks),
-        // reversed at compile time for the hot path.
+        // Shipped tables use m ≤ 16, one byte per stratum, reversed at
+        // compile time for the hot path; build.rs made the same check.
         {
             const REVERSED: [u8; $t::ENTRIES.len()] = reverse_nibbles(&$t::ENTRIES);
-            match Ldbn::new(Entries::Reversed(&REVERSED), $t::T as u32, $t::M as u32) {
-                Ok(l) => Ok(Ldbn { min_distance: Some($t::MIN_DISTANCE), ..l }),
-                Err(e) => Err(e),
+            match crate::check::ldbn_nibbles(&$t::ENTRIES, $t::T as u32, $t::M as u32) {
+                Err(f) => Err(LdbnError::of(f)),
+                Ok(()) => match Ldbn::new(Entries::Reversed(&REVERSED), $t::T as u32, $t::M as u32) {
+                    Ok(l) => Ok(Ldbn { min_distance: Some($t::MIN_DISTANCE), ..l }),
+                    Err(e) => Err(e),
+                },
             }
         }
     };

@@ -19,18 +19,12 @@ impl<'a> Ldbn<'a> {
     /// assert_eq!(Ldbn::new(Entries::Nibbles(&table), 3, 2).err(), Some(LdbnError::NotPowerOfTwo));
     /// ```
     pub const fn new(entries: Entries<'a>, t: u32, m: u32) -> Result<Ldbn<'a>, LdbnError> {
-        if !t.is_power_of_two() || !m.is_power_of_two() {
-            return Err(LdbnError::NotPowerOfTwo);
-        }
         let limit = match entries {
             Entries::Nibbles(_) | Entries::Reversed(_) => 16,
             Entries::Bytes(_) => 256,
         };
-        if m > t || m > limit {
-            return Err(LdbnError::ChunkTooLarge);
-        }
-        if entries.len() as u64 != t as u64 * t as u64 {
-            return Err(LdbnError::WrongLength);
+        if let Err(f) = crate::check::ldbn_shape(entries.len(), t, m, limit) {
+            return Err(LdbnError::of(f));
         }
         Ok(Ldbn { entries, t_log2: t.trailing_zeros(), m_log2: m.trailing_zeros(), min_distance: None })
     }

@@ -12,7 +12,7 @@ pub const fn params(aa: &Aa<'_>) -> GpuAaParams {
         bucket_shift: aa.shift - 32,
         ids: aa.ids as u32,
         displacements_at: 3 * aa.tables.bucket_base.len() as u32,
-        // The strides are at most 2·MAX_RETURN = 2²³.
+        // The strides are at most 2·MAX_RETURN = 2²³ (`crate::check`).
         steps: [step(aa.steps[0]), step(aa.steps[1]), step(aa.steps[2])],
     }
 }
