@@ -88,50 +88,91 @@ impl<'a> Art<'a> {
         if depth >= MAX_DEPTH || step >= n {
             return;
         }
-        let pair = ids[1] * self.n + ids[0];
-        let order = self.t.order.get(pair).copied().unwrap_or(0);
-        let shift = 30 - 2 * depth;
-        let d = 2 * (depth + 1);
-        // The four child columns and rows, and their origins, once per
-        // cell rather than once per sample.
-        let kid = |id: usize, c: usize| self.t.kids.get(4 * id + c).copied().unwrap_or(0) as usize;
-        let kc: [usize; 4] = core::array::from_fn(|c| kid(ids[0], c));
-        let kr: [usize; 4] = core::array::from_fn(|c| kid(ids[1], c));
-        let rows: [usize; 4] = core::array::from_fn(|c| kr[c] * self.n);
-        let px: [u32; 4] = core::array::from_fn(|c| pos[0] | ((c as u32) << shift));
-        let py: [u32; 4] = core::array::from_fn(|c| pos[1] | ((c as u32) << shift));
-        let mut o = order;
-        for &idx in &base[1..] {
-            o >>= 4;
-            let (gx, gy) = (o as usize & 3, (o as usize >> 2) & 3);
-            let Some(slot) = out.get_mut(idx as usize) else { continue };
-            let p = self.point(rows[gy] + kc[gx]);
-            *slot = [crate::parts::to_f32(px[gx] | (p[0] >> d)), crate::parts::to_f32(py[gy] | (p[1] >> d))];
-        }
+        let cell = self.cell(ids, pos, depth);
+        self.write_children(&cell, |j| base[j], out);
         if step << 4 >= n || depth + 1 >= MAX_DEPTH {
             return;
         }
         // A child's bases: 16^(depth+1)·j, plus the cell's place scaled
-        // up a digit, plus the child's rank in step j's visit order.
+        // up a digit, plus the child's rank in step j's visit order (each
+        // order inverted once, not searched per child).
+        let pair = ids[1] * self.n + ids[0];
         let up: [u32; 16] = core::array::from_fn(|j| (base[j] as u64 + 15 * j as u64 * step) as u32);
-        let words: [u64; 16] = core::array::from_fn(|j| if j == 0 { 0 } else { self.visit_order(j as u32, pair) });
+        // rank[c][j]: child c's rank in step j's order, a child's 16
+        // contiguous.
+        let mut rank = [[0u8; 16]; 16];
+        for j in 1..16 {
+            let w = self.visit_order(j as u32, pair);
+            for v in 0..16u8 {
+                rank[(w >> (4 * v)) as usize & 15][j] = v;
+            }
+        }
         let s = 4 * depth;
-        for c in 0..16u32 {
-            let child: [u32; 16] =
-                core::array::from_fn(|j| up[j].wrapping_add(if j == 0 { 0 } else { rank_of(words[j], c) << s }));
-            let kpos = [px[(c % SUB) as usize], py[(c / SUB) as usize]];
-            self.fill_cell([kc[(c % SUB) as usize], kr[(c / SUB) as usize]], kpos, depth + 1, &child, out);
+        // Children whose own children lie past the buffer are written here,
+        // not by a call each.
+        let last = step << 8 >= n || depth + 2 >= MAX_DEPTH;
+        for c in 0..16usize {
+            let child = |j: usize| up[j].wrapping_add((rank[c][j] as u32) << s);
+            let (gx, gy) = (c & 3, c >> 2);
+            let (kids, kpos) = ([cell.kc[gx], cell.kr[gy]], [cell.px[gx], cell.py[gy]]);
+            if last {
+                let k = self.cell(kids, kpos, depth + 1);
+                self.write_children(&k, child, out);
+            } else {
+                self.fill_cell(kids, kpos, depth + 1, &core::array::from_fn(child), out);
+            }
+        }
+    }
+
+    /// A cell's child columns and rows, and their origins, found once per
+    /// cell rather than once per sample.
+    #[inline(always)]
+    fn cell(&self, ids: [usize; 2], pos: [u32; 2], depth: u32) -> Cell {
+        // An ID's four child IDs in one read.
+        let kids = |id: usize| match self.t.kids.get(4 * id..4 * id + 4) {
+            Some(&[a, b, c, d]) => [a as usize, b as usize, c as usize, d as usize],
+            _ => [0; 4],
+        };
+        let kr = kids(ids[1]);
+        let shift = 30 - 2 * depth;
+        Cell {
+            order: self.t.order.get(ids[1] * self.n + ids[0]).copied().unwrap_or(0),
+            kc: kids(ids[0]),
+            kr,
+            rows: core::array::from_fn(|c| kr[c] * self.n),
+            px: core::array::from_fn(|c| pos[0] | ((c as u32) << shift)),
+            py: core::array::from_fn(|c| pos[1] | ((c as u32) << shift)),
+            d: 2 * (depth + 1),
+        }
+    }
+
+    /// Writes a cell's rank-j children's points (j = 1..15) at `base(j)`.
+    #[inline(always)]
+    fn write_children(&self, cell: &Cell, base: impl Fn(usize) -> u32, out: &mut [[f32; 2]]) {
+        let mut o = cell.order;
+        for j in 1..16 {
+            let idx = base(j);
+            o >>= 4;
+            let (gx, gy) = (o as usize & 3, (o as usize >> 2) & 3);
+            let Some(slot) = out.get_mut(idx as usize) else { continue };
+            let p = self.point(cell.rows[gy] + cell.kc[gx]);
+            *slot = [
+                crate::parts::to_f32(cell.px[gx] | (p[0] >> cell.d)),
+                crate::parts::to_f32(cell.py[gy] | (p[1] >> cell.d)),
+            ];
         }
     }
 }
 
-/// The place of nibble `c` in `word`, a permutation of 0..16 packed as 16
-/// nibbles: the lowest zero nibble of word ⊕ c·0x1111…, by the SWAR test
-/// (exact for the lowest; a permutation holds c once).
-#[inline(always)]
-fn rank_of(word: u64, c: u32) -> u32 {
-    const ONES: u64 = 0x1111_1111_1111_1111;
-    let x = word ^ (ONES * (c as u64 & 15));
-    let zero = x.wrapping_sub(ONES) & !x & (ONES << 3);
-    (zero.trailing_zeros() / 4) & 15
+/// One cell of the progressive walk: its child order, its children's
+/// column and row IDs (and row IDs times N), their origins, and the shift
+/// that places a child's point inside it.
+struct Cell {
+    order: u64,
+    kc: [usize; 4],
+    kr: [usize; 4],
+    rows: [usize; 4],
+    px: [u32; 4],
+    py: [u32; 4],
+    d: u32,
 }
