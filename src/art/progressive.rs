@@ -101,6 +101,7 @@ impl<'a> Art<'a> {
         // rank[c][j]: child c's rank in step j's order, a child's 16
         // contiguous.
         let mut rank = [[0u8; 16]; 16];
+        #[allow(clippy::needless_range_loop)] // j picks the order and the column it fills
         for j in 1..16 {
             let w = self.visit_order(j as u32, pair);
             for v in 0..16u8 {
@@ -111,8 +112,8 @@ impl<'a> Art<'a> {
         // Children whose own children lie past the buffer are written here,
         // not by a call each.
         let last = step << 8 >= n || depth + 2 >= MAX_DEPTH;
-        for c in 0..16usize {
-            let child = |j: usize| up[j].wrapping_add((rank[c][j] as u32) << s);
+        for (c, r) in rank.iter().enumerate() {
+            let child = |j: usize| up[j].wrapping_add((r[j] as u32) << s);
             let (gx, gy) = (c & 3, c >> 2);
             let (kids, kpos) = ([cell.kc[gx], cell.kr[gy]], [cell.px[gx], cell.py[gy]]);
             if last {
