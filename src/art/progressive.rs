@@ -143,7 +143,7 @@ impl<'a> Art<'a> {
             rows: core::array::from_fn(|c| kr[c] * self.n),
             px: core::array::from_fn(|c| pos[0] | ((c as u32) << shift)),
             py: core::array::from_fn(|c| pos[1] | ((c as u32) << shift)),
-            d: 2 * (depth + 1),
+            d: 2 * (depth + 1) + 8,
         }
     }
 
@@ -157,17 +157,22 @@ impl<'a> Art<'a> {
             let (gx, gy) = (o as usize & 3, (o as usize >> 2) & 3);
             let Some(slot) = out.get_mut(idx as usize) else { continue };
             let p = self.point(cell.rows[gy] + cell.kc[gx]);
+            // An origin's low 8 bits are zero (depth < 12), so the f32 of
+            // origin | p >> d is the origin's 24 bits | p >> (d + 8).
             *slot = [
-                crate::parts::to_f32(cell.px[gx] | (p[0] >> cell.d)),
-                crate::parts::to_f32(cell.py[gy] | (p[1] >> cell.d)),
+                ((cell.px[gx] >> 8) | (p[0] >> cell.d)) as f32 * F32_UNIT,
+                ((cell.py[gy] >> 8) | (p[1] >> cell.d)) as f32 * F32_UNIT,
             ];
         }
     }
 }
 
+/// 2⁻²⁴: a 24-bit fixed point as f32 ([`crate::parts::to_f32`]'s scale).
+const F32_UNIT: f32 = 1.0 / 16_777_216.0;
+
 /// One cell of the progressive walk: its child order, its children's
 /// column and row IDs (and row IDs times N), their origins, and the shift
-/// that places a child's point inside it.
+/// that places a child's point inside it at 24 bits.
 struct Cell {
     order: u64,
     kc: [usize; 4],
