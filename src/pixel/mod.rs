@@ -4,8 +4,10 @@
 //!
 //! * **Between pixels, sample 0 is LDBN.** Sample 0 of every pixel is the
 //!   LDBN point of that pixel's stratum in a W×H window at a seeded random
-//!   origin: at 1 spp the image's samples are one low-discrepancy
-//!   blue-noise set, so the error is blue noise.
+//!   origin: at 1 spp the image's sample positions are one low-discrepancy
+//!   blue-noise set. The *error image* is not blue noise in screen space
+//!   (measured by `table-gen screen-error`: at 1 spp its blurred error is
+//!   above white noise's; docs/pixel.md).
 //! * **Inside a pixel, every power-of-two prefix is stratified.** With L
 //!   levels (4^L ≥ spp), sample i lies in sub-cell (t ⊕ a(i)) of the
 //!   2^L × 2^L grid of the pixel, where t is sample 0's sub-cell and a(i)

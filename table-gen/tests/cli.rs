@@ -398,3 +398,32 @@ fn unwritable_outputs_and_endless_inputs_are_refused_at_once() {
         refused(&["eval", "/dev/zero"]);
     }
 }
+
+/// `screen-error` refuses sizes, counts and edge numbers outside its
+/// ranges, and on a small image ranks the samplers as the measure should:
+/// ZSobol's error is blue in screen space (blur2 well below white noise's
+/// at 1 spp), and more samples lower every sampler's RMSE.
+#[test]
+fn screen_error_refuses_bad_input_and_ranks_zsobol_blue() {
+    for v in ABSURD {
+        refused(&["screen-error", "--size", v]);
+        refused(&["screen-error", "--spp", v]);
+        refused(&["screen-error", "--edges", v]);
+    }
+    refused(&["screen-error", "--spp", "3"]);
+    refused(&["screen-error", "--spp", "8192"]);
+    refused(&["screen-error", "--size", "4"]);
+    let r = run(&["screen-error", "--size", "64", "--spp", "1,16", "--edges", "6"], Duration::from_secs(60));
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    let row = |name: &str| -> Vec<f64> {
+        let line = r.stdout.lines().find(|l| l.starts_with(&format!("| {name} |"))).unwrap();
+        line.split('|').filter_map(|c| c.trim().parse::<f64>().ok()).collect()
+    };
+    let (white, z) = (row("white noise"), row("ZSobol"));
+    assert_eq!(white.len(), 4, "{}", r.stdout);
+    assert!(z[0] < 0.75 * white[0], "ZSobol blur2 {} against white {}", z[0], white[0]);
+    for name in ["white noise", "Owen-Sobol per pixel", "ZSobol", "bluegrid PixelSampler"] {
+        let v = row(name);
+        assert!(v[3] < v[1], "{name}: RMSE at 16 spp {} not below 1 spp {}", v[3], v[1]);
+    }
+}

@@ -12,6 +12,7 @@ pub mod mesh;
 pub mod peers;
 pub mod plot;
 pub mod pointset;
+pub mod screen;
 pub mod spatial;
 pub mod spectrum;
 pub mod strat;

@@ -14,6 +14,7 @@ pub mod points;
 pub mod pushpull;
 pub mod report;
 pub mod scatter;
+pub mod screen_error;
 pub mod tables;
 
 use clap::{Parser, Subcommand};
@@ -36,6 +37,8 @@ enum Command {
     Scatter(scatter::ScatterArgs),
     /// A renderer's pixel samples, `x y` per line in image-plane coordinates.
     Pixels(pixels::PixelsArgs),
+    /// A pixel sampler's screen-space error beside its peers (blur2, RMSE).
+    ScreenError(screen_error::ScreenErrorArgs),
     /// The names the other subcommands take (samplers, profiles, GPU paths).
     List(list::ListArgs),
     /// The WGSL module of a sampler: LDBN, ART or AA (validated with naga).
@@ -82,6 +85,7 @@ pub fn run<I: IntoIterator<Item = T>, T: Into<OsString> + Clone>(args: I) -> Res
         Some(Command::Points(a)) => points::run(a),
         Some(Command::Scatter(a)) => scatter::run(a),
         Some(Command::Pixels(a)) => pixels::run(a),
+        Some(Command::ScreenError(a)) => screen_error::run(a),
         Some(Command::List(a)) => list::run(a),
         Some(Command::Wgsl(a)) => gpu::wgsl(a),
         Some(Command::GpuPoints(a)) => gpu::gpu_points(a),

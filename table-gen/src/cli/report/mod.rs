@@ -179,7 +179,7 @@ pub fn markdown(rows: &[Row], opts: &ReportOptions) -> String {
 pub fn run(opts: &ReportOptions, show_progress: bool) -> Result<PathBuf, String> {
     std::fs::create_dir_all(&opts.out).map_err(|e| format!("{}: {e}", opts.out.display()))?;
     let names = samplers::names();
-    let sections = 6u64;
+    let sections = 7u64;
     let bar = if show_progress { ProgressBar::new(sections) } else { ProgressBar::hidden() };
     bar.set_style(
         ProgressStyle::with_template("section {pos}/{len} {msg} [{elapsed}]")
@@ -295,6 +295,10 @@ pub fn run(opts: &ReportOptions, show_progress: bool) -> Result<PathBuf, String>
             Some(&opts.out.join("art-multiclass-classes.png")),
         )?;
     section("ART study", &mut t);
+
+    bar.set_message("pixel sampler: screen-space error");
+    let screen = super::screen_error::report_markdown(&opts.out, opts.seed.max(1), opts.full)?;
+    section("pixel sampler screen error", &mut t);
     bar.finish_and_clear();
 
     let path = opts.out.join("report.md");
@@ -314,7 +318,7 @@ pub fn run(opts: &ReportOptions, show_progress: bool) -> Result<PathBuf, String>
         let _ = writeln!(tail, "| {name} | {secs:.1} |");
     }
     let _ = writeln!(tail, "| total | {:.1} |", started.elapsed().as_secs_f64());
-    write(&path, &(head + &pushpull_markdown(&table, &scaling, opts.n) + &ldbn + &aa + &art + &tail))?;
+    write(&path, &(head + &pushpull_markdown(&table, &scaling, opts.n) + &ldbn + &aa + &art + &screen + &tail))?;
     Ok(path)
 }
 

@@ -1,0 +1,182 @@
+//! `table-gen screen-error [--size N] [--spp 1,4,16,64] [--edges E]
+//! [--seed S]`: the screen-space error of bluegrid's pixel sampler beside
+//! its peers (white noise, Owen-Sobol per pixel, ZSobol), the measure a
+//! renderer sees: blur2 (the error image's RMS after a σ = 2 px Gaussian)
+//! and the per-pixel RMSE, each the mean over E random edges.
+
+use super::in_range;
+use crate::analysis::screen::{screen_error, Bluegrid, Edge, OwenSobolPerPixel, PixelSamples, White, ZSobol};
+use bluegrid::ldbn::BALANCED;
+use bluegrid::pixel::PixelSampler;
+
+/// Arguments of `table-gen screen-error`.
+#[derive(clap::Args)]
+pub struct ScreenErrorArgs {
+    /// Image side in pixels (8..=1024).
+    #[arg(long, default_value_t = 128)]
+    size: u32,
+    /// Samples per pixel, powers of two in 1..=4096, comma-separated.
+    #[arg(long, value_delimiter = ',', default_values_t = [1u32, 4, 16, 64])]
+    spp: Vec<u32>,
+    /// Random edges (integrands) averaged over (1..=1000).
+    #[arg(long, default_value_t = 24)]
+    edges: usize,
+    /// Seed of the edges and of every sampler.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+}
+
+/// One table row: a sampler's blur2 and RMSE at each count.
+pub struct Row {
+    /// The sampler's name.
+    pub name: String,
+    /// (blur2, RMSE) per count.
+    pub at: Vec<(f64, f64)>,
+}
+
+/// The measured rows, white noise first, for `spp` counts.
+pub fn measure(size: u32, spp: &[u32], edges: usize, seed: u64) -> Result<Vec<Row>, String> {
+    in_range("size", size, 8, 1024)?;
+    in_range("edges", edges, 1, 1000)?;
+    if spp.is_empty() {
+        return Err("--spp needs at least one count".into());
+    }
+    for &s in spp {
+        in_range("spp", s, 1, 4096)?;
+        if !s.is_power_of_two() {
+            return Err(format!("--spp {s} is not a power of two (ZSobol needs one)"));
+        }
+    }
+    let grid = [size, size];
+    let e = Edge::random(edges, seed);
+    let names = ["white noise", "Owen-Sobol per pixel", "ZSobol", "bluegrid PixelSampler"];
+    let mut rows: Vec<Row> = names.iter().map(|n| Row { name: n.to_string(), at: Vec::new() }).collect();
+    for &s in spp {
+        let pixel = PixelSampler::new(&BALANCED, grid, s, seed).map_err(|e| e.to_string())?;
+        let samplers: [&dyn PixelSamples; 4] =
+            [&White { seed }, &OwenSobolPerPixel { seed }, &ZSobol::new(grid, s, seed), &Bluegrid { sampler: pixel }];
+        for (row, sampler) in rows.iter_mut().zip(samplers) {
+            let m = screen_error(sampler, grid, s, &e);
+            row.at.push((m.blur2, m.rmse));
+        }
+    }
+    Ok(rows)
+}
+
+/// The rows as a Markdown table: blur2 and RMSE per count.
+pub fn table(rows: &[Row], spp: &[u32]) -> String {
+    let mut out = String::from("| sampler |");
+    for s in spp {
+        out.push_str(&format!(" blur2 {s} spp | RMSE {s} spp |"));
+    }
+    out.push_str("\n|---|");
+    out.push_str(&"---:|---:|".repeat(spp.len()));
+    out.push('\n');
+    for r in rows {
+        out.push_str(&format!("| {} |", r.name));
+        for (b, e) in &r.at {
+            out.push_str(&format!(" {b:.4} | {e:.4} |"));
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// Prints the table.
+pub fn run(a: ScreenErrorArgs) -> Result<(), String> {
+    let rows = measure(a.size, &a.spp, a.edges, a.seed)?;
+    println!(
+        "{}x{} pixels, {} random edges, blur2 = RMS of the error after a Gaussian of 2 px (reflected border)\n",
+        a.size, a.size, a.edges
+    );
+    print!("{}", table(&rows, &a.spp));
+    Ok(())
+}
+
+/// The report's section: the table at 1, 4 and 16 spp (and 64 with
+/// `full`), the error images of one edge and the error's radial spectra,
+/// written into `out`.
+pub fn report_markdown(out: &std::path::Path, seed: u64, full: bool) -> Result<String, String> {
+    use crate::analysis::chart::{lines_png, Series};
+    use crate::analysis::screen::{error_image, error_images_png, radial_power, rms, GridLabels};
+    let (size, edges) = (128u32, if full { 24 } else { 8 });
+    let spp: Vec<u32> = if full { vec![1, 4, 16, 64] } else { vec![1, 4, 16] };
+    let rows = measure(size, &spp, edges, seed)?;
+    let grid = [size, size];
+    let shown = [1u32, 4, 16];
+    let e = Edge::random(edges, seed);
+    let mut images: Vec<Vec<Vec<f64>>> = vec![Vec::new(); rows.len()];
+    let mut spectra: Vec<Vec<Vec<f64>>> = vec![Vec::new(); rows.len()];
+    for &s in &shown {
+        let pixel = PixelSampler::new(&BALANCED, grid, s, seed).map_err(|e| e.to_string())?;
+        let samplers: [&dyn PixelSamples; 4] =
+            [&White { seed }, &OwenSobolPerPixel { seed }, &ZSobol::new(grid, s, seed), &Bluegrid { sampler: pixel }];
+        for (k, sampler) in samplers.iter().enumerate() {
+            let imgs: Vec<Vec<f64>> = e.iter().map(|edge| error_image(*sampler, grid, s, edge)).collect();
+            let mut mean = vec![0.0; size as usize / 2 + 1];
+            for img in &imgs {
+                for (m, p) in mean.iter_mut().zip(radial_power(img, size as usize)) {
+                    *m += p / imgs.len() as f64;
+                }
+            }
+            images[k].push(imgs[0].clone());
+            spectra[k].push(mean);
+        }
+    }
+    let names: Vec<String> = rows.iter().map(|r| r.name.clone()).collect();
+    // Each column's grey scale: ±2 white-noise RMSEs of that count.
+    let white_rmse: Vec<f64> = (0..shown.len()).map(|c| rms(&images[0][c])).collect();
+    let scaled: Vec<Vec<Vec<f64>>> = images
+        .iter()
+        .map(|row| row.iter().zip(&white_rmse).map(|(img, w)| img.iter().map(|v| v / w).collect()).collect())
+        .collect();
+    let img_png = out.join("screen-error.png");
+    let labels = GridLabels {
+        title: "Error images: estimate minus truth of one edge integrand, 128x128 pixels",
+        note: "Mid grey: no error; black and white: -2 and +2 white-noise RMSEs of that sample count.",
+        rows: &names,
+        spp: &shown,
+    };
+    error_images_png(&img_png, &labels, &scaled, size as usize, 2.0)?;
+    let mut pngs = Vec::new();
+    for (c, s) in shown.iter().enumerate().take(2) {
+        let white_mean = {
+            let w = &spectra[0][c];
+            w[1..].iter().filter(|v| v.is_finite()).sum::<f64>() / (w.len() - 1) as f64
+        };
+        let series: Vec<Series<'_>> = names
+            .iter()
+            .enumerate()
+            .map(|(k, n)| Series {
+                name: n,
+                points: spectra[k][c].iter().enumerate().skip(1).map(|(r, p)| (r as f64, p / white_mean)).collect(),
+                dashed: k == 0,
+            })
+            .collect();
+        let png = out.join(format!("screen-error-spectrum-{s}spp.png"));
+        lines_png(
+            &png,
+            &format!("Radial power of the error image at {s} spp, mean of {edges} edges"),
+            ["frequency (cycles per 128 pixels)", "power / white noise's mean power"],
+            "Blue noise in screen space: little power at low frequencies (left), where a blur keeps it.",
+            &series,
+        )?;
+        pngs.push(png);
+    }
+    let file = |p: &std::path::Path| p.file_name().and_then(|f| f.to_str()).unwrap_or_default().to_string();
+    Ok(format!(
+        "\n## Pixel sampler: screen-space error (Heitz & Belcour 2019's test)\n\n\
+         Every pixel of a 128×128 image estimates the same integrand, a random edge over its [0, 1)², from its \
+         own samples (pair 0). blur2 is the RMS of the error image after a Gaussian of σ = 2 px (reflected \
+         border), what the eye sees from a distance; RMSE is per pixel. Means over {edges} edges \
+         (`table-gen screen-error` runs 24 and any count). White noise's blur2 is its RMSE × 0.141; below \
+         that the error is blue in screen space. ZSobol is pbrt-v4's `ZSobolSampler` (Ahmed & Wonka 2020), \
+         built in table-gen. The issue's anchors on its own harness: Heitz et al. 2019 at 1 and 4 spp \
+         0.0203 and 0.0083, ZSobol at 16 and 64 spp 0.0030 and 0.0011.\n\n{}\n\
+         ![error images]({})\n\n![spectrum at 1 spp]({})\n\n![spectrum at 4 spp]({})\n",
+        table(&rows, &spp),
+        file(&img_png),
+        file(&pngs[0]),
+        file(&pngs[1]),
+    ))
+}
