@@ -439,6 +439,50 @@ impl PixelSamples for Bluegrid<'_> {
     }
 }
 
+/// An experiment: ZSobol's scrambled index read as a stratum of an LDBN
+/// window instead of a Sobol' point (the index's base-4 digits, lowest
+/// first, as the stratum's bits from the top, so every aligned block of
+/// 4^k indices holds one stratum of each cell of the 2^k × 2^k grid).
+/// Measured worse than ZSobol at every count: a pixel's samples share the
+/// index bits below theirs, so they sit at one offset in their coarse
+/// cells, a shifted grid (Sobol's higher bits move them; LDBN's do not).
+pub struct ZLdbn {
+    /// The Morton ordering and its digit permutations.
+    pub z: ZSobol,
+    /// The LDBN window, 2^digits strata a side.
+    pub window: bluegrid::ldbn::Window,
+}
+
+impl ZLdbn {
+    /// For a grid of `size` at `spp` (a power of four) samples per pixel.
+    pub fn new(size: [u32; 2], spp: u32, seed: u64) -> Result<ZLdbn, String> {
+        let z = ZSobol::new(size, spp, seed);
+        let side = 1u32.checked_shl(z.digits).ok_or("too many digits")?;
+        let window = bluegrid::ldbn::Window::random(seed, [side, side]).map_err(|e| e.to_string())?;
+        Ok(ZLdbn { z, window })
+    }
+}
+
+impl PixelSamples for ZLdbn {
+    fn name(&self) -> String {
+        "experiment: Z-order over LDBN".into()
+    }
+    fn sample(&self, pixel: [u32; 2], index: u32) -> [f64; 2] {
+        let s = self.z.index(pixel, index, 2);
+        let m = self.z.digits;
+        let (mut i, mut j) = (0u32, 0u32);
+        for k in 0..m {
+            let d = (s >> (2 * k)) & 3;
+            i |= ((d & 1) as u32) << (m - 1 - k);
+            j |= ((d >> 1) as u32) << (m - 1 - k);
+        }
+        let side = f64::from(1u32 << m);
+        let p = bluegrid::ldbn::BALANCED.point_f64(&self.window, i, j);
+        // The point in the unit square (its stratum's place included).
+        [p[0], p[1]].map(|v| v.min(1.0 - 1.0 / side / 4_294_967_296.0))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -5,7 +5,7 @@
 //! and the per-pixel RMSE, each the mean over E random edges.
 
 use super::in_range;
-use crate::analysis::screen::{screen_error, Bluegrid, Edge, OwenSobolPerPixel, PixelSamples, White, ZSobol};
+use crate::analysis::screen::{screen_error, Bluegrid, Edge, OwenSobolPerPixel, PixelSamples, White, ZLdbn, ZSobol};
 use bluegrid::ldbn::BALANCED;
 use bluegrid::pixel::PixelSampler;
 
@@ -49,12 +49,19 @@ pub fn measure(size: u32, spp: &[u32], edges: usize, seed: u64) -> Result<Vec<Ro
     }
     let grid = [size, size];
     let e = Edge::random(edges, seed);
-    let names = ["white noise", "Owen-Sobol per pixel", "ZSobol", "bluegrid PixelSampler"];
+    let names =
+        ["white noise", "Owen-Sobol per pixel", "ZSobol", "bluegrid PixelSampler", "experiment: Z-order over LDBN"];
     let mut rows: Vec<Row> = names.iter().map(|n| Row { name: n.to_string(), at: Vec::new() }).collect();
     for &s in spp {
         let pixel = PixelSampler::new(&BALANCED, grid, s, seed).map_err(|e| e.to_string())?;
-        let samplers: [&dyn PixelSamples; 4] =
-            [&White { seed }, &OwenSobolPerPixel { seed }, &ZSobol::new(grid, s, seed), &Bluegrid { sampler: pixel }];
+        let zl = ZLdbn::new(grid, s, seed)?;
+        let samplers: [&dyn PixelSamples; 5] = [
+            &White { seed },
+            &OwenSobolPerPixel { seed },
+            &ZSobol::new(grid, s, seed),
+            &Bluegrid { sampler: pixel },
+            &zl,
+        ];
         for (row, sampler) in rows.iter_mut().zip(samplers) {
             let m = screen_error(sampler, grid, s, &e);
             row.at.push((m.blur2, m.rmse));
@@ -123,7 +130,8 @@ pub fn report_markdown(out: &std::path::Path, seed: u64, full: bool) -> Result<S
             spectra[k].push(mean);
         }
     }
-    let names: Vec<String> = rows.iter().map(|r| r.name.clone()).collect();
+    // The pictures show the four samplers, not the experiment.
+    let names: Vec<String> = rows.iter().take(4).map(|r| r.name.clone()).collect();
     // Each column's grey scale: ±2 white-noise RMSEs of that count.
     let white_rmse: Vec<f64> = (0..shown.len()).map(|c| rms(&images[0][c])).collect();
     let scaled: Vec<Vec<Vec<f64>>> = images
