@@ -265,12 +265,8 @@ pub fn error_images_png(
     root.present().map_err(|e| err(&e))
 }
 
-/// 64-bit mixer (splitmix64's finaliser).
-fn mix(mut v: u64) -> u64 {
-    v = (v ^ (v >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    v = (v ^ (v >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    v ^ (v >> 31)
-}
+/// 64-bit mixer: bluegrid's splitmix64 step.
+use bluegrid::parts::splitmix64 as mix;
 
 /// Independent uniform samples per pixel and index.
 pub struct White {
