@@ -71,7 +71,10 @@ pub fn check_ldbn(table: &Table) -> Result<(), String> {
     if a.elem != ElemType::U8 {
         return Err(format!("`entries` must hold u8, found {}", a.elem.rust_name()));
     }
-    check::ldbn_nibbles(&a.data, t, m).map_err(fault)
+    check::ldbn_nibbles(&a.data, t, m).map_err(|f| match f {
+        Fault::WrongLength => format!("`entries` must be {} bytes (t²), found {}", t as u64 * t as u64, a.data.len()),
+        f => fault(f),
+    })
 }
 
 fn values(table: &Table, name: &str, elem: ElemType) -> Result<Vec<u64>, String> {

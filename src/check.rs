@@ -68,7 +68,7 @@ impl Fault {
     /// What is wrong, in words (the variant's fields add where).
     pub const fn message(&self) -> &'static str {
         match self {
-            Fault::NotPowerOfTwo => "table size t and chunk size m must be powers of two",
+            Fault::NotPowerOfTwo => "table size t and chunk size m must each be a power of two",
             Fault::ChunkTooLarge => "chunk size m must not exceed t nor what one entry holds (16 for a byte)",
             Fault::WrongLength => "an array's length does not match the table's parameters",
             Fault::NotPermutation { .. } => "a chunk of m entries is not a permutation of 0..m",
