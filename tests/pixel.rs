@@ -149,3 +149,22 @@ fn bad_input_is_an_error() {
     assert_eq!(s.sample_1d([0, 9], 0, 0), Err(PixelError::PixelOutside));
     assert!(!PixelError::GridTooLarge.to_string().is_empty());
 }
+
+/// What docs/pixel.md says: the samples follow the sample count, so a
+/// 16-spp and a 64-spp sampler share sample 0 of every pixel and none of
+/// the next 15 (raising spp does not extend a renderer's samples).
+#[test]
+fn samples_follow_the_sample_count() {
+    let (a, b) =
+        (PixelSampler::new(&BALANCED, [4, 4], 16, 3).unwrap(), PixelSampler::new(&BALANCED, [4, 4], 64, 3).unwrap());
+    let mut shared = 0;
+    for px in 0..16u32 {
+        let p = [px % 4, px / 4];
+        assert_eq!(a.sample_2d(p, 0, 0), b.sample_2d(p, 0, 0), "sample 0 of {p:?}");
+        shared += (1..16).filter(|&i| a.sample_2d(p, i, 0) == b.sample_2d(p, i, 0)).count();
+    }
+    assert_eq!(shared, 0, "samples 1..16 shared between 16 and 64 spp");
+    // The control: a second 16-spp sampler of the same seed shares them all.
+    let c = PixelSampler::new(&BALANCED, [4, 4], 16, 3).unwrap();
+    assert!((1..16).all(|i| a.sample_2d([1, 2], i, 0) == c.sample_2d([1, 2], i, 0)));
+}

@@ -95,11 +95,11 @@ impl<'a> Aa<'a> {
                 continue;
             };
             let row = Row { y, ry: (y - oy) << FRAC_BITS, row: self.id_of_index(dy) };
-            // A row near the clip's bottom or top edge whose samples cannot
-            // reach it is skipped, not scanned across the window's width:
-            // otherwise a short buffer from a wide window would wait for
-            // every margin row.
-            if (y < oy + cy0 + m || y >= oy + cy1 - m) && !self.row_reaches(row.row, row.ry, clip[1]) {
+            // A row below or above the clip whose samples cannot reach it
+            // is skipped, not scanned across the window's width: otherwise
+            // a short buffer from a wide window would wait for every
+            // margin row. Rows inside the clip always scan.
+            if (row.ry < clip[1][0] || row.ry >= clip[1][1]) && !self.row_reaches(row.row, row.ry, clip[1]) {
                 y += 1;
                 continue;
             }

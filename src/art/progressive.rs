@@ -71,7 +71,7 @@ impl<'a> Art<'a> {
         let Some(first) = out.first_mut() else { return 0 };
         *first = self.point(ids[1] * self.n + ids[0]).map(crate::parts::to_f32);
         // Sample indices stop at 16^MAX_DEPTH = 2³², so they fit in u32.
-        let n = out.len().min(1 << (4 * MAX_DEPTH as u64).min(usize::BITS as u64 - 1));
+        let n = (out.len() as u64).min(1 << (4 * MAX_DEPTH)) as usize;
         let out = &mut out[..n];
         let base: [u32; 16] = core::array::from_fn(|j| j as u32);
         self.fill_cell(ids, [0, 0], 0, &base, out);

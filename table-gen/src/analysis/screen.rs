@@ -313,7 +313,7 @@ fn sobol2(index: u64) -> [u32; 2] {
         bits >>= 1;
         v ^= v >> 1;
     }
-    [i.reverse_bits(), y]
+    [bluegrid::parts::van_der_corput(i), y]
 }
 
 /// An Owen scramble of 32-bit fixed point `v` by `seed`: each bit flipped
