@@ -113,7 +113,7 @@ fn main() {
         std::fs::write(&out, text).unwrap_or_else(|e| fail(&out, &e));
     };
     write("tables.rs", &code);
-    for module in ["ldbn", "aa", "art"] {
+    for module in registry::Layout::modules() {
         write(
             &format!("profiles_{module}.rs"),
             &codegen::generate_consts(module, &chosen, |e| bases.get(&e.table.id()).cloned()),

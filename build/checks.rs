@@ -165,3 +165,22 @@ pub fn check_art_multiclass(table: &Table) -> Result<(), String> {
     let loc = values(table, "locations", ElemType::U16)?;
     check::art_multiclass(&col, n, k, loc.len()).map_err(fault)
 }
+
+/// A screen tile: `order` of u16, 4^L of them, a permutation of the local
+/// indices ([`check::screen_order`]); the keys fit `u32`.
+pub fn check_pixel_screen(table: &Table) -> Result<(), String> {
+    let levels = param_u32(table, "levels")?;
+    param_u32(table, "key_x")?;
+    param_u32(table, "key_y")?;
+    let a = table.array("order").ok_or("missing array `order`")?;
+    if a.elem != ElemType::U16 {
+        return Err(format!("`order` must hold u16, found {}", a.elem.rust_name()));
+    }
+    let order: Vec<u16> = a.values_u64().iter().map(|&v| v as u16).collect();
+    check::screen_order(&order, levels).map_err(|f| match f {
+        Fault::WrongLength => {
+            format!("`order` must hold 4^L = {} values, found {}", 1u64 << (2 * levels.min(16)), order.len())
+        }
+        f => fault(f),
+    })
+}

@@ -108,6 +108,7 @@ impl Layout {
             Layout::Art => "art_from_tables",
             Layout::ArtPostOpt => "postopt_from_tables",
             Layout::ArtMultiClass => "multiclass_from_tables",
+            Layout::PixelScreen => "screen_from_tables",
         }
     }
 }

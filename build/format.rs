@@ -33,6 +33,9 @@ pub enum SamplerKind {
     Art,
     /// AA Patterns (thesis ch. 3).
     Aa,
+    /// A pixel sampler's screen tile (issue 27; appended, so the other
+    /// kinds keep their encoding).
+    Pixel,
 }
 
 impl SamplerKind {
@@ -42,8 +45,12 @@ impl SamplerKind {
             SamplerKind::Ldbn => "ldbn",
             SamplerKind::Art => "art",
             SamplerKind::Aa => "aa",
+            SamplerKind::Pixel => "pixel",
         }
     }
+
+    /// Every kind.
+    pub const ALL: [SamplerKind; 4] = [SamplerKind::Ldbn, SamplerKind::Art, SamplerKind::Aa, SamplerKind::Pixel];
 }
 
 /// Element type of an [`Array`]; data is stored little-endian.

@@ -28,11 +28,27 @@ pub enum Layout {
     ArtPostOpt,
     /// Multi-class ART: column IDs and per-class locations.
     ArtMultiClass,
+    /// A screen tile: the optimised pixel order of a tile (`order`, 4^L
+    /// `u16`) and its scramble keys.
+    PixelScreen,
 }
 
 impl Layout {
     /// Every layout, in the order the runtime's `Sampler` enum lists them.
-    pub const ALL: [Layout; 5] = [Layout::Ldbn, Layout::Aa, Layout::Art, Layout::ArtPostOpt, Layout::ArtMultiClass];
+    pub const ALL: [Layout; 6] =
+        [Layout::Ldbn, Layout::Aa, Layout::Art, Layout::ArtPostOpt, Layout::ArtMultiClass, Layout::PixelScreen];
+
+    /// The runtime modules that hold profile `const`s, each once, in
+    /// [`Layout::ALL`]'s order.
+    pub fn modules() -> Vec<&'static str> {
+        let mut m: Vec<&'static str> = Vec::new();
+        for l in Layout::ALL {
+            if !m.contains(&l.module()) {
+                m.push(l.module());
+            }
+        }
+        m
+    }
 
     /// The layout `table` declares, or why none fits.
     pub fn of(table: &Table) -> Result<Layout, String> {
@@ -44,6 +60,7 @@ impl Layout {
             SamplerKind::Art if has("locations") && param("base_checksum") => Layout::ArtPostOpt,
             SamplerKind::Art if has("locations") && has("column_ids") && param("classes") => Layout::ArtMultiClass,
             SamplerKind::Art if has("points") && has("kids") => Layout::Art,
+            SamplerKind::Pixel if has("order") => Layout::PixelScreen,
             kind => {
                 let arrays: Vec<&str> = table.arrays.iter().map(|a| a.name.as_str()).collect();
                 return Err(format!(
@@ -61,6 +78,7 @@ impl Layout {
             Layout::Ldbn => "ldbn",
             Layout::Aa => "aa",
             Layout::Art | Layout::ArtPostOpt | Layout::ArtMultiClass => "art",
+            Layout::PixelScreen => "pixel",
         }
     }
 
@@ -73,6 +91,7 @@ impl Layout {
             Layout::Art => "Art",
             Layout::ArtPostOpt => "PostOpt",
             Layout::ArtMultiClass => "MultiClass",
+            Layout::PixelScreen => "ScreenTile",
         }
     }
 
@@ -86,6 +105,7 @@ impl Layout {
             Layout::Art => checks::check_art(table),
             Layout::ArtPostOpt => checks::check_art_postopt(table),
             Layout::ArtMultiClass => checks::check_art_multiclass(table),
+            Layout::PixelScreen => checks::check_pixel_screen(table),
         }
     }
 }
@@ -122,6 +142,7 @@ pub fn regenerate(table: &Table) -> String {
         Layout::Art => "art".to_string(),
         Layout::ArtPostOpt => "art-postopt".to_string(),
         Layout::ArtMultiClass => "art-multiclass".to_string(),
+        Layout::PixelScreen => "screen-tile".to_string(),
     };
     format!("cargo run --release -p table-gen -- {args}")
 }
@@ -140,7 +161,8 @@ pub struct Feature {
 /// Whether a feature name is a table profile's: `<family>-<name>` with a
 /// sampler family's prefix.
 pub fn is_profile_feature(name: &str) -> bool {
-    ["ldbn-", "aa-", "art-"].iter().any(|p| name.starts_with(p))
+    use super::format::SamplerKind;
+    SamplerKind::ALL.iter().any(|k| name.strip_prefix(k.name()).is_some_and(|rest| rest.starts_with('-')))
 }
 
 /// The profile features of a manifest, in the order written. Each needs a

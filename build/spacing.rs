@@ -34,6 +34,8 @@ pub fn min_distance(table: &Table) -> Option<f64> {
             let pts: Vec<u64> = table.array("points")?.values_u64();
             art_min_distance(n, &col, &pts)
         }
+        // A pixel order has no point set of its own.
+        SamplerKind::Pixel => None,
     }
 }
 

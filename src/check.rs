@@ -53,6 +53,10 @@ pub enum Fault {
         /// The ID pair.
         pair: u32,
     },
+    /// Screen tile: levels outside 1..=[`MAX_TILE_LEVELS`].
+    BadLevels,
+    /// Screen tile: the pixel order is not a permutation of 0..4^L.
+    OrderNotBijection,
     /// ART: a visit order is not a permutation of 0..16.
     VisitNotPermutation {
         /// The visit order's step (0-based).
@@ -82,6 +86,8 @@ impl Fault {
             Fault::OwnChildNotFirst { .. } => "a child order's rank 0 is not the child holding the pair's point",
             Fault::VisitNotPermutation { .. } => "a visit order is not a permutation of 0..16",
             Fault::BadCount => "ID count must be in 1..=255 and class count in 2..=8",
+            Fault::BadLevels => "a screen tile's levels L must be in 1..=8 (2 to 256 pixels a side)",
+            Fault::OrderNotBijection => "a screen tile's order is not a permutation of its 4^L local indices",
         }
     }
 }
@@ -401,6 +407,33 @@ pub const fn art_multiclass(column_ids_table: &[u8], ids: usize, classes: u32, l
     }
     if len != ids * ids * multiclass_slot(classes + 1) * 2 {
         return Err(Fault::WrongLength);
+    }
+    Ok(())
+}
+
+/// Most levels of a screen tile: 2⁸ pixels a side, indices in a `u16`.
+pub const MAX_TILE_LEVELS: u32 = 8;
+
+/// A screen tile of 2^L × 2^L pixels: 1 ≤ L ≤ [`MAX_TILE_LEVELS`], 4^L
+/// entries, each local index 0..4^L once, so no two pixels of a tile
+/// share a sample index.
+pub const fn screen_order(order: &[u16], levels: u32) -> Result<(), Fault> {
+    if levels == 0 || levels > MAX_TILE_LEVELS {
+        return Err(Fault::BadLevels);
+    }
+    let n = 1usize << (2 * levels);
+    if order.len() != n {
+        return Err(Fault::WrongLength);
+    }
+    let mut seen = [0u64; 1 << 10];
+    let mut k = 0;
+    while k < n {
+        let v = order[k] as usize;
+        if v >= n || seen[v / 64] & (1 << (v % 64)) != 0 {
+            return Err(Fault::OrderNotBijection);
+        }
+        seen[v / 64] |= 1 << (v % 64);
+        k += 1;
     }
     Ok(())
 }

@@ -126,3 +126,64 @@ pub(crate) const fn gpu_word<const W: usize>(words: &[u32; W], k: u32) -> u32 {
         0
     }
 }
+
+/// The direction numbers of Sobol's second dimension (the Pascal matrix
+/// mod 2), as byte tables: entry `k·256 + b` is the XOR of the columns of
+/// the set bits of byte b at bits 8k…8k+7 of the index.
+const PASCAL: [u32; 1024] = {
+    let mut v = [0u32; 32];
+    v[0] = 1 << 31;
+    let mut j = 1;
+    while j < 32 {
+        v[j] = v[j - 1] ^ (v[j - 1] >> 1);
+        j += 1;
+    }
+    let mut t = [0u32; 1024];
+    let mut k = 0;
+    while k < 4 {
+        let mut b = 0;
+        while b < 256 {
+            let mut acc = 0;
+            let mut bit = 0;
+            while bit < 8 {
+                if b & (1 << bit) != 0 {
+                    acc ^= v[8 * k + bit];
+                }
+                bit += 1;
+            }
+            t[k * 256 + b] = acc;
+            b += 1;
+        }
+        k += 1;
+    }
+    t
+};
+
+/// Sobol's second dimension of index `i` (32-bit fixed point): the Pascal
+/// matrix mod 2 times i's bits, by four byte lookups. With
+/// [`van_der_corput`] the first dimension, every aligned block of 2^m
+/// indices is a (0, m, 2)-net in base 2.
+#[inline]
+#[must_use]
+pub const fn sobol_pascal(i: u32) -> u32 {
+    PASCAL[(i & 255) as usize]
+        ^ PASCAL[256 + ((i >> 8) & 255) as usize]
+        ^ PASCAL[512 + ((i >> 16) & 255) as usize]
+        ^ PASCAL[768 + (i >> 24) as usize]
+}
+
+/// A nested (Owen) scramble of 32-bit fixed point `v` by `seed`: each bit
+/// is flipped by a hash of the bits above it, so it maps every elementary
+/// interval onto one of the same shape and keeps a (0, m, 2)-net a net.
+/// The hash-based form of Laine & Karras (2011), on the reversed value.
+#[inline]
+#[must_use]
+pub const fn owen_scramble(v: u32, seed: u32) -> u32 {
+    let mut x = v.reverse_bits();
+    x ^= x.wrapping_mul(0x3d20_adea);
+    x = x.wrapping_add(seed);
+    x = x.wrapping_mul((seed >> 16) | 1);
+    x ^= x.wrapping_mul(0x0552_6c56);
+    x ^= x.wrapping_mul(0x53a2_2864);
+    x.reverse_bits()
+}

@@ -39,6 +39,8 @@ pub enum Sampler {
     PostOpt(PostOpt<'static>),
     /// Multi-class ART ([`crate::art::MultiClass`]).
     MultiClass(MultiClass<'static>),
+    /// A screen tile for [`crate::pixel::ScreenSampler`].
+    ScreenTile(crate::pixel::ScreenTile<'static>),
 }
 
 /// One table profile.

@@ -129,3 +129,52 @@ fn compiled_tables_are_exactly_the_enabled_features() {
     assert!(bluegrid::profile::find("ldbn-balanced").is_some_and(|p| p.default && !p.doc.is_empty()));
     assert!(bluegrid::profile::find("ldbn-nonesuch").is_none());
 }
+
+/// Sobol's second dimension by byte tables is the Pascal matrix mod 2
+/// applied bit by bit; with the van der Corput first dimension, every
+/// aligned block of 2^m indices is a (0, m, 2)-net, also Owen-scrambled.
+/// The control: one point's top x digit flipped breaks it.
+#[test]
+fn sobol_pascal_blocks_are_nets_and_the_scramble_keeps_them() {
+    use bluegrid::parts::{owen_scramble, sobol_pascal, van_der_corput};
+    let by_loop = |i: u32| {
+        let (mut y, mut v, mut bits) = (0u32, 1u32 << 31, i);
+        while bits != 0 {
+            if bits & 1 != 0 {
+                y ^= v;
+            }
+            bits >>= 1;
+            v ^= v >> 1;
+        }
+        y
+    };
+    let mut k = 7u32;
+    for _ in 0..100_000 {
+        k = k.wrapping_mul(747_796_405).wrapping_add(2_891_336_453);
+        assert_eq!(sobol_pascal(k), by_loop(k), "{k}");
+    }
+    let net = |pts: &[[u32; 2]]| {
+        let m = pts.len().trailing_zeros();
+        (0..=m).all(|a| {
+            let mut seen = vec![false; pts.len()];
+            pts.iter().all(|p| {
+                let cx = if a == 0 { 0 } else { (p[0] >> (32 - a)) as usize };
+                let cy = if a == m { 0 } else { (p[1] >> (32 - (m - a))) as usize };
+                !std::mem::replace(&mut seen[(cy << a) | cx], true)
+            })
+        })
+    };
+    for m in 1..=10u32 {
+        for block in [0u32, 1, 12_345, (u32::MAX >> m) - 1] {
+            let idx = |j: u32| (block << m) | j;
+            let plain: Vec<[u32; 2]> = (0..1 << m).map(|j| [van_der_corput(idx(j)), sobol_pascal(idx(j))]).collect();
+            assert!(net(&plain), "m {m} block {block}");
+            let scrambled: Vec<[u32; 2]> =
+                plain.iter().map(|p| [owen_scramble(p[0], 0xdead_beef), owen_scramble(p[1], 0x1234_5678)]).collect();
+            assert!(net(&scrambled), "scrambled, m {m} block {block}");
+            let mut broken = scrambled.clone();
+            broken[0][0] ^= 1 << 31;
+            assert!(!net(&broken), "the control, m {m} block {block}");
+        }
+    }
+}

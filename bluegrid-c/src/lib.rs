@@ -146,7 +146,7 @@ fn family(profile: u32) -> Result<Family, BluegridStatus> {
         Sampler::Ldbn(l) => Ok(Family::Ldbn(l)),
         Sampler::Aa(a) => Ok(Family::Aa(a)),
         Sampler::Art(a) => Ok(Family::Art(a)),
-        Sampler::PostOpt(_) | Sampler::MultiClass(_) => Err(BluegridStatus::WrongSampler),
+        Sampler::PostOpt(_) | Sampler::MultiClass(_) | Sampler::ScreenTile(_) => Err(BluegridStatus::WrongSampler),
     }
 }
 
@@ -480,7 +480,8 @@ fn pixel_status(e: PixelError) -> BluegridStatus {
         PixelError::EmptyGrid => BluegridStatus::BadWindow,
         PixelError::BadSampleCount => BluegridStatus::BadSampleCount,
         PixelError::GridTooLarge => BluegridStatus::GridTooLarge,
-        PixelError::PixelOutside | PixelError::IndexOutside => BluegridStatus::OutOfRange,
+        PixelError::PixelOutside | PixelError::IndexOutside | PixelError::DimOutside => BluegridStatus::OutOfRange,
+        PixelError::BadTile => BluegridStatus::WrongSampler,
     }
 }
 

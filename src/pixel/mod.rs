@@ -43,8 +43,21 @@ use crate::ldbn::Ldbn;
 use crate::parts::{splitmix64, to_f32};
 
 mod sample;
+mod screen;
 #[cfg(test)]
 mod tests;
+pub use screen::{Dim, ScreenSample, ScreenSampler, ScreenTile};
+
+/// Builds a [`ScreenTile`] from a generated table module (build.rs's
+/// `const`s), with the check build.rs made.
+#[allow(unused_macros)] // with no screen profile compiled in
+macro_rules! screen_from_tables {
+    ($t:ident) => {
+        ScreenTile::new($t::LEVELS as u32, &$t::ORDER, [$t::KEY_X as u32, $t::KEY_Y as u32])
+    };
+}
+
+include!(concat!(env!("OUT_DIR"), "/profiles_pixel.rs"));
 
 /// Why a pixel sampler could not be built or could not sample.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -54,22 +67,34 @@ pub enum PixelError {
     /// Samples per pixel must be in 1..=[`PixelSampler::MAX_SPP`].
     BadSampleCount,
     /// W·2^L or H·2^L (L levels for the sample count) exceeds 2³², so
-    /// pixels would share strata.
+    /// pixels would share strata; for a [`ScreenSampler`], a sample index
+    /// would not fit 32 bits.
     GridTooLarge,
     /// The pixel lies outside the grid.
     PixelOutside,
     /// The sample index is not below the sample count.
     IndexOutside,
+    /// A dimension slot at or above [`Dim::COUNT`].
+    DimOutside,
+    /// A screen tile's order is not a bijection of its 4^L local indices,
+    /// or L is outside 1..=8.
+    BadTile,
 }
 
 impl core::fmt::Display for PixelError {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.write_str(match self {
             PixelError::EmptyGrid => "a pixel grid needs a width and a height of at least 1",
-            PixelError::BadSampleCount => "samples per pixel must be between 1 and 65,536",
+            PixelError::BadSampleCount => {
+                "samples per pixel must be between 1 and 65,536 (a power of two for a ScreenSampler)"
+            }
             PixelError::GridTooLarge => "the grid times the per-pixel subdivision exceeds 2^32 strata per side",
             PixelError::PixelOutside => "the pixel lies outside the grid",
             PixelError::IndexOutside => "the sample index is not below the samples per pixel",
+            PixelError::DimOutside => "a dimension slot must be below 32",
+            PixelError::BadTile => {
+                "a screen tile needs 1 to 8 levels and an order that is a permutation of its 4^L indices"
+            }
         })
     }
 }

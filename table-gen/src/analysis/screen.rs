@@ -302,35 +302,21 @@ impl PixelSamples for OwenSobolPerPixel {
 }
 
 /// Sobol' dimensions 0 and 1 of `index` (32-bit fixed point): the bit
-/// reversal, and the Pascal matrix mod 2 (x + 1's direction numbers).
-fn sobol2(index: u64) -> [u32; 2] {
+/// reversal and the Pascal matrix mod 2, bluegrid's own.
+pub fn sobol2(index: u64) -> [u32; 2] {
     let i = index as u32;
-    let (mut y, mut v, mut bits) = (0u32, 1u32 << 31, i);
-    while bits != 0 {
-        if bits & 1 != 0 {
-            y ^= v;
-        }
-        bits >>= 1;
-        v ^= v >> 1;
-    }
-    [bluegrid::parts::van_der_corput(i), y]
+    [bluegrid::parts::van_der_corput(i), bluegrid::parts::sobol_pascal(i)]
 }
 
-/// An Owen scramble of 32-bit fixed point `v` by `seed`: each bit flipped
-/// by a hash of the bits above it (the hash-based form of Laine & Karras
-/// and Burley, on the reversed value).
-fn owen(v: u32, seed: u32) -> u32 {
-    let mut x = v.reverse_bits();
-    x ^= x.wrapping_mul(0x3d20_adea);
-    x = x.wrapping_add(seed);
-    x = x.wrapping_mul((seed >> 16) | 1);
-    x ^= x.wrapping_mul(0x0552_6c56);
-    x ^= x.wrapping_mul(0x53a2_2864);
-    x.reverse_bits()
+/// An Owen scramble of 32-bit fixed point `v` by `seed`: bluegrid's
+/// [`bluegrid::parts::owen_scramble`].
+pub fn owen(v: u32, seed: u32) -> u32 {
+    bluegrid::parts::owen_scramble(v, seed)
 }
 
 /// The bits of x and y interleaved, x in the even bits.
-fn morton(x: u32, y: u32) -> u64 {
+/// Morton.
+pub fn morton(x: u32, y: u32) -> u64 {
     let spread = |v: u32| {
         let mut v = v as u64;
         v = (v | (v << 16)) & 0x0000_ffff_0000_ffff;
@@ -343,7 +329,8 @@ fn morton(x: u32, y: u32) -> u64 {
 }
 
 /// The 24 permutations of 0..4.
-const PERMUTATIONS: [[u8; 4]; 24] = {
+/// The 24 permutations.
+pub const PERMUTATIONS: [[u8; 4]; 24] = {
     let mut t = [[0u8; 4]; 24];
     let mut k = 0;
     let mut a = 0;
@@ -432,6 +419,26 @@ impl PixelSamples for Bluegrid<'_> {
     fn sample(&self, pixel: [u32; 2], index: u32) -> [f64; 2] {
         let [u, v] = self.sampler.sample_2d(pixel, index, 0).unwrap_or([0.0; 2]);
         [f64::from(u), f64::from(v)]
+    }
+}
+
+/// bluegrid's [`bluegrid::pixel::ScreenSampler`], pair `dim`.
+pub struct Screen<'a> {
+    /// The sampler.
+    pub sampler: bluegrid::pixel::ScreenSampler<'a>,
+    /// The pair.
+    pub dim: bluegrid::pixel::Dim,
+}
+
+impl PixelSamples for Screen<'_> {
+    fn name(&self) -> String {
+        "bluegrid ScreenSampler".into()
+    }
+    fn sample(&self, pixel: [u32; 2], index: u32) -> [f64; 2] {
+        match self.sampler.start(pixel, index) {
+            Ok(s) => s.get_2d_fixed(self.dim).map(|v| f64::from(v) / 4_294_967_296.0),
+            Err(_) => [0.0; 2],
+        }
     }
 }
 

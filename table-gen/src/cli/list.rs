@@ -29,6 +29,7 @@ pub fn run(a: ListArgs) -> Result<(), String> {
                 Layout::Art => "art",
                 Layout::ArtPostOpt => "art-postopt",
                 Layout::ArtMultiClass => "art-multiclass",
+                Layout::PixelScreen => "pixel-screen",
             };
             println!("{}\t{layout}\t{}\t{}", e.feature.name, e.feature.default, e.feature.doc);
         }

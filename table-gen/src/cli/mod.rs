@@ -63,6 +63,10 @@ enum Command {
     /// Make the multi-class ART table (§5.4.2): 2, 3 and 4 classes, one
     /// sample per class per tile, 44×44 IDs on the 48×48 torus.
     ArtMulticlass(tables::ArtMulticlassArgs),
+    /// Make the screen tile of `bluegrid::pixel::ScreenSampler`: a Morton
+    /// pixel order whose digit permutations minimise the blurred error of
+    /// random edges at 1, 4, 16 and 64 spp.
+    ScreenTile(tables::ScreenTileArgs),
     /// LDBN speed/accuracy trade: t in 32..=256, m in 1..=32 (writes a table).
     LdbnTrade(tables::TradeArgs),
     /// The main job: measure every sampler and write out/report.md.
@@ -96,6 +100,7 @@ pub fn run<I: IntoIterator<Item = T>, T: Into<OsString> + Clone>(args: I) -> Res
         Some(Command::Art(a)) => tables::art(a),
         Some(Command::ArtPostopt(a)) => tables::art_postopt(a),
         Some(Command::ArtMulticlass(a)) => tables::art_multiclass(a),
+        Some(Command::ScreenTile(a)) => tables::screen_tile(a),
         Some(Command::LdbnTrade(a)) => tables::ldbn_trade(a),
         Some(Command::Report(a)) => report::run_cli(a),
     }

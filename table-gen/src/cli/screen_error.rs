@@ -5,9 +5,29 @@
 //! and the per-pixel RMSE, each the mean over E random edges.
 
 use super::in_range;
-use crate::analysis::screen::{screen_error, Bluegrid, Edge, OwenSobolPerPixel, PixelSamples, White, ZLdbn, ZSobol};
+use crate::analysis::screen::{
+    screen_error, Bluegrid, Edge, OwenSobolPerPixel, PixelSamples, Screen, White, ZLdbn, ZSobol,
+};
 use bluegrid::ldbn::BALANCED;
-use bluegrid::pixel::PixelSampler;
+use bluegrid::pixel::{Dim, PixelSampler, ScreenSampler};
+
+/// The samplers measured at `spp` on `grid`: white noise, Owen-Sobol per
+/// pixel, ZSobol, bluegrid's `ScreenSampler` (when `tables/pixel-screen.bin`
+/// is present) and `PixelSampler`, and, with `experiment`, Z-order over LDBN.
+pub fn samplers(grid: [u32; 2], spp: u32, seed: u64, experiment: bool) -> Result<Vec<Box<dyn PixelSamples>>, String> {
+    let mut v: Vec<Box<dyn PixelSamples>> =
+        vec![Box::new(White { seed }), Box::new(OwenSobolPerPixel { seed }), Box::new(ZSobol::new(grid, spp, seed))];
+    if let Some(tile) = crate::samplers::profiles::screen_tile("pixel-screen") {
+        let sampler = ScreenSampler::new(&tile, grid, spp, seed).map_err(|e| e.to_string())?;
+        v.push(Box::new(Screen { sampler, dim: Dim::ALL[0] }));
+    }
+    let pixel = PixelSampler::new(&BALANCED, grid, spp, seed).map_err(|e| e.to_string())?;
+    v.push(Box::new(Bluegrid { sampler: pixel }));
+    if experiment {
+        v.push(Box::new(ZLdbn::new(grid, spp, seed)?));
+    }
+    Ok(v)
+}
 
 /// Arguments of `table-gen screen-error`.
 #[derive(clap::Args)]
@@ -49,21 +69,14 @@ pub fn measure(size: u32, spp: &[u32], edges: usize, seed: u64) -> Result<Vec<Ro
     }
     let grid = [size, size];
     let e = Edge::random(edges, seed);
-    let names =
-        ["white noise", "Owen-Sobol per pixel", "ZSobol", "bluegrid PixelSampler", "experiment: Z-order over LDBN"];
-    let mut rows: Vec<Row> = names.iter().map(|n| Row { name: n.to_string(), at: Vec::new() }).collect();
+    let mut rows: Vec<Row> = Vec::new();
     for &s in spp {
-        let pixel = PixelSampler::new(&BALANCED, grid, s, seed).map_err(|e| e.to_string())?;
-        let zl = ZLdbn::new(grid, s, seed)?;
-        let samplers: [&dyn PixelSamples; 5] = [
-            &White { seed },
-            &OwenSobolPerPixel { seed },
-            &ZSobol::new(grid, s, seed),
-            &Bluegrid { sampler: pixel },
-            &zl,
-        ];
-        for (row, sampler) in rows.iter_mut().zip(samplers) {
-            let m = screen_error(sampler, grid, s, &e);
+        let list = samplers(grid, s, seed, true)?;
+        if rows.is_empty() {
+            rows = list.iter().map(|x| Row { name: x.name(), at: Vec::new() }).collect();
+        }
+        for (row, sampler) in rows.iter_mut().zip(&list) {
+            let m = screen_error(sampler.as_ref(), grid, s, &e);
             row.at.push((m.blur2, m.rmse));
         }
     }
@@ -114,12 +127,13 @@ pub fn report_markdown(out: &std::path::Path, seed: u64, full: bool) -> Result<S
     let e = Edge::random(edges, seed);
     let mut images: Vec<Vec<Vec<f64>>> = vec![Vec::new(); rows.len()];
     let mut spectra: Vec<Vec<Vec<f64>>> = vec![Vec::new(); rows.len()];
+    let mut names: Vec<String> = Vec::new();
     for &s in &shown {
-        let pixel = PixelSampler::new(&BALANCED, grid, s, seed).map_err(|e| e.to_string())?;
-        let samplers: [&dyn PixelSamples; 4] =
-            [&White { seed }, &OwenSobolPerPixel { seed }, &ZSobol::new(grid, s, seed), &Bluegrid { sampler: pixel }];
-        for (k, sampler) in samplers.iter().enumerate() {
-            let imgs: Vec<Vec<f64>> = e.iter().map(|edge| error_image(*sampler, grid, s, edge)).collect();
+        // The pictures show the samplers, not the experiment.
+        let list = samplers(grid, s, seed, false)?;
+        names = list.iter().map(|x| x.name()).collect();
+        for (k, sampler) in list.iter().enumerate() {
+            let imgs: Vec<Vec<f64>> = e.iter().map(|edge| error_image(sampler.as_ref(), grid, s, edge)).collect();
             let mut mean = vec![0.0; size as usize / 2 + 1];
             for img in &imgs {
                 for (m, p) in mean.iter_mut().zip(radial_power(img, size as usize)) {
@@ -130,12 +144,11 @@ pub fn report_markdown(out: &std::path::Path, seed: u64, full: bool) -> Result<S
             spectra[k].push(mean);
         }
     }
-    // The pictures show the four samplers, not the experiment.
-    let names: Vec<String> = rows.iter().take(4).map(|r| r.name.clone()).collect();
     // Each column's grey scale: ±2 white-noise RMSEs of that count.
     let white_rmse: Vec<f64> = (0..shown.len()).map(|c| rms(&images[0][c])).collect();
     let scaled: Vec<Vec<Vec<f64>>> = images
         .iter()
+        .take(names.len())
         .map(|row| row.iter().zip(&white_rmse).map(|(img, w)| img.iter().map(|v| v / w).collect()).collect())
         .collect();
     let img_png = out.join("screen-error.png");

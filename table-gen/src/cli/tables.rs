@@ -7,7 +7,9 @@ use crate::analysis::{eval, plot, pointset, spectrum};
 use std::path::PathBuf;
 
 mod art;
+mod screen;
 pub use art::*;
+pub use screen::{screen_tile, ScreenTileArgs};
 
 /// Largest LDBN table side: the reference has t² points (512² = 262,144).
 pub const MAX_LDBN_T: usize = 512;

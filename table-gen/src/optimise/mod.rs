@@ -16,6 +16,7 @@ pub mod pushpull;
 pub mod spectral;
 pub use pushpull::{Outcome, Progress, PushPull};
 pub mod torus;
+pub mod zorder;
 
 use crate::analysis::mesh::Star;
 use crate::analysis::peers::rng;

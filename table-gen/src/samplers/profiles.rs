@@ -84,3 +84,20 @@ pub fn ldbn(name: &str) -> Option<Ldbn<'static>> {
 pub fn default_ldbn() -> Option<&'static str> {
     names(Layout::Ldbn).first().copied()
 }
+
+/// The screen tile of profile `name` (`pixel-screen`), made from its file
+/// as the `const` is at build time.
+pub fn screen_tile(name: &str) -> Option<bluegrid::pixel::ScreenTile<'static>> {
+    let e = entry(name).filter(|e| e.layout == Layout::PixelScreen)?;
+    let t = &e.table;
+    let order: Vec<u16> = t.array("order")?.values_u64().iter().map(|&v| v as u16).collect();
+    let order: &'static [u16] = Box::leak(order.into_boxed_slice());
+    let key = |k: &str| t.param(k).map(|v| v as u32);
+    match bluegrid::pixel::ScreenTile::new(t.param("levels")? as u32, order, [key("key_x")?, key("key_y")?]) {
+        Ok(tile) => Some(tile),
+        Err(err) => {
+            eprintln!("warning: tables/{name}.bin: {err}; the profile is left out");
+            None
+        }
+    }
+}

@@ -1,0 +1,337 @@
+//! [`ScreenSampler`]: a pixel sampler whose *error image* is blue noise in
+//! screen space, from an optimised tile of pixel orders.
+//!
+//! * **Per pixel, a net at every power-of-two prefix.** Sample j of a pixel
+//!   is Sobol' point `(local·spp + j)` of its tile, so a pixel's first 2^m
+//!   samples are an aligned block of 2^m consecutive indices: a (0, m, 2)-net
+//!   in base 2 (every elementary interval of area 2^−m holds one point), kept
+//!   by the digital shift and the nested (Owen) scramble applied after.
+//! * **Between pixels, an order optimised for the error.** `local` is the
+//!   tile's order: a bijection of the 2^L × 2^L pixels of a tile onto its
+//!   local indices, made by `table-gen screen-tile` to minimise the error
+//!   image after a Gaussian blur of σ = 2 px (Belcour & Heitz 2021), summed
+//!   over random edge integrands and 1, 4, 16 and 64 spp. Its start is a
+//!   Morton order with per-node digit permutations (ZSobol, Ahmed & Wonka
+//!   2020). Every tile has the same coarse values: the tile's ordinal moves
+//!   only the bits below the 2L + log₂ spp the order and the sample fix
+//!   (so sample indices, and x values, differ between every two pixels).
+//! * **Dimensions.** [`Dim`] d (d < [`Dim::COUNT`]) reads the tile at its
+//!   own offset, 64 offsets on a rank-1 lattice at least 0.119 tile sides
+//!   apart (7.6 px on the shipped 64-pixel tile): pairs are decorrelated
+//!   and each is blue in screen space. [`ScreenSampler::with_frame`] moves
+//!   every offset and the fine bits.
+//! * **Fixed count.** The order serves the count it is built for; a
+//!   prefix of it keeps the per-pixel nets but not the screen-space
+//!   property (`table-gen screen-error` measures each prefix).
+//!
+//! ```
+//! # #[cfg(feature = "pixel-screen")] {
+//! use bluegrid::pixel::{Dim, ScreenSampler, SCREEN};
+//! let s = ScreenSampler::new(&SCREEN, [1920, 1080], 16, 7).unwrap().with_frame(3);
+//! let sample = s.start([100, 200], 5).unwrap(); // pixel, sample index: checked once
+//! let [u, v] = sample.get_2d(Dim::ALL[0]); // camera pair
+//! let lens = sample.get_2d(Dim::ALL[1]);
+//! let time = sample.get_1d(Dim::ALL[0]);
+//! assert!((0.0..1.0).contains(&u) && (0.0..1.0).contains(&v) && (0.0..1.0).contains(&time));
+//! assert_ne!([u, v], lens);
+//! # }
+//! ```
+
+use super::PixelError;
+use crate::parts::{owen_scramble, sobol_pascal, splitmix64, to_f32};
+
+/// A screen tile: the optimised pixel order of a 2^L × 2^L tile and the
+/// scramble keys it was optimised under. `Copy`; built from a table's
+/// arrays by [`ScreenTile::new`] (the shipped ones are `const`s).
+#[derive(Clone, Copy, Debug)]
+pub struct ScreenTile<'a> {
+    levels: u32,
+    order: &'a [u16],
+    keys: [u32; 2],
+}
+
+impl<'a> ScreenTile<'a> {
+    /// A tile of `levels` L (2^L pixels a side) whose pixel (x, y) takes
+    /// local index `order[y·2^L + x]`, scrambled by `keys` (x, y).
+    ///
+    /// ```
+    /// use bluegrid::pixel::{PixelError, ScreenTile};
+    /// assert!(ScreenTile::new(1, &[3, 1, 0, 2], [1, 2]).is_ok());
+    /// assert_eq!(ScreenTile::new(1, &[3, 1, 1, 2], [1, 2]).err(), Some(PixelError::BadTile));
+    /// assert_eq!(ScreenTile::new(9, &[0; 4], [1, 2]).err(), Some(PixelError::BadTile));
+    /// ```
+    pub const fn new(levels: u32, order: &'a [u16], keys: [u32; 2]) -> Result<ScreenTile<'a>, PixelError> {
+        match crate::check::screen_order(order, levels) {
+            Ok(()) => Ok(ScreenTile { levels, order, keys }),
+            Err(_) => Err(PixelError::BadTile),
+        }
+    }
+
+    /// L: the tile is 2^L pixels a side.
+    #[must_use]
+    pub const fn levels(&self) -> u32 {
+        self.levels
+    }
+
+    /// The local index of tile pixel (x, y), both below 2^L.
+    #[must_use]
+    pub const fn local(&self, x: u32, y: u32) -> u32 {
+        let m = (1 << self.levels) - 1;
+        self.order[(((y & m) << self.levels) | (x & m)) as usize] as u32
+    }
+}
+
+/// A dimension slot: [`ScreenSample::get_2d`] reads pair d,
+/// [`ScreenSample::get_1d`] the single dimension d, each from its own
+/// tile offset. Checked once ([`Dim::new`], [`Dim::ALL`]), so the reads
+/// need no `Result`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Dim(u8);
+
+impl Dim {
+    /// Pairs, and single dimensions, a sampler serves: 32 of each.
+    pub const COUNT: u32 = 32;
+
+    /// Every slot, `ALL[d]` = `Dim::new(d)`.
+    pub const ALL: [Dim; Dim::COUNT as usize] = {
+        let mut a = [Dim(0); Dim::COUNT as usize];
+        let mut d = 0;
+        while d < Dim::COUNT as usize {
+            a[d] = Dim(d as u8);
+            d += 1;
+        }
+        a
+    };
+
+    /// Slot `d`, if d < [`Dim::COUNT`].
+    ///
+    /// ```
+    /// use bluegrid::pixel::{Dim, PixelError};
+    /// assert_eq!(Dim::new(3), Ok(Dim::ALL[3]));
+    /// assert_eq!(Dim::new(32), Err(PixelError::DimOutside));
+    /// ```
+    pub const fn new(d: u32) -> Result<Dim, PixelError> {
+        if d < Dim::COUNT {
+            Ok(Dim(d as u8))
+        } else {
+            Err(PixelError::DimOutside)
+        }
+    }
+
+    /// d.
+    #[must_use]
+    pub const fn get(self) -> u32 {
+        self.0 as u32
+    }
+}
+
+/// The tile offset of slot `s` (0..64), in 1/64 of a tile side: the
+/// rank-1 lattice (s, 19·s mod 64), whose nearest two points are 0.119
+/// sides apart (the best generator for 64 points; tested).
+pub(super) const fn lattice(s: u32) -> [u32; 2] {
+    [s & 63, (s.wrapping_mul(19)) & 63]
+}
+
+/// Salts of the frame offset and the fine bits.
+const OFFSET: u64 = 0xa54f_f53a_5f1d_36f1;
+const FINE: u64 = 0x510e_527f_ade6_82d1;
+
+/// The sampler: a tile, a grid, a sample count (a power of two) and a
+/// seed. `Copy`.
+#[derive(Clone, Copy, Debug)]
+pub struct ScreenSampler<'a> {
+    tile: ScreenTile<'a>,
+    size: [u32; 2],
+    log2_spp: u32,
+    /// 2L + log₂ spp: the index bits the order and the sample fix.
+    bits: u32,
+    /// The bits below `bits`, where tiles and frames differ.
+    fine_mask: u32,
+    /// Tiles per row of the offset grid.
+    tiles_x: u32,
+    /// The frame's offset into the tile (added to every slot's).
+    frame: [u32; 2],
+    /// The frame's fine bits.
+    fine: [u32; 2],
+    seed: u64,
+}
+
+impl<'a> ScreenSampler<'a> {
+    /// A sampler for a `size` = [W, H] grid at `spp` samples per pixel (a
+    /// power of two) over `tile`, seeded by `seed`.
+    ///
+    /// Refused: an empty grid ([`PixelError::EmptyGrid`]), a count that is
+    /// not a power of two ([`PixelError::BadSampleCount`]), and a grid so
+    /// large at that count that a sample index (tile ordinal, local index,
+    /// sample) would not fit 32 bits ([`PixelError::GridTooLarge`]): two
+    /// pixels would then share samples.
+    ///
+    /// ```
+    /// # #[cfg(feature = "pixel-screen")] {
+    /// use bluegrid::pixel::{PixelError, ScreenSampler, SCREEN};
+    /// assert!(ScreenSampler::new(&SCREEN, [3840, 2160], 256, 1).is_ok());
+    /// assert_eq!(ScreenSampler::new(&SCREEN, [0, 1], 4, 1).err(), Some(PixelError::EmptyGrid));
+    /// assert_eq!(ScreenSampler::new(&SCREEN, [64, 64], 12, 1).err(), Some(PixelError::BadSampleCount));
+    /// assert_eq!(ScreenSampler::new(&SCREEN, [3840, 2160], 1 << 12, 1).err(), Some(PixelError::GridTooLarge));
+    /// # }
+    /// ```
+    pub const fn new(
+        tile: &ScreenTile<'a>,
+        size: [u32; 2],
+        spp: u32,
+        seed: u64,
+    ) -> Result<ScreenSampler<'a>, PixelError> {
+        if size[0] == 0 || size[1] == 0 {
+            return Err(PixelError::EmptyGrid);
+        }
+        if !spp.is_power_of_two() {
+            return Err(PixelError::BadSampleCount);
+        }
+        let log2_spp = spp.trailing_zeros();
+        let bits = 2 * tile.levels + log2_spp;
+        // Offsets add under 2 tile sides: pixels land in this many tiles.
+        let side = 1u64 << tile.levels;
+        let (tx, ty) = ((size[0] as u64 + 2 * side - 2) / side + 1, (size[1] as u64 + 2 * side - 2) / side + 1);
+        let ordinal_bits = 64 - (tx * ty - 1).leading_zeros();
+        if bits + ordinal_bits > 32 {
+            return Err(PixelError::GridTooLarge);
+        }
+        let s = ScreenSampler {
+            tile: *tile,
+            size,
+            log2_spp,
+            bits,
+            fine_mask: if bits >= 32 { 0 } else { u32::MAX >> bits },
+            tiles_x: tx as u32,
+            frame: [0; 2],
+            fine: [0; 2],
+            seed,
+        };
+        Ok(s.reseeded(seed))
+    }
+
+    const fn reseeded(self, seed: u64) -> ScreenSampler<'a> {
+        let o = splitmix64(seed ^ OFFSET);
+        let f = splitmix64(seed ^ FINE);
+        let m = (1u32 << self.tile.levels) - 1;
+        ScreenSampler { frame: [o as u32 & m, (o >> 32) as u32 & m], fine: [f as u32, (f >> 32) as u32], seed, ..self }
+    }
+
+    /// The same sampler for frame `frame`: every offset and every fine bit
+    /// move; every property holds.
+    #[must_use]
+    pub const fn with_frame(self, frame: u64) -> ScreenSampler<'a> {
+        self.reseeded(splitmix64(self.seed ^ splitmix64(frame ^ 0x3c6e_f372_fe94_f82b)))
+    }
+
+    /// Grid size [W, H].
+    #[must_use]
+    pub const fn size(&self) -> [u32; 2] {
+        self.size
+    }
+
+    /// Samples per pixel.
+    #[must_use]
+    pub const fn spp(&self) -> u32 {
+        1 << self.log2_spp
+    }
+
+    /// Sample `index` of `pixel`, checked once: pixel inside the grid,
+    /// index below the count.
+    ///
+    /// ```
+    /// # #[cfg(feature = "pixel-screen")] {
+    /// use bluegrid::pixel::{PixelError, ScreenSampler, SCREEN};
+    /// let s = ScreenSampler::new(&SCREEN, [8, 8], 4, 1).unwrap();
+    /// assert_eq!(s.start([8, 0], 0).err(), Some(PixelError::PixelOutside));
+    /// assert_eq!(s.start([0, 0], 4).err(), Some(PixelError::IndexOutside));
+    /// # }
+    /// ```
+    pub const fn start(&self, pixel: [u32; 2], index: u32) -> Result<ScreenSample<'_, 'a>, PixelError> {
+        if pixel[0] >= self.size[0] || pixel[1] >= self.size[1] {
+            Err(PixelError::PixelOutside)
+        } else if index >> self.log2_spp != 0 {
+            Err(PixelError::IndexOutside)
+        } else {
+            Ok(ScreenSample { sampler: self, pixel, index })
+        }
+    }
+
+    /// The global sample index of `pixel`'s sample `index` in slot `slot`
+    /// (0..64), and its tile ordinal's place: (index, ordinal << bits).
+    #[inline(always)]
+    pub(super) const fn global(&self, pixel: [u32; 2], index: u32, slot: u32) -> [u32; 2] {
+        let l = self.tile.levels;
+        let o = lattice(slot);
+        // Offsets in 1/64 of a side; a tile under 64 pixels shares them.
+        let (ox, oy) = ((o[0] << l) >> 6, (o[1] << l) >> 6);
+        let qx = pixel[0] + self.frame[0] + ox;
+        let qy = pixel[1] + self.frame[1] + oy;
+        let local = self.tile.local(qx, qy);
+        let ordinal = (qy >> l) * self.tiles_x + (qx >> l);
+        let lo = (local << self.log2_spp) | index;
+        // bits + ordinal bits ≤ 32 (checked in `new`); at bits = 32 the
+        // ordinal is 0.
+        let high = ((ordinal as u64) << self.bits) as u32;
+        [lo, high]
+    }
+
+    /// Slot `slot`'s point of `pixel`'s sample `index`, 32-bit fixed point.
+    #[inline(always)]
+    pub(super) const fn fixed(&self, pixel: [u32; 2], index: u32, slot: u32) -> [u32; 2] {
+        let [lo, high] = self.global(pixel, index, slot);
+        let m = self.fine_mask;
+        let salt = slot.wrapping_mul(0x9e37_79b9);
+        // x: Sobol' dimension 0 of the whole index (the ordinal lands in the
+        // fine bits); y: dimension 1 of the tile's part, the ordinal's bits
+        // hashed into the fine bits, so every tile has the coarse values
+        // the order was optimised on.
+        let x = (lo | high).reverse_bits() ^ ((self.fine[0] ^ salt) & m);
+        let y = sobol_pascal(lo) ^ ((high.reverse_bits().wrapping_mul(0x85eb_ca6b) ^ self.fine[1] ^ salt) & m);
+        [owen_scramble(x, self.tile.keys[0]), owen_scramble(y, self.tile.keys[1])]
+    }
+}
+
+/// One sample of one pixel, checked: its dimensions read without a
+/// `Result` ([`ScreenSampler::start`]).
+#[derive(Clone, Copy, Debug)]
+pub struct ScreenSample<'s, 'a> {
+    sampler: &'s ScreenSampler<'a>,
+    pixel: [u32; 2],
+    index: u32,
+}
+
+impl ScreenSample<'_, '_> {
+    /// Pair `dim` of this sample, in the pixel's own `[0, 1)²`.
+    #[inline(always)]
+    #[must_use]
+    pub const fn get_2d(&self, dim: Dim) -> [f32; 2] {
+        let [x, y] = self.sampler.fixed(self.pixel, self.index, dim.0 as u32);
+        [to_f32(x), to_f32(y)]
+    }
+
+    /// [`ScreenSample::get_2d`] in 32-bit fixed point (value / 2³²).
+    #[inline(always)]
+    #[must_use]
+    pub const fn get_2d_fixed(&self, dim: Dim) -> [u32; 2] {
+        self.sampler.fixed(self.pixel, self.index, dim.0 as u32)
+    }
+
+    /// Single dimension `dim` of this sample, in `[0, 1)`: the first
+    /// coordinate of its own slot, so a pixel's first 2^m values fall one
+    /// in each interval of width 2^−m.
+    #[inline(always)]
+    #[must_use]
+    pub const fn get_1d(&self, dim: Dim) -> f32 {
+        to_f32(self.sampler.fixed(self.pixel, self.index, Dim::COUNT + dim.0 as u32)[0])
+    }
+
+    /// The global sample index of this sample in slot `dim` of pairs: its
+    /// tile's ordinal above its local index and sample. Distinct for every
+    /// two (pixel, index) of a sampler.
+    #[must_use]
+    pub const fn global_index(&self, dim: Dim) -> u32 {
+        let [lo, high] = self.sampler.global(self.pixel, self.index, dim.0 as u32);
+        lo | high
+    }
+}

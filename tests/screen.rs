@@ -1,0 +1,246 @@
+#![cfg(feature = "pixel-screen")]
+//! `ScreenSampler`: pbrt-v4's sampler properties (re-entry, per-pixel
+//! nets at every power-of-two prefix, no shared sample index), pairs that
+//! are decorrelated, the extremes of grids and counts, and bad input. Each
+//! property has a negative control that the same check catches.
+
+use bluegrid::pixel::{Dim, PixelError, ScreenSampler, ScreenTile, SCREEN};
+use std::collections::HashSet;
+
+/// Whether `pts` (32-bit fixed point, 2^k of them) hold exactly one point
+/// in every elementary interval of area 2^−k: for each split a + b = k,
+/// the cells of 2^a columns by 2^b rows. Exact: integer bits only.
+fn is_net(pts: &[[u32; 2]]) -> Result<(), String> {
+    let k = pts.len().trailing_zeros();
+    if pts.len() != 1 << k {
+        return Err(format!("{} points is not a power of two", pts.len()));
+    }
+    for a in 0..=k {
+        let b = k - a;
+        let mut seen = vec![false; 1 << k];
+        for p in pts {
+            let cx = if a == 0 { 0 } else { (p[0] >> (32 - a)) as usize };
+            let cy = if b == 0 { 0 } else { (p[1] >> (32 - b)) as usize };
+            let c = (cy << a) | cx;
+            if seen[c] {
+                return Err(format!("two points share a cell of {} × {} at split {a} + {b}", 1u64 << a, 1u64 << b));
+            }
+            seen[c] = true;
+        }
+    }
+    Ok(())
+}
+
+fn pixel_points(s: &ScreenSampler<'_>, pixel: [u32; 2], n: u32, dim: Dim) -> Vec<[u32; 2]> {
+    (0..n).map(|i| s.start(pixel, i).unwrap().get_2d_fixed(dim)).collect()
+}
+
+/// Every power-of-two prefix of a pixel's 2^m samples (m = 2..10) is a
+/// (0, k, 2)-net, at the grid's corners and far pixels, in several pairs
+/// and frames. The control: one digit of one point swapped fails.
+#[test]
+fn every_power_of_two_prefix_of_a_pixel_is_a_net() {
+    for m in 2..=10u32 {
+        let size = [1024, 1024];
+        let s = ScreenSampler::new(&SCREEN, size, 1 << m, 3).unwrap();
+        for frame in [0, 7] {
+            let s = s.with_frame(frame);
+            for pixel in [[0, 0], [size[0] - 1, 0], [0, size[1] - 1], [size[0] - 1, size[1] - 1], [517, 301]] {
+                for dim in [Dim::ALL[0], Dim::ALL[5], Dim::ALL[31]] {
+                    let pts = pixel_points(&s, pixel, 1 << m, dim);
+                    for k in 0..=m {
+                        is_net(&pts[..1 << k]).unwrap_or_else(|e| panic!("m {m} pixel {pixel:?} prefix 2^{k}: {e}"));
+                    }
+                }
+            }
+        }
+    }
+    // The control: the top x digit of one point swapped with its
+    // neighbour's cell breaks an interval.
+    let s = ScreenSampler::new(&SCREEN, [64, 64], 16, 3).unwrap();
+    let mut pts = pixel_points(&s, [9, 9], 16, Dim::ALL[0]);
+    assert!(is_net(&pts).is_ok());
+    pts[0][0] ^= 1 << 28;
+    assert!(is_net(&pts).is_err(), "the control passed");
+}
+
+/// The 1D values of a pixel's first 2^k samples fall one in each interval
+/// of width 2^−k.
+#[test]
+fn one_d_prefixes_are_stratified() {
+    let s = ScreenSampler::new(&SCREEN, [300, 200], 256, 11).unwrap();
+    for pixel in [[0, 0], [299, 199], [150, 77]] {
+        for dim in [Dim::ALL[0], Dim::ALL[9]] {
+            for k in 0..=8u32 {
+                let mut seen = vec![false; 1 << k];
+                for i in 0..1 << k {
+                    let v = s.start(pixel, i).unwrap().get_1d(dim);
+                    let c = (f64::from(v) * f64::from(1u32 << k)) as usize;
+                    assert!(!seen[c], "pixel {pixel:?} dim {dim:?}: prefix 2^{k} repeats an interval");
+                    seen[c] = true;
+                }
+            }
+        }
+    }
+}
+
+/// Re-entering a pixel and sample index gives the same values in every
+/// dimension, from the same sampler and from a second one built alike.
+#[test]
+fn reentering_a_sample_gives_the_same_values() {
+    let a = ScreenSampler::new(&SCREEN, [640, 480], 32, 99).unwrap().with_frame(4);
+    let b = ScreenSampler::new(&SCREEN, [640, 480], 32, 99).unwrap().with_frame(4);
+    let c = a.with_frame(5);
+    for (pixel, index) in [([0, 0], 0), ([639, 479], 31), ([320, 17], 9)] {
+        let first: Vec<[f32; 2]> = Dim::ALL.iter().map(|&d| a.start(pixel, index).unwrap().get_2d(d)).collect();
+        // Interleaved with other pixels' samples, then again.
+        let _ = a.start([1, 1], 1).unwrap().get_2d(Dim::ALL[0]);
+        let again: Vec<[f32; 2]> = Dim::ALL.iter().map(|&d| a.start(pixel, index).unwrap().get_2d(d)).collect();
+        let twin: Vec<[f32; 2]> = Dim::ALL.iter().map(|&d| b.start(pixel, index).unwrap().get_2d(d)).collect();
+        assert_eq!(first, again);
+        assert_eq!(first, twin);
+        for &d in &Dim::ALL {
+            assert_eq!(a.start(pixel, index).unwrap().get_1d(d), b.start(pixel, index).unwrap().get_1d(d));
+        }
+        // The control: another frame changes them.
+        let other: Vec<[f32; 2]> = Dim::ALL.iter().map(|&d| c.start(pixel, index).unwrap().get_2d(d)).collect();
+        assert_ne!(first, other);
+    }
+}
+
+/// No two (pixel, index) of a sampler share a global sample index, nor an
+/// x value, in any pair. The control: the index without its tile ordinal
+/// (what a repeating tile would give) repeats.
+#[test]
+fn no_two_samples_share_a_global_index() {
+    for (size, spp) in [([100, 70], 4), ([257, 3], 1), ([5, 130], 16)] {
+        let s = ScreenSampler::new(&SCREEN, size, spp, 5).unwrap().with_frame(2);
+        for dim in [Dim::ALL[0], Dim::ALL[3]] {
+            let (mut index, mut xs, mut local) = (HashSet::new(), HashSet::new(), HashSet::new());
+            for y in 0..size[1] {
+                for x in 0..size[0] {
+                    for i in 0..spp {
+                        let t = s.start([x, y], i).unwrap();
+                        assert!(
+                            index.insert(t.global_index(dim)),
+                            "{size:?}: pixel ({x}, {y}) sample {i} repeats an index"
+                        );
+                        assert!(
+                            xs.insert(t.get_2d_fixed(dim)[0]),
+                            "{size:?}: pixel ({x}, {y}) sample {i} repeats an x"
+                        );
+                        local.insert(t.global_index(dim) & ((4096 * spp) - 1));
+                    }
+                }
+            }
+            let n = (size[0] * size[1] * spp) as usize;
+            assert_eq!(index.len(), n);
+            assert!(local.len() < n, "the control: without the ordinal no index repeats");
+        }
+    }
+}
+
+/// Pearson's correlation of two equally long series.
+fn correlation(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len() as f64;
+    let (ma, mb) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
+    let cov: f64 = a.iter().zip(b).map(|(x, y)| (x - ma) * (y - mb)).sum();
+    let va: f64 = a.iter().map(|x| (x - ma) * (x - ma)).sum();
+    let vb: f64 = b.iter().map(|y| (y - mb) * (y - mb)).sum();
+    cov / (va * vb).sqrt()
+}
+
+/// At 1 spp over a 256² image, 8 pairs are decorrelated from each other,
+/// at the same pixel and at the neighbouring one: |ρ| < 0.05 in u and v
+/// (measured at most 0.041; the tile's 4,096 values make the standard
+/// error 0.016). The control: a pair against itself one pixel over is
+/// anticorrelated (measured −0.19), the screen-space blue noise the
+/// measure must see.
+#[test]
+fn pairs_are_decorrelated() {
+    let n = 256u32;
+    let s = ScreenSampler::new(&SCREEN, [n + 1, n], 1, 8).unwrap();
+    let field = |d: usize, c: usize, dx: u32| -> Vec<f64> {
+        (0..n * n).map(|k| f64::from(s.start([k % n + dx, k / n], 0).unwrap().get_2d(Dim::ALL[d])[c])).collect()
+    };
+    let fields: Vec<[Vec<f64>; 2]> = (0..8).map(|d| [field(d, 0, 0), field(d, 1, 0)]).collect();
+    let shifted: Vec<[Vec<f64>; 2]> = (0..8).map(|d| [field(d, 0, 1), field(d, 1, 1)]).collect();
+    for a in 0..8 {
+        for b in 0..8 {
+            for c in 0..2 {
+                if a != b {
+                    let r = correlation(&fields[a][c], &fields[b][c]);
+                    assert!(r.abs() < 0.05, "pairs {a} and {b}, coordinate {c}: rho {r}");
+                }
+                if a != b {
+                    let r = correlation(&fields[a][c], &shifted[b][c]);
+                    assert!(r.abs() < 0.05, "pair {a} and its neighbour's pair {b}, coordinate {c}: rho {r}");
+                }
+            }
+        }
+        let r = correlation(&fields[a][0], &shifted[a][0]);
+        assert!(r < -0.1, "the control: pair {a} against its neighbour, rho {r}");
+    }
+}
+
+/// The extremes: the smallest grid, one pixel wide or tall, the largest
+/// grids, each at the largest count its 32-bit index serves (at least the
+/// count shown), where every value lies in [0, 1); one doubling more is
+/// refused.
+#[test]
+fn extreme_grids_and_counts() {
+    for (size, least) in [
+        ([1, 1], 1 << 16),
+        ([1, 40_000], 1 << 8),
+        ([65_536, 1024], 1),
+        ([1920, 1080], 1024),
+        ([3840, 2160], 256),
+        ([1 << 20, 1], 8),
+    ] {
+        let mut spp = 1u32;
+        while ScreenSampler::new(&SCREEN, size, spp * 2, 0).is_ok() {
+            spp *= 2;
+        }
+        assert!(spp >= least, "{size:?} serves only {spp} spp");
+        assert_eq!(ScreenSampler::new(&SCREEN, size, spp * 2, 0).err(), Some(PixelError::GridTooLarge), "{size:?}");
+        let s = ScreenSampler::new(&SCREEN, size, spp, u64::MAX).unwrap();
+        for pixel in [[0, 0], [size[0] - 1, size[1] - 1]] {
+            for index in [0, spp - 1] {
+                let t = s.start(pixel, index).unwrap();
+                for &d in &Dim::ALL {
+                    let [u, v] = t.get_2d(d);
+                    assert!((0.0..1.0).contains(&u) && (0.0..1.0).contains(&v));
+                    assert!((0.0..1.0).contains(&t.get_1d(d)));
+                }
+            }
+        }
+    }
+}
+
+/// Bad input is refused where it enters, with its own error; nothing
+/// wraps.
+#[test]
+fn bad_input_is_refused() {
+    assert_eq!(ScreenSampler::new(&SCREEN, [0, 5], 1, 0).err(), Some(PixelError::EmptyGrid));
+    assert_eq!(ScreenSampler::new(&SCREEN, [5, 0], 1, 0).err(), Some(PixelError::EmptyGrid));
+    for spp in [0, 3, 12, 1000, u32::MAX] {
+        assert_eq!(ScreenSampler::new(&SCREEN, [5, 5], spp, 0).err(), Some(PixelError::BadSampleCount), "{spp}");
+    }
+    assert_eq!(ScreenSampler::new(&SCREEN, [u32::MAX, u32::MAX], 1, 0).err(), Some(PixelError::GridTooLarge));
+    assert_eq!(ScreenSampler::new(&SCREEN, [5, 5], 1 << 31, 0).err(), Some(PixelError::GridTooLarge));
+    let s = ScreenSampler::new(&SCREEN, [5, 7], 8, 0).unwrap();
+    assert_eq!(s.start([5, 0], 0).err(), Some(PixelError::PixelOutside));
+    assert_eq!(s.start([0, 7], 0).err(), Some(PixelError::PixelOutside));
+    assert_eq!(s.start([u32::MAX, 0], 0).err(), Some(PixelError::PixelOutside));
+    assert_eq!(s.start([4, 6], 8).err(), Some(PixelError::IndexOutside));
+    assert_eq!(s.start([4, 6], u32::MAX).err(), Some(PixelError::IndexOutside));
+    assert!(s.start([4, 6], 7).is_ok());
+    assert_eq!(Dim::new(Dim::COUNT), Err(PixelError::DimOutside));
+    assert_eq!(Dim::new(u32::MAX), Err(PixelError::DimOutside));
+    // A tile whose order repeats an index, or is too short, or too deep.
+    assert_eq!(ScreenTile::new(2, &[0; 16], [1, 2]).err(), Some(PixelError::BadTile));
+    assert_eq!(ScreenTile::new(2, &[0, 1, 2], [1, 2]).err(), Some(PixelError::BadTile));
+    assert_eq!(ScreenTile::new(0, &[], [1, 2]).err(), Some(PixelError::BadTile));
+    let order: Vec<u16> = (0..16).rev().collect();
+    assert!(ScreenTile::new(2, &order, [1, 2]).is_ok());
+}
