@@ -490,6 +490,34 @@ fn per_point(c: &mut Criterion) {
             })
         });
     }
+    // The screen sampler, per call: start (the checked pixel and index),
+    // then one pair; beside sobol_burley's four dimensions per call (Owen-
+    // Sobol per pixel, a seed per pixel), the peer the issue names.
+    let screen = bluegrid::pixel::ScreenSampler::new(&bluegrid::pixel::SCREEN, [1920, 1080], 16, 1).unwrap();
+    let lens = bluegrid::pixel::Dim::ALL[1];
+    for index in [0u32, 5] {
+        g.bench_function(format!("pixel_screen_1920x1080_16spp_index{index}"), |b| {
+            b.iter(|| {
+                per_index!(&mut k, &mut out, |q| {
+                    match screen.start([q % 1920, (q >> 16) % 1080], index) {
+                        Ok(s) => s.get_2d(lens),
+                        Err(_) => [0.0; 2],
+                    }
+                });
+                black_box(&out);
+            })
+        });
+    }
+    g.bench_function("pixel_sobol_burley_sample_4d_1920x1080_16spp_index5", |b| {
+        b.iter(|| {
+            per_index!(&mut k, &mut out, |q| {
+                let (x, y) = (q % 1920, (q >> 16) % 1080);
+                let v = sobol_burley::sample_4d(5, 0, black_box(y * 1920 + x));
+                [v[0], v[1]]
+            });
+            black_box(&out);
+        })
+    });
     // The raw sampler doing by hand what sample 5 does: the coarse
     // stratum's offsets give sample 0's sub-cell, and the fine window's
     // offsets place sample 5 in its sub-cell (digits of 5 at 2 levels: 2, 3).

@@ -16,6 +16,7 @@
 //! | scattering objects over an unbounded world (trees, rocks, stars) | [`aa`] | non-periodic blue noise at any `i64` coordinate, exact; adjacent windows tile without seams |
 //! | stippling, importance sampling, progressive refinement | [`art`] | one sample per tile at any depth, ordered for progressive use; adaptive to a density |
 //! | no table at all | [`ldbn::LdbnHashed`], [`ldbn::PVDC`] | low discrepancy from a hash or the plain van der Corput template |
+//! | a renderer's per-pixel samples, error blue in screen space | [`pixel::ScreenSampler`] | stateless `start(pixel, index)` then `get_2d(dim)`: a (0,m,2)-net per pixel at every power-of-two prefix, pixels in an optimised Morton order; power-of-two spp |
 //! | a renderer's per-pixel samples (any W×H, any spp) | [`pixel::PixelSampler`] | stateless `sample_2d(pixel, index, pair)`: LDBN between pixels at 1 spp, every power-of-two prefix stratified inside a pixel |
 //! | disks, hemispheres, spheres, triangles, annuli | `warp` (feature `libm`) | measure-preserving maps from the unit square, so stratification carries over |
 //!

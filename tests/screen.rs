@@ -108,17 +108,19 @@ fn reentering_a_sample_gives_the_same_values() {
     }
 }
 
-/// No two (pixel, index) of a sampler share a global sample index, nor an
-/// x value, in any pair. The control: the index without its tile ordinal
-/// (what a repeating tile would give) repeats.
+/// No two (pixel, index) of a sampler share a global sample index, in any
+/// pair, and no two samples of a pixel share an x value. The control: the
+/// index without its tile ordinal (what a repeating tile would give)
+/// repeats.
 #[test]
 fn no_two_samples_share_a_global_index() {
     for (size, spp) in [([100, 70], 4), ([257, 3], 1), ([5, 130], 16)] {
         let s = ScreenSampler::new(&SCREEN, size, spp, 5).unwrap().with_frame(2);
         for dim in [Dim::ALL[0], Dim::ALL[3]] {
-            let (mut index, mut xs, mut local) = (HashSet::new(), HashSet::new(), HashSet::new());
+            let (mut index, mut local) = (HashSet::new(), HashSet::new());
             for y in 0..size[1] {
                 for x in 0..size[0] {
+                    let mut xs = HashSet::new();
                     for i in 0..spp {
                         let t = s.start([x, y], i).unwrap();
                         assert!(
@@ -238,9 +240,40 @@ fn bad_input_is_refused() {
     assert_eq!(Dim::new(Dim::COUNT), Err(PixelError::DimOutside));
     assert_eq!(Dim::new(u32::MAX), Err(PixelError::DimOutside));
     // A tile whose order repeats an index, or is too short, or too deep.
-    assert_eq!(ScreenTile::new(2, &[0; 16], [1, 2]).err(), Some(PixelError::BadTile));
-    assert_eq!(ScreenTile::new(2, &[0, 1, 2], [1, 2]).err(), Some(PixelError::BadTile));
-    assert_eq!(ScreenTile::new(0, &[], [1, 2]).err(), Some(PixelError::BadTile));
+    let zero = [0u16; 16];
+    assert_eq!(ScreenTile::new(2, &[0; 16], &zero, [1, 2]).err(), Some(PixelError::BadTile));
+    assert_eq!(ScreenTile::new(2, &[0, 1, 2], &zero[..3], [1, 2]).err(), Some(PixelError::BadTile));
+    assert_eq!(ScreenTile::new(0, &[], &[], [1, 2]).err(), Some(PixelError::BadTile));
     let order: Vec<u16> = (0..16).rev().collect();
-    assert!(ScreenTile::new(2, &order, [1, 2]).is_ok());
+    assert!(ScreenTile::new(2, &order, &zero, [1, 2]).is_ok());
+    // Shifts must cover every pixel.
+    assert_eq!(ScreenTile::new(2, &order, &zero[..15], [1, 2]).err(), Some(PixelError::BadTile));
+}
+
+/// Inside a pixel at 16 spp, two pairs do not pair sample j with the same
+/// cell of their nets: pooled over 64² pixels, pair a's and pair b's x
+/// share their top two bits in 1/4 of the samples (independent quarters),
+/// within ±0.02 (with sample j read unscrambled, as this sampler first
+/// did, they shared them in every sample). The control: a pair against
+/// itself shares them always.
+#[test]
+fn pairs_are_decorrelated_inside_pixels() {
+    let s = ScreenSampler::new(&SCREEN, [64, 64], 16, 21).unwrap();
+    let same_quarter = |a: Dim, b: Dim| -> f64 {
+        let mut hits = 0u32;
+        for k in 0..64 * 64u32 {
+            for i in 0..16 {
+                let t = s.start([k % 64, k / 64], i).unwrap();
+                hits += u32::from(t.get_2d_fixed(a)[0] >> 30 == t.get_2d_fixed(b)[0] >> 30);
+            }
+        }
+        f64::from(hits) / f64::from(64 * 64 * 16)
+    };
+    for a in 0..6 {
+        for b in a + 1..6 {
+            let f = same_quarter(Dim::ALL[a], Dim::ALL[b]);
+            assert!((f - 0.25).abs() < 0.02, "pairs {a} and {b} share their x quarter in {f} of the samples");
+        }
+    }
+    assert_eq!(same_quarter(Dim::ALL[2], Dim::ALL[2]), 1.0);
 }

@@ -1,6 +1,18 @@
-//! A stateless pixel sampler for renderers: `sample_2d(pixel, index, pair)`
-//! on any W×H grid at any sample count per pixel, in the shape of pbrt-v4's
-//! `Sampler::Get2D`, with a per-frame reseed.
+//! Stateless pixel samplers for renderers, in the shape of pbrt-v4's
+//! `Sampler`: a sample of a pixel, then its dimension pairs.
+//!
+//! * [`ScreenSampler`] (feature `pixel-screen`): the one to use when the
+//!   error image should be blue noise in screen space. A fixed
+//!   power-of-two count; every pixel's samples are a (0, m, 2)-net at every
+//!   power-of-two prefix; pixels ordered by an optimised tile. Below
+//!   ZSobol's blurred error at 1 to 64 spp (`table-gen screen-error`,
+//!   docs/pixel.md). Checked once per sample ([`ScreenSampler::start`]),
+//!   its dimensions read without a `Result`.
+//! * [`PixelSampler`]: any W×H grid at any count from 1 to 65,536, every
+//!   power-of-two prefix stratified inside the pixel; its error is *not*
+//!   blue in screen space.
+//!
+//! `PixelSampler` in detail:
 //!
 //! * **Between pixels, sample 0 is LDBN.** Sample 0 of every pixel is the
 //!   LDBN point of that pixel's stratum in a W×H window at a seeded random
@@ -53,7 +65,7 @@ pub use screen::{Dim, ScreenSample, ScreenSampler, ScreenTile};
 #[allow(unused_macros)] // with no screen profile compiled in
 macro_rules! screen_from_tables {
     ($t:ident) => {
-        ScreenTile::new($t::LEVELS as u32, &$t::ORDER, [$t::KEY_X as u32, $t::KEY_Y as u32])
+        ScreenTile::new($t::LEVELS as u32, &$t::ORDER, &$t::SHIFTS, [$t::KEY_X as u32, $t::KEY_Y as u32])
     };
 }
 

@@ -2,10 +2,11 @@
 //! screen space, from an optimised tile of pixel orders.
 //!
 //! * **Per pixel, a net at every power-of-two prefix.** Sample j of a pixel
-//!   is Sobol' point `(local·spp + j)` of its tile, so a pixel's first 2^m
-//!   samples are an aligned block of 2^m consecutive indices: a (0, m, 2)-net
-//!   in base 2 (every elementary interval of area 2^−m holds one point), kept
-//!   by the digital shift and the nested (Owen) scramble applied after.
+//!   is Sobol' point `(local·spp + π(j))` of its tile, π a nested scramble
+//!   of j's digits per pixel and pair, so a pixel's first 2^m samples are
+//!   an aligned block of 2^m consecutive indices: a (0, m, 2)-net in base 2
+//!   (every elementary interval of area 2^−m holds one point), kept by the
+//!   digital shifts and the nested (Owen) scramble applied after.
 //! * **Between pixels, an order optimised for the error.** `local` is the
 //!   tile's order: a bijection of the 2^L × 2^L pixels of a tile onto its
 //!   local indices, made by `table-gen screen-tile` to minimise the error
@@ -47,23 +48,32 @@ use crate::parts::{owen_scramble, sobol_pascal, splitmix64, to_f32};
 pub struct ScreenTile<'a> {
     levels: u32,
     order: &'a [u16],
+    shifts: &'a [u16],
     keys: [u32; 2],
 }
 
 impl<'a> ScreenTile<'a> {
     /// A tile of `levels` L (2^L pixels a side) whose pixel (x, y) takes
-    /// local index `order[y·2^L + x]`, scrambled by `keys` (x, y).
+    /// local index `order[y·2^L + x]` and digital shift `shifts[y·2^L + x]`
+    /// (the top 8 bits of x in the high byte, of y in the low one), its
+    /// samples scrambled by `keys` (x, y).
     ///
     /// ```
     /// use bluegrid::pixel::{PixelError, ScreenTile};
-    /// assert!(ScreenTile::new(1, &[3, 1, 0, 2], [1, 2]).is_ok());
-    /// assert_eq!(ScreenTile::new(1, &[3, 1, 1, 2], [1, 2]).err(), Some(PixelError::BadTile));
-    /// assert_eq!(ScreenTile::new(9, &[0; 4], [1, 2]).err(), Some(PixelError::BadTile));
+    /// assert!(ScreenTile::new(1, &[3, 1, 0, 2], &[0; 4], [1, 2]).is_ok());
+    /// assert_eq!(ScreenTile::new(1, &[3, 1, 1, 2], &[0; 4], [1, 2]).err(), Some(PixelError::BadTile));
+    /// assert_eq!(ScreenTile::new(1, &[3, 1, 0, 2], &[0; 3], [1, 2]).err(), Some(PixelError::BadTile));
+    /// assert_eq!(ScreenTile::new(9, &[0; 4], &[0; 4], [1, 2]).err(), Some(PixelError::BadTile));
     /// ```
-    pub const fn new(levels: u32, order: &'a [u16], keys: [u32; 2]) -> Result<ScreenTile<'a>, PixelError> {
+    pub const fn new(
+        levels: u32,
+        order: &'a [u16],
+        shifts: &'a [u16],
+        keys: [u32; 2],
+    ) -> Result<ScreenTile<'a>, PixelError> {
         match crate::check::screen_order(order, levels) {
-            Ok(()) => Ok(ScreenTile { levels, order, keys }),
-            Err(_) => Err(PixelError::BadTile),
+            Ok(()) if shifts.len() == order.len() => Ok(ScreenTile { levels, order, shifts, keys }),
+            _ => Err(PixelError::BadTile),
         }
     }
 
@@ -73,11 +83,24 @@ impl<'a> ScreenTile<'a> {
         self.levels
     }
 
-    /// The local index of tile pixel (x, y), both below 2^L.
+    /// The local index of the tile pixel at (x, y) modulo 2^L.
     #[must_use]
     pub const fn local(&self, x: u32, y: u32) -> u32 {
+        self.order[self.cell(x, y)] as u32
+    }
+
+    /// The digital shift [x, y] of the tile pixel at (x, y) modulo 2^L, as
+    /// 32-bit masks of the top 8 bits.
+    #[must_use]
+    pub const fn shift(&self, x: u32, y: u32) -> [u32; 2] {
+        let s = self.shifts[self.cell(x, y)] as u32;
+        [(s >> 8) << 24, (s & 255) << 24]
+    }
+
+    #[inline(always)]
+    const fn cell(&self, x: u32, y: u32) -> usize {
         let m = (1 << self.levels) - 1;
-        self.order[(((y & m) << self.levels) | (x & m)) as usize] as u32
+        (((y & m) << self.levels) | (x & m)) as usize
     }
 }
 
@@ -262,24 +285,41 @@ impl<'a> ScreenSampler<'a> {
     #[inline(always)]
     pub(super) const fn global(&self, pixel: [u32; 2], index: u32, slot: u32) -> [u32; 2] {
         let l = self.tile.levels;
-        let o = lattice(slot);
         // Offsets in 1/64 of a side; a tile under 64 pixels shares them.
-        let (ox, oy) = ((o[0] << l) >> 6, (o[1] << l) >> 6);
-        let qx = pixel[0] + self.frame[0] + ox;
-        let qy = pixel[1] + self.frame[1] + oy;
+        let [qx, qy] = self.place(pixel, slot);
         let local = self.tile.local(qx, qy);
         let ordinal = (qy >> l) * self.tiles_x + (qx >> l);
-        let lo = (local << self.log2_spp) | index;
         // bits + ordinal bits ≤ 32 (checked in `new`); at bits = 32 the
         // ordinal is 0.
         let high = ((ordinal as u64) << self.bits) as u32;
-        [lo, high]
+        // The sample's digits scrambled per pixel and slot, nested from the
+        // top (a bit flips by a hash of the bits above it): a pixel's set
+        // is unchanged and its first 2^k samples are still an aligned
+        // block, but two pairs no longer pair sample j with the same cell
+        // of their nets (Sobol' padding's decorrelation).
+        let j = if self.log2_spp == 0 {
+            0
+        } else {
+            let seed = local.wrapping_mul(0x9e37_79b9) ^ high ^ slot.wrapping_mul(0x85eb_ca6b) ^ self.fine[1];
+            owen_scramble(index << (32 - self.log2_spp), seed) >> (32 - self.log2_spp)
+        };
+        [(local << self.log2_spp) | j, high]
+    }
+
+    /// The tile coordinates of `pixel` in slot `slot`.
+    #[inline(always)]
+    const fn place(&self, pixel: [u32; 2], slot: u32) -> [u32; 2] {
+        let l = self.tile.levels;
+        let o = lattice(slot);
+        [pixel[0] + self.frame[0] + ((o[0] << l) >> 6), pixel[1] + self.frame[1] + ((o[1] << l) >> 6)]
     }
 
     /// Slot `slot`'s point of `pixel`'s sample `index`, 32-bit fixed point.
     #[inline(always)]
     pub(super) const fn fixed(&self, pixel: [u32; 2], index: u32, slot: u32) -> [u32; 2] {
         let [lo, high] = self.global(pixel, index, slot);
+        let [qx, qy] = self.place(pixel, slot);
+        let shift = self.tile.shift(qx, qy);
         let m = self.fine_mask;
         let salt = slot.wrapping_mul(0x9e37_79b9);
         // x: Sobol' dimension 0 of the whole index (the ordinal lands in the
@@ -288,7 +328,8 @@ impl<'a> ScreenSampler<'a> {
         // the order was optimised on.
         let x = (lo | high).reverse_bits() ^ ((self.fine[0] ^ salt) & m);
         let y = sobol_pascal(lo) ^ ((high.reverse_bits().wrapping_mul(0x85eb_ca6b) ^ self.fine[1] ^ salt) & m);
-        [owen_scramble(x, self.tile.keys[0]), owen_scramble(y, self.tile.keys[1])]
+        // The pixel's digital shift keeps its samples a net.
+        [owen_scramble(x ^ shift[0], self.tile.keys[0]), owen_scramble(y ^ shift[1], self.tile.keys[1])]
     }
 }
 

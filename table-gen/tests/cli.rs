@@ -427,3 +427,54 @@ fn screen_error_refuses_bad_input_and_ranks_zsobol_blue() {
         assert!(v[3] < v[1], "{name}: RMSE at 16 spp {} not below 1 spp {}", v[3], v[1]);
     }
 }
+
+/// `screen-tile`: a small seeded run writes a table the build accepts;
+/// bad numbers are refused at once.
+#[test]
+fn screen_tile_writes_a_checked_table_and_refuses_bad_input() {
+    for v in ABSURD {
+        refused(&["screen-tile", "--levels", v]);
+        refused(&["screen-tile", "--edges", v]);
+        refused(&["screen-tile", "--sweeps", v]);
+        refused(&["screen-tile", "--spp", v]);
+    }
+    refused(&["screen-tile", "--levels", "9"]);
+    refused(&["screen-tile", "--spp", "1,3"]);
+    refused(&["screen-tile", "--shift-bits", "9"]);
+    let dir = std::env::temp_dir().join(format!("table-gen-screen-{}", std::process::id()));
+    let d = dir.to_str().unwrap();
+    let args = ["screen-tile", "--levels", "3", "--edges", "8", "--spp", "1,4", "--sweeps", "2", "--shift-bits", "2"];
+    let r = run(&[&args[..], &["--shift-sweeps", "1", "--out-dir", d]].concat(), Duration::from_secs(60));
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    let bytes = std::fs::read(dir.join("pixel-screen.bin")).unwrap();
+    let t = table_gen::table::format::decode(&bytes).unwrap();
+    table_gen::table::checks::check(&t).unwrap();
+    assert_eq!(t.param("levels"), Some(3));
+    // Same seed, same bytes.
+    let r = run(&[&args[..], &["--shift-sweeps", "1", "--out-dir", d]].concat(), Duration::from_secs(60));
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert_eq!(std::fs::read(dir.join("pixel-screen.bin")).unwrap(), bytes);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The promise of `ScreenSampler`'s docs: its error is blue in screen
+/// space, below ZSobol's blur2 at 1, 4 and 16 spp and below half of white
+/// noise's, with a per-pixel RMSE within 5% of Owen-Sobol's. (The control
+/// is in the unit tests: a row-major order over the same points fails.)
+#[test]
+fn the_screen_sampler_beats_zsobol_in_screen_space() {
+    let r = run(&["screen-error", "--size", "128", "--spp", "1,4,16", "--edges", "16"], Duration::from_secs(120));
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    let row = |name: &str| -> Vec<f64> {
+        let line = r.stdout.lines().find(|l| l.starts_with(&format!("| {name} |"))).unwrap();
+        line.split('|').filter_map(|c| c.trim().parse::<f64>().ok()).collect()
+    };
+    let (white, owen, z, s) =
+        (row("white noise"), row("Owen-Sobol per pixel"), row("ZSobol"), row("bluegrid ScreenSampler"));
+    for c in 0..3 {
+        let (b, e) = (2 * c, 2 * c + 1);
+        assert!(s[b] < z[b], "count {c}: blur2 {} not below ZSobol's {}", s[b], z[b]);
+        assert!(s[b] < 0.5 * white[b], "count {c}: blur2 {} not below half of white's {}", s[b], white[b]);
+        assert!(s[e] < 1.05 * owen[e], "count {c}: RMSE {} over 1.05 × Owen-Sobol's {}", s[e], owen[e]);
+    }
+}

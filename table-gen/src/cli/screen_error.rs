@@ -44,6 +44,44 @@ pub struct ScreenErrorArgs {
     /// Seed of the edges and of every sampler.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// Also the prefixes table: each sampler made for this many spp (a
+    /// power of two in 1..=4096; 0: no table), read at its first n samples
+    /// for each n of `--spp` up to it.
+    #[arg(long, default_value_t = 64)]
+    prefix_of: u32,
+}
+
+/// The samplers made for `k` spp, read at every count of `spp` up to k:
+/// what a renderer that stops early sees.
+pub fn measure_prefixes(
+    size: u32,
+    spp: &[u32],
+    edges: usize,
+    seed: u64,
+    k: u32,
+) -> Result<(Vec<Row>, Vec<u32>), String> {
+    in_range("prefix-of", k, 1, 4096)?;
+    if !k.is_power_of_two() {
+        return Err(format!("--prefix-of {k} is not a power of two"));
+    }
+    let grid = [size, size];
+    let e = Edge::random(edges, seed);
+    let counts: Vec<u32> = spp.iter().copied().filter(|&n| n <= k).collect();
+    let list = samplers(grid, k, seed, false)?;
+    let rows = list
+        .iter()
+        .map(|x| Row {
+            name: format!("{}, made for {k}", x.name()),
+            at: counts
+                .iter()
+                .map(|&n| {
+                    let m = screen_error(x.as_ref(), grid, n, &e);
+                    (m.blur2, m.rmse)
+                })
+                .collect(),
+        })
+        .collect();
+    Ok((rows, counts))
 }
 
 /// One table row: a sampler's blur2 and RMSE at each count.
@@ -110,6 +148,11 @@ pub fn run(a: ScreenErrorArgs) -> Result<(), String> {
         a.size, a.size, a.edges
     );
     print!("{}", table(&rows, &a.spp));
+    if a.prefix_of > 0 {
+        let (rows, counts) = measure_prefixes(a.size, &a.spp, a.edges, a.seed, a.prefix_of)?;
+        println!("\nPrefixes: each sampler made for {} spp, its first n samples per pixel\n", a.prefix_of);
+        print!("{}", table(&rows, &counts));
+    }
     Ok(())
 }
 
@@ -122,6 +165,8 @@ pub fn report_markdown(out: &std::path::Path, seed: u64, full: bool) -> Result<S
     let (size, edges) = (128u32, if full { 24 } else { 8 });
     let spp: Vec<u32> = if full { vec![1, 4, 16, 64] } else { vec![1, 4, 16] };
     let rows = measure(size, &spp, edges, seed)?;
+    let k = *spp.last().unwrap_or(&16);
+    let (prefix_rows, counts) = measure_prefixes(size, &spp, edges, seed, k)?;
     let grid = [size, size];
     let shown = [1u32, 4, 16];
     let e = Edge::random(edges, seed);
@@ -194,8 +239,12 @@ pub fn report_markdown(out: &std::path::Path, seed: u64, full: bool) -> Result<S
          that the error is blue in screen space. ZSobol is pbrt-v4's `ZSobolSampler` (Ahmed & Wonka 2020), \
          built in table-gen. The issue's anchors on its own harness: Heitz et al. 2019 at 1 and 4 spp \
          0.0203 and 0.0083, ZSobol at 16 and 64 spp 0.0030 and 0.0011.\n\n{}\n\
+         Prefixes: each sampler made for {k} spp and read at its first n samples per pixel (a renderer that \
+         stops early). ZSobol and `ScreenSampler` order pixels for their full count, so a prefix keeps the \
+         per-pixel nets but not the screen-space order.\n\n{}\n\
          ![error images]({})\n\n![spectrum at 1 spp]({})\n\n![spectrum at 4 spp]({})\n",
         table(&rows, &spp),
+        table(&prefix_rows, &counts),
         file(&img_png),
         file(&pngs[0]),
         file(&pngs[1]),
