@@ -167,8 +167,7 @@ pub fn check_art_multiclass(table: &Table) -> Result<(), String> {
 }
 
 /// A screen tile: `order` of u16, 4^L of them, a permutation of the local
-/// indices ([`check::screen_order`]), one u16 shift per pixel; the keys fit
-/// `u32`.
+/// indices ([`check::screen_order`]); the keys fit `u32`.
 pub fn check_pixel_screen(table: &Table) -> Result<(), String> {
     let levels = param_u32(table, "levels")?;
     param_u32(table, "key_x")?;
@@ -178,10 +177,6 @@ pub fn check_pixel_screen(table: &Table) -> Result<(), String> {
         return Err(format!("`order` must hold u16, found {}", a.elem.rust_name()));
     }
     let order: Vec<u16> = a.values_u64().iter().map(|&v| v as u16).collect();
-    let shifts = table.array("shifts").ok_or("missing array `shifts`")?;
-    if shifts.elem != ElemType::U16 || shifts.len() != Some(order.len()) {
-        return Err(format!("`shifts` must hold one u16 per pixel ({}), found {:?}", order.len(), shifts.len()));
-    }
     check::screen_order(&order, levels).map_err(|f| match f {
         Fault::WrongLength => {
             format!("`order` must hold 4^L = {} values, found {}", 1u64 << (2 * levels.min(16)), order.len())

@@ -120,7 +120,14 @@ pub mod warp;
 
 // The README's recipes are doctests (they use the default tables and the
 // warps).
-#[cfg(all(doctest, feature = "libm", feature = "ldbn-balanced", feature = "ldbn-balanced64", feature = "aa-fpo"))]
+#[cfg(all(
+    doctest,
+    feature = "libm",
+    feature = "ldbn-balanced",
+    feature = "ldbn-balanced64",
+    feature = "aa-fpo",
+    feature = "pixel-screen"
+))]
 #[doc = include_str!("../README.md")]
 pub struct ReadmeRecipes;
 

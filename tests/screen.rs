@@ -240,14 +240,11 @@ fn bad_input_is_refused() {
     assert_eq!(Dim::new(Dim::COUNT), Err(PixelError::DimOutside));
     assert_eq!(Dim::new(u32::MAX), Err(PixelError::DimOutside));
     // A tile whose order repeats an index, or is too short, or too deep.
-    let zero = [0u16; 16];
-    assert_eq!(ScreenTile::new(2, &[0; 16], &zero, [1, 2]).err(), Some(PixelError::BadTile));
-    assert_eq!(ScreenTile::new(2, &[0, 1, 2], &zero[..3], [1, 2]).err(), Some(PixelError::BadTile));
-    assert_eq!(ScreenTile::new(0, &[], &[], [1, 2]).err(), Some(PixelError::BadTile));
+    assert_eq!(ScreenTile::new(2, &[0; 16], [1, 2]).err(), Some(PixelError::BadTile));
+    assert_eq!(ScreenTile::new(2, &[0, 1, 2], [1, 2]).err(), Some(PixelError::BadTile));
+    assert_eq!(ScreenTile::new(0, &[], [1, 2]).err(), Some(PixelError::BadTile));
     let order: Vec<u16> = (0..16).rev().collect();
-    assert!(ScreenTile::new(2, &order, &zero, [1, 2]).is_ok());
-    // Shifts must cover every pixel.
-    assert_eq!(ScreenTile::new(2, &order, &zero[..15], [1, 2]).err(), Some(PixelError::BadTile));
+    assert!(ScreenTile::new(2, &order, [1, 2]).is_ok());
 }
 
 /// Inside a pixel at 16 spp, two pairs do not pair sample j with the same

@@ -5,7 +5,7 @@
 //!   error image should be blue noise in screen space. A fixed
 //!   power-of-two count; every pixel's samples are a (0, m, 2)-net at every
 //!   power-of-two prefix; pixels ordered by an optimised tile. Below
-//!   ZSobol's blurred error at 1 to 64 spp (`table-gen screen-error`,
+//!   ZSobol's blurred error at 1 to 16 spp and level at 64 (`table-gen screen-error`,
 //!   docs/pixel.md). Checked once per sample ([`ScreenSampler::start`]),
 //!   its dimensions read without a `Result`.
 //! * [`PixelSampler`]: any W×H grid at any count from 1 to 65,536, every
@@ -65,7 +65,7 @@ pub use screen::{Dim, ScreenSample, ScreenSampler, ScreenTile};
 #[allow(unused_macros)] // with no screen profile compiled in
 macro_rules! screen_from_tables {
     ($t:ident) => {
-        ScreenTile::new($t::LEVELS as u32, &$t::ORDER, &$t::SHIFTS, [$t::KEY_X as u32, $t::KEY_Y as u32])
+        ScreenTile::new($t::LEVELS as u32, &$t::ORDER, [$t::KEY_X as u32, $t::KEY_Y as u32])
     };
 }
 

@@ -6,7 +6,8 @@
 //!   of j's digits per pixel and pair, so a pixel's first 2^m samples are
 //!   an aligned block of 2^m consecutive indices: a (0, m, 2)-net in base 2
 //!   (every elementary interval of area 2^−m holds one point), kept by the
-//!   digital shifts and the nested (Owen) scramble applied after.
+//!   digital shift of the fine bits and the nested (Owen) scramble applied
+//!   after.
 //! * **Between pixels, an order optimised for the error.** `local` is the
 //!   tile's order: a bijection of the 2^L × 2^L pixels of a tile onto its
 //!   local indices, made by `table-gen screen-tile` to minimise the error
@@ -48,32 +49,24 @@ use crate::parts::{owen_scramble, sobol_pascal, splitmix64, to_f32};
 pub struct ScreenTile<'a> {
     levels: u32,
     order: &'a [u16],
-    shifts: &'a [u16],
     keys: [u32; 2],
 }
 
 impl<'a> ScreenTile<'a> {
     /// A tile of `levels` L (2^L pixels a side) whose pixel (x, y) takes
-    /// local index `order[y·2^L + x]` and digital shift `shifts[y·2^L + x]`
-    /// (the top 8 bits of x in the high byte, of y in the low one), its
-    /// samples scrambled by `keys` (x, y).
+    /// local index `order[y·2^L + x]`, its samples scrambled by `keys`
+    /// (x, y).
     ///
     /// ```
     /// use bluegrid::pixel::{PixelError, ScreenTile};
-    /// assert!(ScreenTile::new(1, &[3, 1, 0, 2], &[0; 4], [1, 2]).is_ok());
-    /// assert_eq!(ScreenTile::new(1, &[3, 1, 1, 2], &[0; 4], [1, 2]).err(), Some(PixelError::BadTile));
-    /// assert_eq!(ScreenTile::new(1, &[3, 1, 0, 2], &[0; 3], [1, 2]).err(), Some(PixelError::BadTile));
-    /// assert_eq!(ScreenTile::new(9, &[0; 4], &[0; 4], [1, 2]).err(), Some(PixelError::BadTile));
+    /// assert!(ScreenTile::new(1, &[3, 1, 0, 2], [1, 2]).is_ok());
+    /// assert_eq!(ScreenTile::new(1, &[3, 1, 1, 2], [1, 2]).err(), Some(PixelError::BadTile));
+    /// assert_eq!(ScreenTile::new(9, &[0; 4], [1, 2]).err(), Some(PixelError::BadTile));
     /// ```
-    pub const fn new(
-        levels: u32,
-        order: &'a [u16],
-        shifts: &'a [u16],
-        keys: [u32; 2],
-    ) -> Result<ScreenTile<'a>, PixelError> {
+    pub const fn new(levels: u32, order: &'a [u16], keys: [u32; 2]) -> Result<ScreenTile<'a>, PixelError> {
         match crate::check::screen_order(order, levels) {
-            Ok(()) if shifts.len() == order.len() => Ok(ScreenTile { levels, order, shifts, keys }),
-            _ => Err(PixelError::BadTile),
+            Ok(()) => Ok(ScreenTile { levels, order, keys }),
+            Err(_) => Err(PixelError::BadTile),
         }
     }
 
@@ -86,15 +79,14 @@ impl<'a> ScreenTile<'a> {
     /// The local index of the tile pixel at (x, y) modulo 2^L.
     #[must_use]
     pub const fn local(&self, x: u32, y: u32) -> u32 {
-        self.order[self.cell(x, y)] as u32
-    }
-
-    /// The digital shift [x, y] of the tile pixel at (x, y) modulo 2^L, as
-    /// 32-bit masks of the top 8 bits.
-    #[must_use]
-    pub const fn shift(&self, x: u32, y: u32) -> [u32; 2] {
-        let s = self.shifts[self.cell(x, y)] as u32;
-        [(s >> 8) << 24, (s & 255) << 24]
+        // Always inside (the constructor checked 4^L entries); the test
+        // lets the compiler drop the bounds check's panic path.
+        let c = self.cell(x, y);
+        if c < self.order.len() {
+            self.order[c] as u32
+        } else {
+            0
+        }
     }
 
     #[inline(always)]
@@ -214,7 +206,9 @@ impl<'a> ScreenSampler<'a> {
         let bits = 2 * tile.levels + log2_spp;
         // Offsets add under 2 tile sides: pixels land in this many tiles.
         let side = 1u64 << tile.levels;
-        let (tx, ty) = ((size[0] as u64 + 2 * side - 2) / side + 1, (size[1] as u64 + 2 * side - 2) / side + 1);
+        // A shift, not a division: no 64-bit division helper on firmware.
+        let l = tile.levels;
+        let (tx, ty) = (((size[0] as u64 + 2 * side - 2) >> l) + 1, ((size[1] as u64 + 2 * side - 2) >> l) + 1);
         let ordinal_bits = 64 - (tx * ty - 1).leading_zeros();
         if bits + ordinal_bits > 32 {
             return Err(PixelError::GridTooLarge);
@@ -318,8 +312,6 @@ impl<'a> ScreenSampler<'a> {
     #[inline(always)]
     pub(super) const fn fixed(&self, pixel: [u32; 2], index: u32, slot: u32) -> [u32; 2] {
         let [lo, high] = self.global(pixel, index, slot);
-        let [qx, qy] = self.place(pixel, slot);
-        let shift = self.tile.shift(qx, qy);
         let m = self.fine_mask;
         let salt = slot.wrapping_mul(0x9e37_79b9);
         // x: Sobol' dimension 0 of the whole index (the ordinal lands in the
@@ -328,8 +320,7 @@ impl<'a> ScreenSampler<'a> {
         // the order was optimised on.
         let x = (lo | high).reverse_bits() ^ ((self.fine[0] ^ salt) & m);
         let y = sobol_pascal(lo) ^ ((high.reverse_bits().wrapping_mul(0x85eb_ca6b) ^ self.fine[1] ^ salt) & m);
-        // The pixel's digital shift keeps its samples a net.
-        [owen_scramble(x ^ shift[0], self.tile.keys[0]), owen_scramble(y ^ shift[1], self.tile.keys[1])]
+        [owen_scramble(x, self.tile.keys[0]), owen_scramble(y, self.tile.keys[1])]
     }
 }
 

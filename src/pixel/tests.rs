@@ -50,3 +50,32 @@ fn shipped_path_equals_the_general_path() {
         }
     }
 }
+
+/// The 64 slot offsets of `ScreenSampler`: distinct, their nearest two
+/// 0.119 tile sides apart on the torus, and no odd generator does better
+/// (the control: generator 1, a diagonal line, is far worse).
+#[test]
+fn slot_offsets_are_the_best_rank1_lattice() {
+    let min_distance = |pts: &[[u32; 2]]| -> f64 {
+        let mut best = f64::MAX;
+        for (i, a) in pts.iter().enumerate() {
+            for b in &pts[i + 1..] {
+                let d = |u: u32, v: u32| {
+                    let t = (u as f64 - v as f64).abs() / 64.0;
+                    t.min(1.0 - t)
+                };
+                best = best.min(d(a[0], b[0]).hypot(d(a[1], b[1])));
+            }
+        }
+        best
+    };
+    let shipped: [[u32; 2]; 64] = core::array::from_fn(|s| super::screen::lattice(s as u32));
+    let d = min_distance(&shipped);
+    assert!(d > 0.1189, "{d}");
+    for g in (1..64u32).step_by(2) {
+        let other: [[u32; 2]; 64] = core::array::from_fn(|s| [s as u32, (s as u32 * g) & 63]);
+        assert!(min_distance(&other) <= d + 1e-12, "generator {g} beats 19");
+    }
+    let diagonal: [[u32; 2]; 64] = core::array::from_fn(|s| [s as u32, s as u32]);
+    assert!(min_distance(&diagonal) < 0.5 * d);
+}

@@ -440,18 +440,17 @@ fn screen_tile_writes_a_checked_table_and_refuses_bad_input() {
     }
     refused(&["screen-tile", "--levels", "9"]);
     refused(&["screen-tile", "--spp", "1,3"]);
-    refused(&["screen-tile", "--shift-bits", "9"]);
     let dir = std::env::temp_dir().join(format!("table-gen-screen-{}", std::process::id()));
     let d = dir.to_str().unwrap();
-    let args = ["screen-tile", "--levels", "3", "--edges", "8", "--spp", "1,4", "--sweeps", "2", "--shift-bits", "2"];
-    let r = run(&[&args[..], &["--shift-sweeps", "1", "--out-dir", d]].concat(), Duration::from_secs(60));
+    let args = ["screen-tile", "--levels", "3", "--edges", "8", "--spp", "1,4", "--sweeps", "2", "--out-dir", d];
+    let r = run(&args, Duration::from_secs(60));
     assert_eq!(r.code, Some(0), "{}", r.stderr);
     let bytes = std::fs::read(dir.join("pixel-screen.bin")).unwrap();
     let t = table_gen::table::format::decode(&bytes).unwrap();
     table_gen::table::checks::check(&t).unwrap();
     assert_eq!(t.param("levels"), Some(3));
     // Same seed, same bytes.
-    let r = run(&[&args[..], &["--shift-sweeps", "1", "--out-dir", d]].concat(), Duration::from_secs(60));
+    let r = run(&args, Duration::from_secs(60));
     assert_eq!(r.code, Some(0), "{}", r.stderr);
     assert_eq!(std::fs::read(dir.join("pixel-screen.bin")).unwrap(), bytes);
     let _ = std::fs::remove_dir_all(&dir);

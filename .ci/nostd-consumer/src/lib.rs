@@ -20,6 +20,7 @@ const _: () = assert!(
             + cfg!(feature = "aa-fpo") as usize
             + cfg!(feature = "art") as usize
             + cfg!(feature = "art-multiclass") as usize
+            + cfg!(feature = "pixel-screen") as usize
 );
 
 /// A caller's buffer, as C passes it; empty for a null pointer.
@@ -297,6 +298,38 @@ mod aa {
         let Some(p) = g_.window_point(w, g[0], g[1]) else { return false };
         *out = [d[0] as f32, d[1] as f32, p[0], p[1]];
         true
+    }
+}
+
+#[cfg(feature = "pixel-screen")]
+mod screen {
+    use bluegrid::pixel::{Dim, ScreenSampler, SCREEN};
+
+    /// A renderer's sample: pair `dim` of sample `index` of pixel (x, y) on a
+    /// w×h grid at `spp`, into `out`; false for bad input.
+    #[no_mangle]
+    #[allow(clippy::too_many_arguments)]
+    pub extern "C" fn bluegrid_screen_sample(
+        w: u32,
+        h: u32,
+        spp: u32,
+        seed: u64,
+        x: u32,
+        y: u32,
+        index: u32,
+        dim: u32,
+        out: *mut [f32; 2],
+    ) -> bool {
+        let (Ok(s), Ok(d)) = (ScreenSampler::new(&SCREEN, [w, h], spp, seed), Dim::new(dim)) else { return false };
+        let Ok(t) = s.start([x, y], index) else { return false };
+        let out = super::buffer(out, 1);
+        match out.first_mut() {
+            Some(o) => {
+                *o = t.get_2d(d);
+                true
+            }
+            None => false,
+        }
     }
 }
 

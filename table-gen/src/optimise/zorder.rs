@@ -84,11 +84,6 @@ pub fn pixel_of_morton(m: u32) -> (usize, usize) {
     (x as usize, y as usize)
 }
 
-/// The local Morton index of tile pixel (x, y).
-pub fn morton_of(x: usize, y: usize) -> u32 {
-    screen::morton(x as u32, y as u32) as u32
-}
-
 /// The point of tile sample `lo` (local index · spp + sample) under
 /// `keys`, 32-bit fixed point, as `bluegrid::pixel::ScreenSampler` makes
 /// it with the fine bits (tile ordinal, frame) zero: Sobol' dimensions 0
@@ -129,17 +124,8 @@ pub struct State {
     taps: Vec<(i64, i64, f64)>,
     /// The tile.
     pub tile: Tile,
-    /// Each pixel's digital shift (x, y), row-major: XORed into its
-    /// samples' Sobol' values before the scramble, so its samples stay
-    /// nets. All 0 until [`State::shift_sweep`].
-    pub shifts: Vec<[u32; 2]>,
     /// Current energy: Σ ⟨E, A ∗ E⟩ over counts and edges.
     pub energy: f64,
-    setup: Setup,
-    /// Each edge's integral.
-    truth: Vec<f64>,
-    /// Each count's weight (1 / √ its start energy).
-    scale: Vec<f64>,
 }
 
 /// A = G ∗ G for the σ = 2 px Gaussian, on offsets |dx|, |dy| ≤ r.
@@ -190,124 +176,20 @@ impl State {
             }
         }
         let taps = (0..n).filter(|&t| a[t] != 0.0).map(|t| ((t % side) as i64, (t / side) as i64, a[t])).collect();
-        let mut st = State {
-            side,
-            width,
-            err,
-            e: vec![0.0; n * width],
-            c: vec![0.0; n * width],
-            a,
-            taps,
-            tile,
-            shifts: vec![[0; 2]; n],
-            energy: 0.0,
-            setup: setup.clone(),
-            truth: truth.clone(),
-            scale: vec![1.0; setup.spps.len()],
-        };
+        let mut st =
+            State { side, width, err, e: vec![0.0; n * width], c: vec![0.0; n * width], a, taps, tile, energy: 0.0 };
         st.rebuild();
         // Every count weighs the same at the start: its columns scaled so
         // its energy is 1 (a blue sampler's error falls faster than white
         // noise's with the count, so raw energies would let 1 spp rule).
         let per = st.energy_by_count(setup.spps.len());
-        st.scale = per.iter().map(|e| 1.0 / e.max(f64::MIN_POSITIVE).sqrt()).collect();
         for v in 0..n {
             for i in 0..width {
-                st.err[v * width + i] *= st.scale[i / k];
+                st.err[v * width + i] /= per[i / k].max(f64::MIN_POSITIVE).sqrt();
             }
         }
         st.rebuild();
         st
-    }
-
-    /// The weighted error row of local index v under digital shift `shift`.
-    fn row(&self, v: u32, shift: [u32; 2]) -> Vec<f64> {
-        let (setup, k) = (&self.setup, self.setup.edges.len());
-        let mut row = vec![0.0; self.width];
-        for (si, &s) in setup.spps.iter().enumerate() {
-            let pts: Vec<[f64; 2]> = (0..s)
-                .map(|j| {
-                    let lo = v * s + j;
-                    let raw = [van_der_corput(lo) ^ shift[0], sobol_pascal(lo) ^ shift[1]];
-                    [owen_scramble(raw[0], setup.keys[0]), owen_scramble(raw[1], setup.keys[1])]
-                        .map(|u| f64::from(u) / 4_294_967_296.0)
-                })
-                .collect();
-            for (ki, e) in setup.edges.iter().enumerate() {
-                let m = pts.iter().map(|p| e.at(*p)).sum::<f64>() / f64::from(s);
-                row[si * k + ki] = self.scale[si] * (m - self.truth[ki]);
-            }
-        }
-        row
-    }
-
-    /// Sets pixel p's error row to `row` (δ from the current one), updating
-    /// C and the energy by `delta`.
-    fn set_row(&mut self, p: usize, row: &[f64], delta: f64) {
-        let (width, s) = (self.width, self.side as i64);
-        let d: Vec<f64> = row.iter().zip(&self.e[p * width..][..width]).map(|(a, b)| a - b).collect();
-        self.e[p * width..][..width].copy_from_slice(row);
-        let (x, y) = ((p as i64) % s, (p as i64) / s);
-        for &(dx, dy, a) in &self.taps {
-            let q = ((y + dy).rem_euclid(s) * s + (x + dx).rem_euclid(s)) as usize;
-            for (o, dv) in self.c[q * width..][..width].iter_mut().zip(&d) {
-                *o += a * dv;
-            }
-        }
-        self.energy += delta;
-    }
-
-    /// One sweep of per-pixel digital shifts of the top `bits` bits of x
-    /// and y: each pixel tries `tries` shifts, first its current one with a
-    /// digit flipped (2·bits of them), then random ones (from `seed`), and
-    /// keeps the best that lowers the energy. Returns the pixels changed.
-    pub fn shift_sweep(&mut self, bits: u32, tries: usize, seed: u64, mut tick: impl FnMut()) -> usize {
-        let n = self.side * self.side;
-        let a0 = self.a[0];
-        let width = self.width;
-        let mut moves = 0;
-        for p in 0..n {
-            let (x, y) = (p % self.side, p / self.side);
-            let m = morton_of(x, y);
-            let v = self.tile.local(m);
-            let h = splitmix64(seed ^ splitmix64(p as u64));
-            let best = (0..tries as u64)
-                .into_par_iter()
-                .map(|t| {
-                    // First the neighbours one digit away, then random ones.
-                    let cur = self.shifts[p];
-                    let shift = if t < 2 * u64::from(bits) {
-                        let (c, b) = ((t / u64::from(bits)) as usize, (t % u64::from(bits)) as u32);
-                        let mut s = cur;
-                        s[c] ^= 1 << (31 - b);
-                        s
-                    } else {
-                        let r = splitmix64(h ^ t);
-                        let top = |w: u64| if bits == 0 { 0 } else { ((w as u32) >> (32 - bits)) << (32 - bits) };
-                        [top(r), top(r >> 32)]
-                    };
-                    let row = self.row(v, shift);
-                    let (ep, cp) = (&self.e[p * width..][..width], &self.c[p * width..][..width]);
-                    let (mut lin, mut sq) = (0.0, 0.0);
-                    for i in 0..width {
-                        let d = row[i] - ep[i];
-                        lin += d * cp[i];
-                        sq += d * d;
-                    }
-                    (2.0 * lin + a0 * sq, shift, row)
-                })
-                .reduce(
-                    || (0.0, [0, 0], Vec::new()),
-                    |a, b| if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1 && !b.2.is_empty()) { b } else { a },
-                );
-            if !best.2.is_empty() && best.0 < -1e-12 * self.energy.abs() {
-                self.shifts[p] = best.1;
-                self.set_row(p, &best.2, best.0);
-                moves += 1;
-            }
-            tick();
-        }
-        moves
     }
 
     /// The energy of each count's columns.
@@ -331,14 +213,9 @@ impl State {
         let n = side * side;
         for m in 0..n as u32 {
             let (x, y) = pixel_of_morton(m);
-            let v = self.tile.local(m);
+            let v = self.tile.local(m) as usize;
             let p = y * side + x;
-            if self.shifts[p] == [0, 0] {
-                self.e[p * width..(p + 1) * width].copy_from_slice(&self.err[v as usize * width..][..width]);
-            } else {
-                let row = self.row(v, self.shifts[p]);
-                self.e[p * width..(p + 1) * width].copy_from_slice(&row);
-            }
+            self.e[p * width..(p + 1) * width].copy_from_slice(&self.err[v * width..][..width]);
         }
         let (e, taps) = (&self.e, &self.taps);
         self.c = (0..n)
@@ -438,14 +315,8 @@ impl State {
 
     /// One sweep: every node, coarsest level first, takes its best of the
     /// 24 permutations (ties to the lower number). Calls `tick` after each
-    /// node; returns the nodes changed (none once a pixel is shifted: the
-    /// permutations are settled first).
+    /// node; returns the nodes changed.
     pub fn sweep(&mut self, mut tick: impl FnMut()) -> usize {
-        // The permutation moves read the unshifted rows: none once a pixel
-        // is shifted.
-        if self.shifts.iter().any(|s| *s != [0, 0]) {
-            return 0;
-        }
         let mut moves = 0;
         for l in (1..=self.tile.levels).rev() {
             for node in 0..1usize << (2 * (self.tile.levels - l)) {

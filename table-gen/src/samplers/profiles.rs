@@ -92,10 +92,8 @@ pub fn screen_tile(name: &str) -> Option<bluegrid::pixel::ScreenTile<'static>> {
     let t = &e.table;
     let order: Vec<u16> = t.array("order")?.values_u64().iter().map(|&v| v as u16).collect();
     let order: &'static [u16] = Box::leak(order.into_boxed_slice());
-    let shifts: Vec<u16> = t.array("shifts")?.values_u64().iter().map(|&v| v as u16).collect();
-    let shifts: &'static [u16] = Box::leak(shifts.into_boxed_slice());
     let key = |k: &str| t.param(k).map(|v| v as u32);
-    match bluegrid::pixel::ScreenTile::new(t.param("levels")? as u32, order, shifts, [key("key_x")?, key("key_y")?]) {
+    match bluegrid::pixel::ScreenTile::new(t.param("levels")? as u32, order, [key("key_x")?, key("key_y")?]) {
         Ok(tile) => Some(tile),
         Err(err) => {
             eprintln!("warning: tables/{name}.bin: {err}; the profile is left out");

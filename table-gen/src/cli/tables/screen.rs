@@ -13,7 +13,7 @@ pub struct ScreenTileArgs {
     pub levels: u32,
     /// Training edges (8..=4096), drawn from the seed (never the edges
     /// `screen-error` measures with).
-    #[arg(long, default_value_t = 128)]
+    #[arg(long, default_value_t = 512)]
     pub edges: usize,
     /// Sample counts trained for, comma-separated powers of two ≤ 1024; each
     /// weighs the same.
@@ -23,16 +23,6 @@ pub struct ScreenTileArgs {
     /// that changes none.
     #[arg(long, default_value_t = 8)]
     pub sweeps: usize,
-    /// Then per-pixel digital shifts of the top B bits of x and y (0..=8;
-    /// 0: none), each pixel trying `--shift-tries` random shifts per sweep.
-    #[arg(long, default_value_t = 0)]
-    pub shift_bits: u32,
-    /// Sweeps of shifts (0..=64).
-    #[arg(long, default_value_t = 4)]
-    pub shift_sweeps: usize,
-    /// Shifts a pixel tries per sweep (1..=4096).
-    #[arg(long, default_value_t = 32)]
-    pub shift_tries: usize,
     /// Seed: the start's hashed permutations, the scramble keys, the edges.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -45,16 +35,13 @@ pub struct ScreenTileArgs {
 const KEYS: u64 = 0x2545_f491_4f6c_dd1d;
 const EDGES: u64 = 0x9e6c_63d0_676a_9a99;
 
-/// An optimised tile: its setup, node permutations, per-pixel shifts
-/// (row-major, `u16` as the table stores them) and the training energies
-/// before and after.
+/// An optimised tile: its setup, node permutations and the training
+/// energies before and after.
 pub struct Made {
     /// What was minimised.
     pub setup: Setup,
     /// The node permutations.
     pub tile: Tile,
-    /// Per pixel, the top 8 bits of its x shift above those of its y shift.
-    pub shifts: Vec<u16>,
     /// The hashed start's energy.
     pub start: f64,
     /// The energy after.
@@ -66,9 +53,6 @@ fn check_args(a: &ScreenTileArgs) -> Result<(), String> {
     in_range("levels", a.levels, 1, crate::table::check::MAX_TILE_LEVELS)?;
     in_range("edges", a.edges, 8, 4096)?;
     in_range("sweeps", a.sweeps, 1, 64)?;
-    in_range("shift-bits", a.shift_bits, 0, 8)?;
-    in_range("shift-sweeps", a.shift_sweeps, 0, 64)?;
-    in_range("shift-tries", a.shift_tries, 1, 4096)?;
     if a.spp.is_empty() || a.spp.iter().any(|&s| !s.is_power_of_two() || s > 1024) {
         return Err(format!("--spp must list powers of two in 1..=1024, got {:?}", a.spp));
     }
@@ -92,25 +76,17 @@ pub fn optimise(a: &ScreenTileArgs, mut tick: impl FnMut()) -> Result<Made, Stri
             break;
         }
     }
-    if a.shift_bits > 0 {
-        for sweep in 0..a.shift_sweeps {
-            if st.shift_sweep(a.shift_bits, a.shift_tries, a.seed ^ sweep as u64, &mut tick) == 0 {
-                break;
-            }
-        }
-    }
     let kept = st.energy;
     st.rebuild();
     if (kept - st.energy).abs() > 1e-6 * st.energy.abs() {
         return Err(format!("the kept energy {kept} drifted from the rebuilt {}", st.energy));
     }
-    let shifts = st.shifts.iter().map(|s| (((s[0] >> 24) << 8) | (s[1] >> 24)) as u16).collect();
-    Ok(Made { setup, tile: st.tile, shifts, start, end: st.energy })
+    Ok(Made { setup, tile: st.tile, start, end: st.energy })
 }
 
 /// The table file of a tile.
 pub fn encode(a: &ScreenTileArgs, made: &Made) -> Result<Vec<u8>, String> {
-    let Made { setup, tile, shifts, start, end } = made;
+    let Made { setup, tile, start, end } = made;
     let p = |name: &str, value: i64| Param { name: name.into(), value };
     let params = vec![
         p("levels", i64::from(tile.levels)),
@@ -118,15 +94,11 @@ pub fn encode(a: &ScreenTileArgs, made: &Made) -> Result<Vec<u8>, String> {
         p("key_y", i64::from(setup.keys[1])),
         p("seed", a.seed as i64),
         p("edges", a.edges as i64),
-        p("shift_bits", i64::from(a.shift_bits)),
         // The training energy after, in millionths of the hashed start's.
         p("energy_ppm", (end / start * 1e6).round() as i64),
     ];
     let side = 1u32 << tile.levels;
-    let arrays = vec![
-        Array::from_u16("order", vec![side, side], &tile.order()),
-        Array::from_u16("shifts", vec![side, side], shifts),
-    ];
+    let arrays = vec![Array::from_u16("order", vec![side, side], &tile.order())];
     format::encode(SamplerKind::Pixel, "screen", params, arrays).map_err(|e| e.to_string())
 }
 
@@ -136,10 +108,9 @@ pub fn screen_tile(a: ScreenTileArgs) -> Result<(), String> {
     let path = a.out_dir.join("pixel-screen.bin");
     writable(&path)?;
     let levels = a.levels.min(crate::table::check::MAX_TILE_LEVELS);
-    let shifts = if a.shift_bits > 0 { (1usize << (2 * levels)) * a.shift_sweeps.min(64) } else { 0 };
     let bar = bar(
-        (zorder::node_count(levels) * a.sweeps.clamp(1, 64) + shifts) as u64,
-        "{bar:30} {pos}/{len} node permutations, then pixel shifts (sweeps stop at one that changes none) [{elapsed}]",
+        (zorder::node_count(levels) * a.sweeps.clamp(1, 64)) as u64,
+        "{bar:30} {pos}/{len} node permutations (sweeps stop at one that changes none) [{elapsed}]",
     );
     let t = std::time::Instant::now();
     let made = optimise(&a, || bar.inc(1))?;
@@ -166,56 +137,32 @@ mod tests {
     use crate::analysis::screen::{screen_error, Screen, ZSobol};
     use bluegrid::pixel::{Dim, ScreenSampler, ScreenTile};
 
-    fn args(levels: u32, shift_bits: u32) -> ScreenTileArgs {
-        ScreenTileArgs {
-            levels,
-            edges: 8,
-            spp: vec![1, 4],
-            sweeps: 1,
-            shift_bits,
-            shift_sweeps: 1,
-            shift_tries: 4,
-            seed: 3,
-            out_dir: PathBuf::from("unused"),
-        }
+    fn args(levels: u32) -> ScreenTileArgs {
+        ScreenTileArgs { levels, edges: 8, spp: vec![1, 4], sweeps: 1, seed: 3, out_dir: PathBuf::from("unused") }
     }
 
     /// The runtime's coarse values are the optimiser's: over one tile's
     /// worth of pixels at 1 spp, the top 2L bits of the runtime's samples
-    /// are, as a multiset, the optimiser's points of the tile's (local
-    /// index, shift) pairs. The control: the points without the shifts
+    /// are, as a multiset, the optimiser's points of the tile's local
+    /// indices. The control: the optimiser's points under other keys
     /// differ.
     #[test]
     fn the_runtime_reads_the_values_the_optimiser_priced() {
-        let a = args(3, 3);
-        let made = optimise(&a, || {}).unwrap();
-        assert!(made.shifts.iter().any(|&s| s != 0), "no shift was taken");
+        let made = optimise(&args(3), || {}).unwrap();
         let order = made.tile.order();
-        let tile = ScreenTile::new(3, &order, &made.shifts, made.setup.keys).unwrap();
+        let tile = ScreenTile::new(3, &order, made.setup.keys).unwrap();
         let s = ScreenSampler::new(&tile, [8, 8], 1, 17).unwrap().with_frame(2);
         let top = |p: [u32; 2]| [p[0] >> 26, p[1] >> 26];
         let mut runtime: Vec<[u32; 2]> =
             (0..64u32).map(|k| top(s.start([k % 8, k / 8], 0).unwrap().get_2d_fixed(Dim::ALL[4]))).collect();
-        let priced = |with_shift: bool| {
-            let mut v: Vec<[u32; 2]> = (0..64usize)
-                .map(|p| {
-                    let sh = if with_shift { made.shifts[p] as u32 } else { 0 };
-                    let shift = [(sh >> 8) << 24, (sh & 255) << 24];
-                    let lo = order[p] as u32;
-                    let raw =
-                        [bluegrid::parts::van_der_corput(lo) ^ shift[0], bluegrid::parts::sobol_pascal(lo) ^ shift[1]];
-                    top([
-                        bluegrid::parts::owen_scramble(raw[0], made.setup.keys[0]),
-                        bluegrid::parts::owen_scramble(raw[1], made.setup.keys[1]),
-                    ])
-                })
-                .collect();
+        runtime.sort_unstable();
+        let priced = |keys: [u32; 2]| {
+            let mut v: Vec<[u32; 2]> = order.iter().map(|&lo| top(zorder::point(u32::from(lo), keys))).collect();
             v.sort_unstable();
             v
         };
-        runtime.sort_unstable();
-        assert_eq!(runtime, priced(true));
-        assert_ne!(runtime, priced(false), "the control matched");
+        assert_eq!(runtime, priced(made.setup.keys));
+        assert_ne!(runtime, priced([made.setup.keys[0] ^ 1, made.setup.keys[1] ^ 1]), "the control matched");
     }
 
     /// The shipped tile's Morton structure is what makes the error blue:
@@ -229,10 +176,9 @@ mod tests {
         let levels = shipped.levels();
         let side = 1u32 << levels;
         let n = (side * side) as usize;
-        let shifts = vec![0u16; n];
         let row_major: Vec<u16> = (0..n as u16).collect();
         let keys = [0x1234_5678, 0x9abc_def1];
-        let flat = ScreenTile::new(levels, &row_major, &shifts, keys).unwrap();
+        let flat = ScreenTile::new(levels, &row_major, keys).unwrap();
         let (grid, spp) = ([128, 128], 4);
         let edges = Edge::random(8, 1);
         let z = screen_error(&ZSobol::new(grid, spp, 1), grid, spp, &edges).blur2;
