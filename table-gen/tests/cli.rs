@@ -399,6 +399,12 @@ fn unwritable_outputs_and_endless_inputs_are_refused_at_once() {
     }
 }
 
+/// The numbers of the Markdown table row of `name` in `stdout`.
+fn table_row(stdout: &str, name: &str) -> Vec<f64> {
+    let line = stdout.lines().find(|l| l.starts_with(&format!("| {name} |"))).unwrap();
+    line.split('|').filter_map(|c| c.trim().parse::<f64>().ok()).collect()
+}
+
 /// `screen-error` refuses sizes, counts and edge numbers outside its
 /// ranges, and on a small image ranks the samplers as the measure should:
 /// ZSobol's error is blue in screen space (blur2 well below white noise's
@@ -413,12 +419,11 @@ fn screen_error_refuses_bad_input_and_ranks_zsobol_blue() {
     refused(&["screen-error", "--spp", "3"]);
     refused(&["screen-error", "--spp", "8192"]);
     refused(&["screen-error", "--size", "4"]);
+    refused(&["screen-error", "--prefix-of", "3"]);
+    refused(&["screen-error", "--prefix-of", "8192"]);
     let r = run(&["screen-error", "--size", "64", "--spp", "1,16", "--edges", "6"], Duration::from_secs(60));
     assert_eq!(r.code, Some(0), "{}", r.stderr);
-    let row = |name: &str| -> Vec<f64> {
-        let line = r.stdout.lines().find(|l| l.starts_with(&format!("| {name} |"))).unwrap();
-        line.split('|').filter_map(|c| c.trim().parse::<f64>().ok()).collect()
-    };
+    let row = |name: &str| table_row(&r.stdout, name);
     let (white, z) = (row("white noise"), row("ZSobol"));
     assert_eq!(white.len(), 4, "{}", r.stdout);
     assert!(z[0] < 0.75 * white[0], "ZSobol blur2 {} against white {}", z[0], white[0]);
@@ -462,12 +467,10 @@ fn screen_tile_writes_a_checked_table_and_refuses_bad_input() {
 /// is in the unit tests: a row-major order over the same points fails.)
 #[test]
 fn the_screen_sampler_beats_zsobol_in_screen_space() {
-    let r = run(&["screen-error", "--size", "128", "--spp", "1,4,16", "--edges", "16"], Duration::from_secs(120));
+    let args = ["screen-error", "--size", "128", "--spp", "1,4,16", "--edges", "16", "--prefix-of", "0"];
+    let r = run(&args, Duration::from_secs(120));
     assert_eq!(r.code, Some(0), "{}", r.stderr);
-    let row = |name: &str| -> Vec<f64> {
-        let line = r.stdout.lines().find(|l| l.starts_with(&format!("| {name} |"))).unwrap();
-        line.split('|').filter_map(|c| c.trim().parse::<f64>().ok()).collect()
-    };
+    let row = |name: &str| table_row(&r.stdout, name);
     let (white, owen, z, s) =
         (row("white noise"), row("Owen-Sobol per pixel"), row("ZSobol"), row("bluegrid ScreenSampler"));
     for c in 0..3 {

@@ -142,6 +142,10 @@ pub fn table(rows: &[Row], spp: &[u32]) -> String {
 
 /// Prints the table.
 pub fn run(a: ScreenErrorArgs) -> Result<(), String> {
+    // Checked before the long work.
+    if a.prefix_of > 0 && (a.prefix_of > 4096 || !a.prefix_of.is_power_of_two()) {
+        return Err(format!("--prefix-of must be 0 or a power of two in 1..=4096, got {}", a.prefix_of));
+    }
     let rows = measure(a.size, &a.spp, a.edges, a.seed)?;
     println!(
         "{}x{} pixels, {} random edges, blur2 = RMS of the error after a Gaussian of 2 px (reflected border)\n",
