@@ -65,9 +65,17 @@ fn every_power_of_two_prefix_of_a_pixel_is_a_net() {
 }
 
 /// The 1D values of a pixel's first 2^k samples fall one in each interval
-/// of width 2^−k.
+/// of width 2^−k. The control: sample 0 of 2^k neighbouring pixels (no
+/// such promise) repeats an interval.
 #[test]
 fn one_d_prefixes_are_stratified() {
+    let stratified = |v: &[f32]| {
+        let mut seen = vec![false; v.len()];
+        v.iter().all(|&u| !std::mem::replace(&mut seen[(f64::from(u) * v.len() as f64) as usize], true))
+    };
+    let s0 = ScreenSampler::new(&SCREEN, [300, 200], 256, 11).unwrap();
+    let across: Vec<f32> = (0..64).map(|x| s0.start([x, 5], 0).unwrap().get_1d(Dim::ALL[0])).collect();
+    assert!(!stratified(&across), "the control: 64 pixels' sample 0 were stratified");
     let s = ScreenSampler::new(&SCREEN, [300, 200], 256, 11).unwrap();
     for pixel in [[0, 0], [299, 199], [150, 77]] {
         for dim in [Dim::ALL[0], Dim::ALL[9]] {
@@ -108,19 +116,17 @@ fn reentering_a_sample_gives_the_same_values() {
     }
 }
 
-/// No two (pixel, index) of a sampler share a global sample index, in any
-/// pair, and no two samples of a pixel share an x value. The control: the
-/// index without its tile ordinal (what a repeating tile would give)
-/// repeats.
+/// No two (pixel, index) of a sampler share a global sample index, nor an
+/// x value, in any pair. The control: the index without its tile ordinal
+/// (what a repeating tile would give) repeats.
 #[test]
 fn no_two_samples_share_a_global_index() {
     for (size, spp) in [([100, 70], 4), ([257, 3], 1), ([5, 130], 16)] {
         let s = ScreenSampler::new(&SCREEN, size, spp, 5).unwrap().with_frame(2);
         for dim in [Dim::ALL[0], Dim::ALL[3]] {
-            let (mut index, mut local) = (HashSet::new(), HashSet::new());
+            let (mut index, mut xs, mut local) = (HashSet::new(), HashSet::new(), HashSet::new());
             for y in 0..size[1] {
                 for x in 0..size[0] {
-                    let mut xs = HashSet::new();
                     for i in 0..spp {
                         let t = s.start([x, y], i).unwrap();
                         assert!(
@@ -152,12 +158,12 @@ fn correlation(a: &[f64], b: &[f64]) -> f64 {
     cov / (va * vb).sqrt()
 }
 
-/// At 1 spp over a 256² image, 8 pairs are decorrelated from each other,
-/// at the same pixel and at the neighbouring one: |ρ| < 0.05 in u and v
-/// (measured at most 0.041; the tile's 4,096 values make the standard
-/// error 0.016). The control: a pair against itself one pixel over is
-/// anticorrelated (measured −0.19), the screen-space blue noise the
-/// measure must see.
+/// At 1 spp over a 256² image, all 32 pairs are decorrelated from each other,
+/// at the same pixel and at the neighbouring one: |ρ| < 0.06 in u and v
+/// (measured at most 0.048 over the 4,096 correlations; the tile's 4,096
+/// values make the standard error 0.016). The control: a pair against
+/// itself one pixel over is anticorrelated (measured −0.20 or below), the
+/// screen-space blue noise the measure must see.
 #[test]
 fn pairs_are_decorrelated() {
     let n = 256u32;
@@ -165,18 +171,18 @@ fn pairs_are_decorrelated() {
     let field = |d: usize, c: usize, dx: u32| -> Vec<f64> {
         (0..n * n).map(|k| f64::from(s.start([k % n + dx, k / n], 0).unwrap().get_2d(Dim::ALL[d])[c])).collect()
     };
-    let fields: Vec<[Vec<f64>; 2]> = (0..8).map(|d| [field(d, 0, 0), field(d, 1, 0)]).collect();
-    let shifted: Vec<[Vec<f64>; 2]> = (0..8).map(|d| [field(d, 0, 1), field(d, 1, 1)]).collect();
-    for a in 0..8 {
-        for b in 0..8 {
+    let fields: Vec<[Vec<f64>; 2]> = (0..32).map(|d| [field(d, 0, 0), field(d, 1, 0)]).collect();
+    let shifted: Vec<[Vec<f64>; 2]> = (0..32).map(|d| [field(d, 0, 1), field(d, 1, 1)]).collect();
+    for a in 0..32 {
+        for b in 0..32 {
             for c in 0..2 {
                 if a != b {
                     let r = correlation(&fields[a][c], &fields[b][c]);
-                    assert!(r.abs() < 0.05, "pairs {a} and {b}, coordinate {c}: rho {r}");
+                    assert!(r.abs() < 0.06, "pairs {a} and {b}, coordinate {c}: rho {r}");
                 }
                 if a != b {
                     let r = correlation(&fields[a][c], &shifted[b][c]);
-                    assert!(r.abs() < 0.05, "pair {a} and its neighbour's pair {b}, coordinate {c}: rho {r}");
+                    assert!(r.abs() < 0.06, "pair {a} and its neighbour's pair {b}, coordinate {c}: rho {r}");
                 }
             }
         }
@@ -186,24 +192,24 @@ fn pairs_are_decorrelated() {
 }
 
 /// The extremes: the smallest grid, one pixel wide or tall, the largest
-/// grids, each at the largest count its 32-bit index serves (at least the
-/// count shown), where every value lies in [0, 1); one doubling more is
-/// refused.
+/// grids, each at the largest count its 32-bit index serves (the count
+/// shown; the README and docs/pixel.md quote three of them), where every
+/// value lies in [0, 1); one doubling more is refused.
 #[test]
 fn extreme_grids_and_counts() {
-    for (size, least) in [
-        ([1, 1], 1 << 16),
-        ([1, 40_000], 1 << 8),
-        ([65_536, 1024], 1),
+    for (size, most) in [
+        ([1, 1], 1 << 18),
+        ([1, 40_000], 512),
+        ([65_536, 1024], 32),
         ([1920, 1080], 1024),
         ([3840, 2160], 256),
-        ([1 << 20, 1], 8),
+        ([1 << 20, 1], 16),
     ] {
         let mut spp = 1u32;
         while ScreenSampler::new(&SCREEN, size, spp * 2, 0).is_ok() {
             spp *= 2;
         }
-        assert!(spp >= least, "{size:?} serves only {spp} spp");
+        assert_eq!(spp, most, "{size:?}");
         assert_eq!(ScreenSampler::new(&SCREEN, size, spp * 2, 0).err(), Some(PixelError::GridTooLarge), "{size:?}");
         let s = ScreenSampler::new(&SCREEN, size, spp, u64::MAX).unwrap();
         for pixel in [[0, 0], [size[0] - 1, size[1] - 1]] {

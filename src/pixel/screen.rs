@@ -279,7 +279,6 @@ impl<'a> ScreenSampler<'a> {
     #[inline(always)]
     pub(super) const fn global(&self, pixel: [u32; 2], index: u32, slot: u32) -> [u32; 2] {
         let l = self.tile.levels;
-        // Offsets in 1/64 of a side; a tile under 64 pixels shares them.
         let [qx, qy] = self.place(pixel, slot);
         let local = self.tile.local(qx, qy);
         let ordinal = (qy >> l) * self.tiles_x + (qx >> l);
@@ -304,23 +303,37 @@ impl<'a> ScreenSampler<'a> {
     #[inline(always)]
     const fn place(&self, pixel: [u32; 2], slot: u32) -> [u32; 2] {
         let l = self.tile.levels;
+        // Offsets in 1/64 of a side; a tile under 64 pixels shares them.
         let o = lattice(slot);
         [pixel[0] + self.frame[0] + ((o[0] << l) >> 6), pixel[1] + self.frame[1] + ((o[1] << l) >> 6)]
+    }
+
+    /// Slot `slot`'s x of `pixel`'s sample `index`, 32-bit fixed point:
+    /// Sobol' dimension 0 of the whole index (the ordinal lands in the fine
+    /// bits), and with it the index's parts for [`ScreenSampler::y`].
+    #[inline(always)]
+    pub(super) const fn x(&self, pixel: [u32; 2], index: u32, slot: u32) -> (u32, [u32; 2]) {
+        let [lo, high] = self.global(pixel, index, slot);
+        let salt = slot.wrapping_mul(0x9e37_79b9);
+        let x = (lo | high).reverse_bits() ^ ((self.fine[0] ^ salt) & self.fine_mask);
+        (owen_scramble(x, self.tile.keys[0]), [lo, high])
+    }
+
+    /// The y of the sample whose index parts `x` gave: Sobol' dimension 1
+    /// of the tile's part, the ordinal's bits hashed into the fine bits, so
+    /// every tile has the coarse values the order was optimised on.
+    #[inline(always)]
+    pub(super) const fn y(&self, [lo, high]: [u32; 2], slot: u32) -> u32 {
+        let salt = slot.wrapping_mul(0x9e37_79b9);
+        let fine = (high.reverse_bits().wrapping_mul(0x85eb_ca6b) ^ self.fine[1] ^ salt) & self.fine_mask;
+        owen_scramble(sobol_pascal(lo) ^ fine, self.tile.keys[1])
     }
 
     /// Slot `slot`'s point of `pixel`'s sample `index`, 32-bit fixed point.
     #[inline(always)]
     pub(super) const fn fixed(&self, pixel: [u32; 2], index: u32, slot: u32) -> [u32; 2] {
-        let [lo, high] = self.global(pixel, index, slot);
-        let m = self.fine_mask;
-        let salt = slot.wrapping_mul(0x9e37_79b9);
-        // x: Sobol' dimension 0 of the whole index (the ordinal lands in the
-        // fine bits); y: dimension 1 of the tile's part, the ordinal's bits
-        // hashed into the fine bits, so every tile has the coarse values
-        // the order was optimised on.
-        let x = (lo | high).reverse_bits() ^ ((self.fine[0] ^ salt) & m);
-        let y = sobol_pascal(lo) ^ ((high.reverse_bits().wrapping_mul(0x85eb_ca6b) ^ self.fine[1] ^ salt) & m);
-        [owen_scramble(x, self.tile.keys[0]), owen_scramble(y, self.tile.keys[1])]
+        let (x, parts) = self.x(pixel, index, slot);
+        [x, self.y(parts, slot)]
     }
 }
 
@@ -355,7 +368,8 @@ impl ScreenSample<'_, '_> {
     #[inline(always)]
     #[must_use]
     pub const fn get_1d(&self, dim: Dim) -> f32 {
-        to_f32(self.sampler.fixed(self.pixel, self.index, Dim::COUNT + dim.0 as u32)[0])
+        // x alone: a 1D read skips y's lookups and scramble.
+        to_f32(self.sampler.x(self.pixel, self.index, Dim::COUNT + dim.0 as u32).0)
     }
 
     /// The global sample index of this sample in slot `dim` of pairs: its

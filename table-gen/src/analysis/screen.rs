@@ -14,6 +14,7 @@
 //! permuted by a hash of the digits above it, into Owen-scrambled Sobol'.
 
 use crate::analysis::peers::rng;
+use bluegrid::parts::owen_scramble;
 use rand::Rng;
 
 /// A pixel sampler as a renderer calls it: sample `index` of `pixel`, in
@@ -308,14 +309,7 @@ pub fn sobol2(index: u64) -> [u32; 2] {
     [bluegrid::parts::van_der_corput(i), bluegrid::parts::sobol_pascal(i)]
 }
 
-/// An Owen scramble of 32-bit fixed point `v` by `seed`: bluegrid's
-/// [`bluegrid::parts::owen_scramble`].
-pub fn owen(v: u32, seed: u32) -> u32 {
-    bluegrid::parts::owen_scramble(v, seed)
-}
-
-/// The bits of x and y interleaved, x in the even bits.
-/// Morton.
+/// The bits of x and y interleaved, x in the even bits (the Morton index).
 pub fn morton(x: u32, y: u32) -> u64 {
     let spread = |v: u32| {
         let mut v = v as u64;
@@ -328,8 +322,7 @@ pub fn morton(x: u32, y: u32) -> u64 {
     spread(x) | (spread(y) << 1)
 }
 
-/// The 24 permutations of 0..4.
-/// The 24 permutations.
+/// The 24 permutations of 0..4, lexicographic (0 is the identity).
 pub const PERMUTATIONS: [[u8; 4]; 24] = {
     let mut t = [[0u8; 4]; 24];
     let mut k = 0;
@@ -402,7 +395,7 @@ impl PixelSamples for ZSobol {
         let s = sobol2(self.index(pixel, index, 2));
         let h = mix(2 ^ self.seed);
         let unit = |v: u32| f64::from(v) / 4_294_967_296.0;
-        [unit(owen(s[0], h as u32)), unit(owen(s[1], (h >> 32) as u32))]
+        [unit(owen_scramble(s[0], h as u32)), unit(owen_scramble(s[1], (h >> 32) as u32))]
     }
 }
 

@@ -15,7 +15,7 @@
 //! from the kept C = A ∗ E on S alone, and C is updated on acceptance.
 
 use crate::analysis::screen::{self, Edge};
-use bluegrid::parts::{owen_scramble, sobol_pascal, splitmix64, van_der_corput};
+use bluegrid::parts::{owen_scramble, splitmix64};
 use rayon::prelude::*;
 
 /// The 24 permutations of 0..4, lexicographic (0 is the identity).
@@ -89,7 +89,8 @@ pub fn pixel_of_morton(m: u32) -> (usize, usize) {
 /// it with the fine bits (tile ordinal, frame) zero: Sobol' dimensions 0
 /// and 1, Owen-scrambled.
 pub fn point(lo: u32, keys: [u32; 2]) -> [u32; 2] {
-    [owen_scramble(van_der_corput(lo), keys[0]), owen_scramble(sobol_pascal(lo), keys[1])]
+    let s = screen::sobol2(u64::from(lo));
+    [owen_scramble(s[0], keys[0]), owen_scramble(s[1], keys[1])]
 }
 
 /// What the optimiser minimises over.

@@ -167,7 +167,8 @@ mod tests {
 
     /// The shipped tile's Morton structure is what makes the error blue:
     /// the same points in row-major order (a bijection, not a hierarchy)
-    /// lose to ZSobol at 4 spp, where the shipped order beats it.
+    /// lose to ZSobol at 4 spp, where the shipped order beats it, in pair 0
+    /// and in pairs 1, 7 and 31.
     #[test]
     fn a_row_major_order_over_the_same_points_loses_to_zsobol() {
         let Some(shipped) = crate::samplers::profiles::screen_tile("pixel-screen") else {
@@ -186,6 +187,12 @@ mod tests {
         let bad = Screen { sampler: ScreenSampler::new(&flat, grid, spp, 1).unwrap(), dim: Dim::ALL[0] };
         let (g, b) = (screen_error(&good, grid, spp, &edges).blur2, screen_error(&bad, grid, spp, &edges).blur2);
         assert!(g < z, "shipped {g} against ZSobol {z}");
+        // Every pair reads the tile at its own offset: each is as blue.
+        for d in [1, 7, 31] {
+            let pair = Screen { sampler: ScreenSampler::new(&shipped, grid, spp, 1).unwrap(), dim: Dim::ALL[d] };
+            let p = screen_error(&pair, grid, spp, &edges).blur2;
+            assert!(p < z, "pair {d}: {p} against ZSobol {z}");
+        }
         assert!(b > z, "the control: row-major {b} against ZSobol {z}");
     }
 }
