@@ -508,6 +508,20 @@ fn per_point(c: &mut Criterion) {
             })
         });
     }
+    // The progressive sampler (made for 64, read at sample 5): one more
+    // scramble and one key lookup per call than the fixed count.
+    let progressive = bluegrid::pixel::ScreenSampler::progressive(&bluegrid::pixel::SCREEN, [1920, 1080], 1).unwrap();
+    g.bench_function("pixel_screen_progressive_1920x1080_index5", |b| {
+        b.iter(|| {
+            per_index!(&mut k, &mut out, |q| {
+                match progressive.start([q % 1920, (q >> 16) % 1080], 5) {
+                    Ok(s) => s.get_2d(lens),
+                    Err(_) => [0.0; 2],
+                }
+            });
+            black_box(&out);
+        })
+    });
     g.bench_function("pixel_sobol_burley_sample_4d_1920x1080_16spp_index5", |b| {
         b.iter(|| {
             per_index!(&mut k, &mut out, |q| {

@@ -66,6 +66,10 @@ pub enum Fault {
     },
     /// ART: an ID count outside 1..=255 or a class count outside 2..=8.
     BadCount,
+    /// Screen tile: first-sample key bits outside 1..=8.
+    BadFirstBits,
+    /// Screen tile: a first-sample key at or above 2^bits.
+    FirstKeyTooLarge,
 }
 
 impl Fault {
@@ -88,6 +92,8 @@ impl Fault {
             Fault::BadCount => "ID count must be in 1..=255 and class count in 2..=8",
             Fault::BadLevels => "a screen tile's levels L must be in 1..=8 (2 to 256 pixels a side)",
             Fault::OrderNotBijection => "a screen tile's order is not a permutation of its 4^L local indices",
+            Fault::BadFirstBits => "a screen tile's first-sample keys need 1 to 8 bits (2 to 256 samples a pixel)",
+            Fault::FirstKeyTooLarge => "a screen tile's first-sample key is at or above 2^bits",
         }
     }
 }
@@ -413,6 +419,25 @@ pub const fn art_multiclass(column_ids_table: &[u8], ids: usize, classes: u32, l
 
 /// Most levels of a screen tile: 2⁸ pixels a side, indices in a `u16`.
 pub const MAX_TILE_LEVELS: u32 = 8;
+
+/// A screen tile's first-sample keys: 1 ≤ `bits` ≤ 8, 4^L keys (L ≤
+/// [`MAX_TILE_LEVELS`]), each below 2^bits.
+pub const fn screen_first(first: &[u8], levels: u32, bits: u32) -> Result<(), Fault> {
+    if bits == 0 || bits > 8 {
+        return Err(Fault::BadFirstBits);
+    }
+    if levels == 0 || levels > MAX_TILE_LEVELS || first.len() != 1usize << (2 * levels) {
+        return Err(Fault::WrongLength);
+    }
+    let mut k = 0;
+    while k < first.len() {
+        if (first[k] as u32) >> bits != 0 {
+            return Err(Fault::FirstKeyTooLarge);
+        }
+        k += 1;
+    }
+    Ok(())
+}
 
 /// A screen tile of 2^L × 2^L pixels: 1 ≤ L ≤ [`MAX_TILE_LEVELS`], 4^L
 /// entries, each local index 0..4^L once, so no two pixels of a tile

@@ -261,7 +261,14 @@ fn bad_input_is_refused() {
 /// itself shares them always.
 #[test]
 fn pairs_are_decorrelated_inside_pixels() {
-    let s = ScreenSampler::new(&SCREEN, [64, 64], 16, 21).unwrap();
+    let fixed = ScreenSampler::new(&SCREEN, [64, 64], 16, 21).unwrap();
+    let progressive = ScreenSampler::progressive(&SCREEN, [64, 64], 21).unwrap();
+    for s in [fixed, progressive] {
+        pairs_share_quarters_by_chance(&s);
+    }
+}
+
+fn pairs_share_quarters_by_chance(s: &ScreenSampler<'_>) {
     let same_quarter = |a: Dim, b: Dim| -> f64 {
         let mut hits = 0u32;
         for k in 0..64 * 64u32 {
@@ -279,4 +286,96 @@ fn pairs_are_decorrelated_inside_pixels() {
         }
     }
     assert_eq!(same_quarter(Dim::ALL[2], Dim::ALL[2]), 1.0);
+}
+
+/// The progressive sampler: every power-of-two prefix 2^q ≤ 64 of a pixel
+/// is a (0, q, 2)-net, at the grid's corners and far pixels, in several
+/// pairs, frames and seeds; it re-enters; no two samples share an index.
+/// The control: the same samples with one digit swapped fail.
+#[test]
+fn progressive_prefixes_are_nets() {
+    let size = [3840, 2160];
+    for seed in [0, 3, u64::MAX] {
+        let s = ScreenSampler::progressive(&SCREEN, size, seed).unwrap();
+        assert!(s.is_progressive());
+        assert_eq!(s.spp(), 1 << SCREEN.first_bits());
+        for frame in [0, 9] {
+            let s = s.with_frame(frame);
+            for pixel in [[0, 0], [size[0] - 1, 0], [0, size[1] - 1], [size[0] - 1, size[1] - 1], [1517, 901]] {
+                for dim in [Dim::ALL[0], Dim::ALL[5], Dim::ALL[31]] {
+                    let pts = pixel_points(&s, pixel, s.spp(), dim);
+                    for q in 0..=s.spp().trailing_zeros() {
+                        is_net(&pts[..1 << q]).unwrap_or_else(|e| panic!("pixel {pixel:?} prefix 2^{q}: {e}"));
+                    }
+                    let again = pixel_points(&s, pixel, s.spp(), dim);
+                    assert_eq!(pts, again);
+                }
+            }
+        }
+    }
+    let s = ScreenSampler::progressive(&SCREEN, [64, 64], 1).unwrap();
+    let mut pts = pixel_points(&s, [9, 9], 8, Dim::ALL[0]);
+    assert!(is_net(&pts).is_ok());
+    pts[0][1] ^= 1 << 31;
+    assert!(is_net(&pts).is_err(), "the control passed");
+    let mut index = HashSet::new();
+    let s = ScreenSampler::progressive(&SCREEN, [100, 70], 4).unwrap();
+    for k in 0..100 * 70 {
+        for i in 0..s.spp() {
+            assert!(index.insert(s.start([k % 100, k / 100], i).unwrap().global_index(Dim::ALL[2])));
+        }
+    }
+}
+
+/// A pixel's first sample is its key's, and prefix 2^q the aligned block
+/// of 2^q samples holding it, whatever the seed, frame and pair: on a tile
+/// whose every key is 5 (of 8 samples), sample 0 of every pixel is local
+/// sample 5, samples 0..2 are {4, 5}, 0..4 are {4..8}. The control: the
+/// fixed-count sampler over the same tile starts pixels at other samples.
+#[test]
+fn progressive_prefixes_start_at_the_key() {
+    let order: Vec<u16> = vec![2, 0, 3, 1];
+    let tile = ScreenTile::new(1, &order, [7, 9]).unwrap().with_first(3, &[5; 4]).unwrap();
+    let low = |s: &ScreenSampler<'_>, pixel: [u32; 2], n: u32, dim: Dim| {
+        let mut v: Vec<u32> = (0..n).map(|i| s.start(pixel, i).unwrap().global_index(dim) & 7).collect();
+        v.sort_unstable();
+        v
+    };
+    let mut fixed_starts = HashSet::new();
+    for seed in [1, 2, 3] {
+        let p = ScreenSampler::progressive(&tile, [9, 9], seed).unwrap().with_frame(seed);
+        let f = ScreenSampler::new(&tile, [9, 9], 8, seed).unwrap();
+        for k in 0..81 {
+            let pixel = [k % 9, k / 9];
+            for dim in [Dim::ALL[0], Dim::ALL[17]] {
+                assert_eq!(low(&p, pixel, 1, dim), [5]);
+                assert_eq!(low(&p, pixel, 2, dim), [4, 5]);
+                assert_eq!(low(&p, pixel, 4, dim), [4, 5, 6, 7]);
+                assert_eq!(low(&p, pixel, 8, dim), [0, 1, 2, 3, 4, 5, 6, 7]);
+                fixed_starts.insert(low(&f, pixel, 1, dim)[0]);
+            }
+        }
+    }
+    assert!(fixed_starts.len() > 4, "the control: the fixed count started at {fixed_starts:?}");
+}
+
+/// A progressive sampler needs a tile with first-sample keys, and a grid
+/// whose index fits at 2^R samples; keys must fit the tile.
+#[test]
+fn progressive_bad_input_is_refused() {
+    let order: Vec<u16> = (0..16).rev().collect();
+    let bare = ScreenTile::new(2, &order, [1, 2]).unwrap();
+    assert_eq!(bare.first_bits(), 0);
+    assert_eq!(ScreenSampler::progressive(&bare, [8, 8], 0).err(), Some(PixelError::BadTile));
+    assert_eq!(bare.with_first(0, &[0; 16]).err(), Some(PixelError::BadTile));
+    assert_eq!(bare.with_first(9, &[0; 16]).err(), Some(PixelError::BadTile));
+    assert_eq!(bare.with_first(2, &[4; 16]).err(), Some(PixelError::BadTile));
+    assert_eq!(bare.with_first(2, &[0; 15]).err(), Some(PixelError::BadTile));
+    assert!(bare.with_first(2, &[3; 16]).is_ok());
+    assert_eq!(ScreenSampler::progressive(&SCREEN, [0, 8], 0).err(), Some(PixelError::EmptyGrid));
+    // 65,536 × 1024 serves 32 spp at a fixed count, so not 64.
+    assert_eq!(ScreenSampler::progressive(&SCREEN, [65_536, 1024], 0).err(), Some(PixelError::GridTooLarge));
+    assert!(ScreenSampler::progressive(&SCREEN, [7680, 4320], 0).is_ok());
+    let s = ScreenSampler::progressive(&SCREEN, [8, 8], 0).unwrap();
+    assert_eq!(s.start([0, 0], s.spp()).err(), Some(PixelError::IndexOutside));
 }

@@ -65,7 +65,10 @@ pub use screen::{Dim, ScreenSample, ScreenSampler, ScreenTile};
 #[allow(unused_macros)] // with no screen profile compiled in
 macro_rules! screen_from_tables {
     ($t:ident) => {
-        ScreenTile::new($t::LEVELS as u32, &$t::ORDER, [$t::KEY_X as u32, $t::KEY_Y as u32])
+        match ScreenTile::new($t::LEVELS as u32, &$t::ORDER, [$t::KEY_X as u32, $t::KEY_Y as u32]) {
+            Ok(tile) => tile.with_first($t::FIRST_BITS as u32, &$t::FIRST),
+            Err(e) => Err(e),
+        }
     };
 }
 
@@ -89,7 +92,8 @@ pub enum PixelError {
     /// A dimension slot at or above [`Dim::COUNT`].
     DimOutside,
     /// A screen tile's order is not a bijection of its 4^L local indices,
-    /// or L is outside 1..=8.
+    /// or L is outside 1..=8; its first-sample keys do not fit it; or a
+    /// progressive sampler's tile has none.
     BadTile,
 }
 
@@ -105,7 +109,8 @@ impl core::fmt::Display for PixelError {
             PixelError::IndexOutside => "the sample index is not below the samples per pixel",
             PixelError::DimOutside => "a dimension slot must be below 32",
             PixelError::BadTile => {
-                "a screen tile needs 1 to 8 levels and an order that is a permutation of its 4^L indices"
+                "a screen tile needs 1 to 8 levels, an order that is a permutation of its 4^L indices and, \
+                 to be progressive, 4^L first-sample keys below 2^bits"
             }
         })
     }

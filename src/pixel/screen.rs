@@ -22,9 +22,13 @@
 //!   apart (7.6 px on the shipped 64-pixel tile): pairs are decorrelated
 //!   and each is blue in screen space. [`ScreenSampler::with_frame`] moves
 //!   every offset and the fine bits.
-//! * **Fixed count.** The order serves the count it is built for; a
-//!   prefix of it keeps the per-pixel nets but not the screen-space
-//!   property (`table-gen screen-error` measures each prefix).
+//! * **Fixed count or progressive.** [`ScreenSampler::new`] serves the
+//!   count it is built for; a prefix of it keeps the per-pixel nets but
+//!   not the screen-space property. [`ScreenSampler::progressive`] is made
+//!   for 2^R = 64 samples and read at any prefix: each pixel's first
+//!   sample is an optimised key of the tile, so every power-of-two prefix
+//!   is both a net and blue in screen space, a little less blue than the
+//!   fixed count at that count (`table-gen screen-error` measures both).
 //!
 //! ```
 //! # #[cfg(feature = "pixel-screen")] {
@@ -50,6 +54,10 @@ pub struct ScreenTile<'a> {
     levels: u32,
     order: &'a [u16],
     keys: [u32; 2],
+    /// Per pixel, which of its 2^R samples comes first (empty: none).
+    first: &'a [u8],
+    /// R.
+    first_bits: u32,
 }
 
 impl<'a> ScreenTile<'a> {
@@ -65,8 +73,48 @@ impl<'a> ScreenTile<'a> {
     /// ```
     pub const fn new(levels: u32, order: &'a [u16], keys: [u32; 2]) -> Result<ScreenTile<'a>, PixelError> {
         match crate::check::screen_order(order, levels) {
-            Ok(()) => Ok(ScreenTile { levels, order, keys }),
+            Ok(()) => Ok(ScreenTile { levels, order, keys, first: &[], first_bits: 0 }),
             Err(_) => Err(PixelError::BadTile),
+        }
+    }
+
+    /// The same tile with first-sample keys, for
+    /// [`ScreenSampler::progressive`]: pixel (x, y) owns 2^`bits` samples
+    /// and takes sample `first[y·2^L + x]` of them first (`table-gen
+    /// screen-tile` optimises them so every power-of-two prefix is blue).
+    /// Refused ([`PixelError::BadTile`]): `bits` outside 1..=8, a length
+    /// other than 4^L, a key ≥ 2^bits.
+    ///
+    /// ```
+    /// use bluegrid::pixel::{PixelError, ScreenTile};
+    /// let t = ScreenTile::new(1, &[3, 1, 0, 2], [1, 2]).unwrap();
+    /// assert!(t.with_first(2, &[0, 3, 1, 2]).is_ok());
+    /// assert_eq!(t.with_first(2, &[0, 4, 1, 2]).err(), Some(PixelError::BadTile));
+    /// assert_eq!(t.with_first(2, &[0, 1]).err(), Some(PixelError::BadTile));
+    /// ```
+    pub const fn with_first(self, bits: u32, first: &'a [u8]) -> Result<ScreenTile<'a>, PixelError> {
+        match crate::check::screen_first(first, self.levels, bits) {
+            Ok(()) => Ok(ScreenTile { first, first_bits: bits, ..self }),
+            Err(_) => Err(PixelError::BadTile),
+        }
+    }
+
+    /// R: with first-sample keys, a pixel of a progressive sampler owns
+    /// 2^R samples; 0 without.
+    #[must_use]
+    pub const fn first_bits(&self) -> u32 {
+        self.first_bits
+    }
+
+    /// The first-sample key of the tile pixel at (x, y) modulo 2^L (0
+    /// without keys).
+    #[must_use]
+    pub const fn first(&self, x: u32, y: u32) -> u32 {
+        let c = self.cell(x, y);
+        if c < self.first.len() {
+            self.first[c] as u32
+        } else {
+            0
         }
     }
 
@@ -74,6 +122,12 @@ impl<'a> ScreenTile<'a> {
     #[must_use]
     pub const fn levels(&self) -> u32 {
         self.levels
+    }
+
+    /// The scramble keys (x, y) the order was optimised under.
+    #[must_use]
+    pub const fn keys(&self) -> [u32; 2] {
+        self.keys
     }
 
     /// The local index of the tile pixel at (x, y) modulo 2^L.
@@ -169,6 +223,9 @@ pub struct ScreenSampler<'a> {
     /// The frame's fine bits.
     fine: [u32; 2],
     seed: u64,
+    /// Made by [`ScreenSampler::progressive`]: sample j of a pixel is its
+    /// sample ω(j) ⊕ ω(0) ⊕ first.
+    progressive: bool,
 }
 
 impl<'a> ScreenSampler<'a> {
@@ -223,8 +280,62 @@ impl<'a> ScreenSampler<'a> {
             frame: [0; 2],
             fine: [0; 2],
             seed,
+            progressive: false,
         };
         Ok(s.reseeded(seed))
+    }
+
+    /// A progressive sampler for a `size` = [W, H] grid over `tile`'s
+    /// first-sample keys, seeded by `seed`: made for 2^R samples per pixel
+    /// (R = [`ScreenTile::first_bits`], 64 on the shipped tile), and read
+    /// at any prefix. A renderer that stops after n samples has sample
+    /// indices 0..n of this one sampler.
+    ///
+    /// * Every power-of-two prefix 2^q of a pixel is an aligned block of
+    ///   its 2^R samples: a (0, q, 2)-net, as at a fixed count.
+    /// * Which block holds it is the key of the tile pixel read, optimised
+    ///   in screen space for every prefix at once, so each prefix's error
+    ///   image is blue (`table-gen screen-error` measures them beside the
+    ///   fixed counts). The seed, frame and pair move the tile under the
+    ///   grid, as at a fixed count, and reorder the samples inside each
+    ///   block, never the block.
+    ///
+    /// Refused as [`ScreenSampler::new`] at 2^R spp, and a tile without
+    /// first-sample keys ([`PixelError::BadTile`]).
+    ///
+    /// ```
+    /// # #[cfg(feature = "pixel-screen")] {
+    /// use bluegrid::pixel::{Dim, ScreenSampler, SCREEN};
+    /// let s = ScreenSampler::progressive(&SCREEN, [1920, 1080], 7).unwrap();
+    /// assert_eq!(s.spp(), 64);
+    /// // Stop after 4 samples: those 4 are a (0, 2, 2)-net of the pixel.
+    /// let four: Vec<[f32; 2]> = (0..4).map(|j| s.start([10, 20], j).unwrap().get_2d(Dim::ALL[0])).collect();
+    /// for k in 0..=2 {
+    ///     let mut cells: Vec<u32> =
+    ///         four.iter().map(|p| ((p[1] * (4 >> k) as f32) as u32) << k | (p[0] * (1 << k) as f32) as u32).collect();
+    ///     cells.sort();
+    ///     assert_eq!(cells, [0, 1, 2, 3]);
+    /// }
+    /// # }
+    /// ```
+    pub const fn progressive(
+        tile: &ScreenTile<'a>,
+        size: [u32; 2],
+        seed: u64,
+    ) -> Result<ScreenSampler<'a>, PixelError> {
+        if tile.first_bits == 0 {
+            return Err(PixelError::BadTile);
+        }
+        match ScreenSampler::new(tile, size, 1 << tile.first_bits, seed) {
+            Ok(s) => Ok(ScreenSampler { progressive: true, ..s }),
+            Err(e) => Err(e),
+        }
+    }
+
+    /// Made by [`ScreenSampler::progressive`].
+    #[must_use]
+    pub const fn is_progressive(&self) -> bool {
+        self.progressive
     }
 
     const fn reseeded(self, seed: u64) -> ScreenSampler<'a> {
@@ -294,7 +405,15 @@ impl<'a> ScreenSampler<'a> {
             0
         } else {
             let seed = local.wrapping_mul(0x9e37_79b9) ^ high ^ slot.wrapping_mul(0x85eb_ca6b) ^ self.fine[1];
-            owen_scramble(index << (32 - self.log2_spp), seed) >> (32 - self.log2_spp)
+            let shift = 32 - self.log2_spp;
+            let j = owen_scramble(index << shift, seed) >> shift;
+            if self.progressive {
+                // ω(0) cancels: the first sample is the key's, and prefix
+                // 2^q the aligned block holding it, whatever the seed.
+                j ^ (owen_scramble(0, seed) >> shift) ^ self.tile.first(qx, qy)
+            } else {
+                j
+            }
         };
         [(local << self.log2_spp) | j, high]
     }

@@ -445,15 +445,39 @@ fn screen_tile_writes_a_checked_table_and_refuses_bad_input() {
     }
     refused(&["screen-tile", "--levels", "9"]);
     refused(&["screen-tile", "--spp", "1,3"]);
+    refused(&["screen-tile", "--first-bits", "0"]);
+    refused(&["screen-tile", "--first-bits", "9"]);
+    refused(&["screen-tile", "--first-edges", "4"]);
+    refused(&["screen-tile", "--first-sweeps", "0"]);
     let dir = std::env::temp_dir().join(format!("table-gen-screen-{}", std::process::id()));
     let d = dir.to_str().unwrap();
-    let args = ["screen-tile", "--levels", "3", "--edges", "8", "--spp", "1,4", "--sweeps", "2", "--out-dir", d];
+    let args = [
+        "screen-tile",
+        "--levels",
+        "3",
+        "--edges",
+        "8",
+        "--spp",
+        "1,4",
+        "--sweeps",
+        "2",
+        "--first-bits",
+        "4",
+        "--first-edges",
+        "16",
+        "--first-sweeps",
+        "2",
+        "--out-dir",
+        d,
+    ];
     let r = run(&args, Duration::from_secs(60));
     assert_eq!(r.code, Some(0), "{}", r.stderr);
     let bytes = std::fs::read(dir.join("pixel-screen.bin")).unwrap();
     let t = table_gen::table::format::decode(&bytes).unwrap();
     table_gen::table::checks::check(&t).unwrap();
     assert_eq!(t.param("levels"), Some(3));
+    assert_eq!(t.param("first_bits"), Some(4));
+    assert_eq!(t.array("first").map(|a| a.values_u64().len()), Some(64));
     // Same seed, same bytes.
     let r = run(&args, Duration::from_secs(60));
     assert_eq!(r.code, Some(0), "{}", r.stderr);
@@ -479,4 +503,46 @@ fn the_screen_sampler_beats_zsobol_in_screen_space() {
         assert!(s[b] < 0.5 * white[b], "count {c}: blur2 {} not below half of white's {}", s[b], white[b]);
         assert!(s[e] < 1.05 * owen[e], "count {c}: RMSE {} over 1.05 × Owen-Sobol's {}", s[e], owen[e]);
     }
+}
+
+/// The promise of `ScreenSampler::progressive`'s docs: one sampler made for
+/// 64 spp whose every prefix read (1, 4, 16, 64) keeps the error blue:
+/// blur2 below 0.55 × white noise's at each; below the prefix of Heitz et
+/// al. 2019's tables made for 64 (their ranking keys, the progressive
+/// anchor) at each; below 0.7 × ZSobol's and the fixed-count sampler's
+/// prefixes at 1, 4 and 16, and within 10% of ZSobol's at 64; its RMSE
+/// within 5% of Owen-Sobol's at 1, 4 and 16 and 10% at 64 (16 edges). The
+/// control: the fixed-count sampler made for 64 and read at 1 spp is no
+/// bluer than white noise.
+#[test]
+fn the_progressive_screen_sampler_is_blue_at_every_prefix() {
+    let args = ["screen-error", "--size", "128", "--spp", "1,4,16,64", "--edges", "16", "--prefix-of", "64"];
+    let r = run(&args, Duration::from_secs(300));
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    let row = |name: &str| table_row(&r.stdout, name);
+    let (white, owen, p) =
+        (row("white noise"), row("Owen-Sobol per pixel"), row("bluegrid ScreenSampler, progressive"));
+    let peers =
+        ["ZSobol", "Heitz et al. 2019", "bluegrid ScreenSampler"].map(|n| (n, row(&format!("{n}, made for 64"))));
+    for c in 0..4 {
+        let (b, e) = (2 * c, 2 * c + 1);
+        assert!(p[b] < 0.55 * white[b], "count {c}: blur2 {} not below 0.55 × white's {}", p[b], white[b]);
+        let rmse = if c == 3 { 1.1 } else { 1.05 };
+        assert!(p[e] < rmse * owen[e], "count {c}: RMSE {} over {rmse} × Owen-Sobol's {}", p[e], owen[e]);
+        for (name, v) in &peers {
+            let bound = match (*name, c) {
+                ("Heitz et al. 2019", _) => 1.0,
+                (_, 3) => 1.1,
+                _ => 0.7,
+            };
+            assert!(p[b] < bound * v[b], "count {c}: blur2 {} not below {bound} × {name}'s prefix {}", p[b], v[b]);
+        }
+    }
+    let fixed = &peers[2].1;
+    assert!(
+        fixed[0] > 0.9 * white[0],
+        "the control: the fixed count's first sample {} against white {}",
+        fixed[0],
+        white[0]
+    );
 }

@@ -331,6 +331,31 @@ mod screen {
             None => false,
         }
     }
+
+    /// The progressive form: one sampler for up to 64 spp.
+    #[no_mangle]
+    #[allow(clippy::too_many_arguments)]
+    pub extern "C" fn bluegrid_screen_progressive_sample(
+        w: u32,
+        h: u32,
+        seed: u64,
+        x: u32,
+        y: u32,
+        index: u32,
+        dim: u32,
+        out: *mut [f32; 2],
+    ) -> bool {
+        let (Ok(s), Ok(d)) = (ScreenSampler::progressive(&SCREEN, [w, h], seed), Dim::new(dim)) else { return false };
+        let Ok(t) = s.start([x, y], index) else { return false };
+        let out = super::buffer(out, 1);
+        match out.first_mut() {
+            Some(o) => {
+                *o = t.get_2d(d);
+                true
+            }
+            None => false,
+        }
+    }
 }
 
 #[cfg(feature = "art-multiclass")]

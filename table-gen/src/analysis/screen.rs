@@ -399,6 +399,61 @@ impl PixelSamples for ZSobol {
     }
 }
 
+/// Heitz, Belcour et al. 2019 ("A low-discrepancy sampler that distributes
+/// Monte Carlo errors as a blue noise in screen space"): their 256-point
+/// Owen-scrambled Sobol' table read through a 128×128 tile of per-pixel
+/// ranking keys (XORed into the sample index) and scrambling keys (XORed
+/// into the 8-bit value), each optimised for one sample count; the
+/// tables from the `blue-noise-sampler` crate, the sampler as the paper's
+/// code reads them.
+pub struct Heitz {
+    /// The sample count the tables were optimised for.
+    pub made_for: u32,
+    sobol: &'static [i32],
+    scrambling: &'static [i32],
+    ranking: &'static [i32],
+}
+
+impl Heitz {
+    /// The tables optimised for `spp` (a power of two in 1..=256).
+    pub fn new(spp: u32) -> Option<Heitz> {
+        use blue_noise_sampler as b;
+        let (sobol, scrambling, ranking): (&'static [i32], &'static [i32], &'static [i32]) = match spp {
+            1 => (b::spp1::SOBOL, b::spp1::SCRAMBLING_TILE, b::spp1::RANKING_TILE),
+            2 => (b::spp2::SOBOL, b::spp2::SCRAMBLING_TILE, b::spp2::RANKING_TILE),
+            4 => (b::spp4::SOBOL, b::spp4::SCRAMBLING_TILE, b::spp4::RANKING_TILE),
+            8 => (b::spp8::SOBOL, b::spp8::SCRAMBLING_TILE, b::spp8::RANKING_TILE),
+            16 => (b::spp16::SOBOL, b::spp16::SCRAMBLING_TILE, b::spp16::RANKING_TILE),
+            32 => (b::spp32::SOBOL, b::spp32::SCRAMBLING_TILE, b::spp32::RANKING_TILE),
+            64 => (b::spp64::SOBOL, b::spp64::SCRAMBLING_TILE, b::spp64::RANKING_TILE),
+            128 => (b::spp128::SOBOL, b::spp128::SCRAMBLING_TILE, b::spp128::RANKING_TILE),
+            256 => (b::spp256::SOBOL, b::spp256::SCRAMBLING_TILE, b::spp256::RANKING_TILE),
+            _ => return None,
+        };
+        Some(Heitz { made_for: spp, sobol, scrambling, ranking })
+    }
+
+    /// Dimension `dim` (0..8) of `pixel`'s sample `index`, as the paper's
+    /// `samplerBlueNoiseErrorDistribution`: wrapped to the tile, the 256
+    /// samples and 256 dimensions.
+    pub fn value(&self, pixel: [u32; 2], index: u32, dim: u32) -> f64 {
+        let (i, j, d) = ((pixel[0] & 127) as usize, (pixel[1] & 127) as usize, (dim & 255) as usize);
+        let cell = (i + j * 128) * 8;
+        let ranked = (index as usize & 255) ^ self.ranking[d + cell] as usize;
+        let v = self.sobol[d + ranked * 256] ^ self.scrambling[(d % 8) + cell];
+        (0.5 + f64::from(v)) / 256.0
+    }
+}
+
+impl PixelSamples for Heitz {
+    fn name(&self) -> String {
+        "Heitz et al. 2019".into()
+    }
+    fn sample(&self, pixel: [u32; 2], index: u32) -> [f64; 2] {
+        [self.value(pixel, index, 0), self.value(pixel, index, 1)]
+    }
+}
+
 /// bluegrid's [`bluegrid::pixel::PixelSampler`], pair 0.
 pub struct Bluegrid<'a> {
     /// The sampler.
@@ -415,7 +470,8 @@ impl PixelSamples for Bluegrid<'_> {
     }
 }
 
-/// bluegrid's [`bluegrid::pixel::ScreenSampler`], pair `dim`.
+/// bluegrid's [`bluegrid::pixel::ScreenSampler`], pair `dim` (fixed count
+/// or progressive).
 pub struct Screen<'a> {
     /// The sampler.
     pub sampler: bluegrid::pixel::ScreenSampler<'a>,
@@ -425,7 +481,11 @@ pub struct Screen<'a> {
 
 impl PixelSamples for Screen<'_> {
     fn name(&self) -> String {
-        "bluegrid ScreenSampler".into()
+        if self.sampler.is_progressive() {
+            "bluegrid ScreenSampler, progressive".into()
+        } else {
+            "bluegrid ScreenSampler".into()
+        }
     }
     fn sample(&self, pixel: [u32; 2], index: u32) -> [f64; 2] {
         match self.sampler.start(pixel, index) {

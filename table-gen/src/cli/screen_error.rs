@@ -6,20 +6,30 @@
 
 use super::in_range;
 use crate::analysis::screen::{
-    screen_error, Bluegrid, Edge, OwenSobolPerPixel, PixelSamples, Screen, White, ZLdbn, ZSobol,
+    screen_error, Bluegrid, Edge, Heitz, OwenSobolPerPixel, PixelSamples, Screen, White, ZLdbn, ZSobol,
 };
 use bluegrid::ldbn::BALANCED;
 use bluegrid::pixel::{Dim, PixelSampler, ScreenSampler};
 
 /// The samplers measured at `spp` on `grid`: white noise, Owen-Sobol per
-/// pixel, ZSobol, bluegrid's `ScreenSampler` (when `tables/pixel-screen.bin`
-/// is present) and `PixelSampler`, and, with `experiment`, Z-order over LDBN.
+/// pixel, ZSobol, Heitz et al. 2019 (its tables for `spp`, up to 256),
+/// bluegrid's `ScreenSampler` at the fixed count and progressive (read at
+/// its first `spp` samples, up to 2^R; when `tables/pixel-screen.bin` is
+/// present) and `PixelSampler`, and, with `experiment`, Z-order over LDBN.
 pub fn samplers(grid: [u32; 2], spp: u32, seed: u64, experiment: bool) -> Result<Vec<Box<dyn PixelSamples>>, String> {
     let mut v: Vec<Box<dyn PixelSamples>> =
         vec![Box::new(White { seed }), Box::new(OwenSobolPerPixel { seed }), Box::new(ZSobol::new(grid, spp, seed))];
+    if let Some(h) = Heitz::new(spp) {
+        v.push(Box::new(h));
+    }
     if let Some(tile) = crate::samplers::profiles::screen_tile("pixel-screen") {
         let sampler = ScreenSampler::new(&tile, grid, spp, seed).map_err(|e| e.to_string())?;
         v.push(Box::new(Screen { sampler, dim: Dim::ALL[0] }));
+        // Made for 2^R and read at its first spp samples.
+        if spp <= 1 << tile.first_bits() {
+            let sampler = ScreenSampler::progressive(&tile, grid, seed).map_err(|e| e.to_string())?;
+            v.push(Box::new(Screen { sampler, dim: Dim::ALL[0] }));
+        }
     }
     let pixel = PixelSampler::new(&BALANCED, grid, spp, seed).map_err(|e| e.to_string())?;
     v.push(Box::new(Bluegrid { sampler: pixel }));
@@ -71,12 +81,12 @@ pub fn measure_prefixes(
     let rows = list
         .iter()
         .map(|x| Row {
-            name: format!("{}, made for {k}", x.name()),
+            name: if x.name().ends_with("progressive") { x.name() } else { format!("{}, made for {k}", x.name()) },
             at: counts
                 .iter()
                 .map(|&n| {
                     let m = screen_error(x.as_ref(), grid, n, &e);
-                    (m.blur2, m.rmse)
+                    Some((m.blur2, m.rmse))
                 })
                 .collect(),
         })
@@ -88,8 +98,8 @@ pub fn measure_prefixes(
 pub struct Row {
     /// The sampler's name.
     pub name: String,
-    /// (blur2, RMSE) per count.
-    pub at: Vec<(f64, f64)>,
+    /// (blur2, RMSE) per count; `None` where the sampler cannot serve it.
+    pub at: Vec<Option<(f64, f64)>>,
 }
 
 /// The measured rows, white noise first, for `spp` counts.
@@ -108,14 +118,18 @@ pub fn measure(size: u32, spp: &[u32], edges: usize, seed: u64) -> Result<Vec<Ro
     let grid = [size, size];
     let e = Edge::random(edges, seed);
     let mut rows: Vec<Row> = Vec::new();
-    for &s in spp {
-        let list = samplers(grid, s, seed, true)?;
-        if rows.is_empty() {
-            rows = list.iter().map(|x| Row { name: x.name(), at: Vec::new() }).collect();
-        }
-        for (row, sampler) in rows.iter_mut().zip(&list) {
+    for (c, &s) in spp.iter().enumerate() {
+        for sampler in samplers(grid, s, seed, true)? {
             let m = screen_error(sampler.as_ref(), grid, s, &e);
-            row.at.push((m.blur2, m.rmse));
+            let name = sampler.name();
+            let k = match rows.iter().position(|r| r.name == name) {
+                Some(k) => k,
+                None => {
+                    rows.push(Row { name, at: vec![None; spp.len()] });
+                    rows.len() - 1
+                }
+            };
+            rows[k].at[c] = Some((m.blur2, m.rmse));
         }
     }
     Ok(rows)
@@ -132,8 +146,11 @@ pub fn table(rows: &[Row], spp: &[u32]) -> String {
     out.push('\n');
     for r in rows {
         out.push_str(&format!("| {} |", r.name));
-        for (b, e) in &r.at {
-            out.push_str(&format!(" {b:.4} | {e:.4} |"));
+        for at in &r.at {
+            match at {
+                Some((b, e)) => out.push_str(&format!(" {b:.4} | {e:.4} |")),
+                None => out.push_str(" — | — |"),
+            }
         }
         out.push('\n');
     }

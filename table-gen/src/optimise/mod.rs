@@ -15,6 +15,7 @@ pub mod lloyd;
 pub mod pushpull;
 pub mod spectral;
 pub use pushpull::{Outcome, Progress, PushPull};
+pub mod ranks;
 pub mod torus;
 pub mod zorder;
 

@@ -119,10 +119,7 @@ pub struct State {
     e: Vec<f64>,
     /// A ∗ E.
     c: Vec<f64>,
-    /// A periodised on the torus, by offset (row-major).
-    a: Vec<f64>,
-    /// The offsets (dx, dy) where the periodised A is not 0, with its value.
-    taps: Vec<(i64, i64, f64)>,
+    torus: Torus,
     /// The tile.
     pub tile: Tile,
     /// Current energy: Σ ⟨E, A ∗ E⟩ over counts and edges.
@@ -146,6 +143,89 @@ fn a_window(radius: i64) -> Vec<f64> {
     a
 }
 
+/// A = G ∗ G periodised on a torus of `side` pixels: the blur's
+/// autocorrelation, through which ‖G ∗ E‖² = ⟨E, A ∗ E⟩.
+pub struct Torus {
+    side: usize,
+    /// A by offset (row-major).
+    a: Vec<f64>,
+    /// The offsets (dx, dy) where A is not 0, with its value.
+    taps: Vec<(i64, i64, f64)>,
+}
+
+impl Torus {
+    /// A for the σ = 2 px Gaussian on a torus of `side` pixels.
+    pub fn new(side: usize) -> Torus {
+        let n = side * side;
+        // A's support: 4σ of G ∗ G (σ√2) and a little more.
+        let radius = 12i64;
+        let win = a_window(radius);
+        let w = (2 * radius + 1) as usize;
+        let mut a = vec![0.0; n];
+        for dy in -radius..=radius {
+            for dx in -radius..=radius {
+                let t = dy.rem_euclid(side as i64) as usize * side + dx.rem_euclid(side as i64) as usize;
+                a[t] += win[(dy + radius) as usize * w + (dx + radius) as usize];
+            }
+        }
+        let taps = (0..n).filter(|&t| a[t] != 0.0).map(|t| ((t % side) as i64, (t / side) as i64, a[t])).collect();
+        Torus { side, a, taps }
+    }
+
+    /// A at offset (dx, dy).
+    pub fn a_at(&self, dx: i64, dy: i64) -> f64 {
+        let s = self.side as i64;
+        self.a[(dy.rem_euclid(s) * s + dx.rem_euclid(s)) as usize]
+    }
+
+    /// A ∗ E for an image of `width` values per pixel (row-major).
+    pub fn convolve(&self, e: &[f64], width: usize) -> Vec<f64> {
+        let side = self.side;
+        let taps = &self.taps;
+        (0..side * side)
+            .into_par_iter()
+            .flat_map_iter(|p| {
+                let (x, y) = ((p % side) as i64, (p / side) as i64);
+                let mut acc = vec![0.0; width];
+                for &(dx, dy, a) in taps {
+                    let q =
+                        ((y + dy).rem_euclid(side as i64) as usize) * side + (x + dx).rem_euclid(side as i64) as usize;
+                    for (o, ev) in acc.iter_mut().zip(&e[q * width..(q + 1) * width]) {
+                        *o += a * ev;
+                    }
+                }
+                acc
+            })
+            .collect()
+    }
+
+    /// [`Torus::add_at`], its rows in parallel (the same sums).
+    pub fn add_at_par(&self, c: &mut [f64], width: usize, p: usize, d: &[f64]) {
+        let s = self.side as i64;
+        let (x, y) = ((p as i64) % s, (p as i64) / s);
+        c.par_chunks_mut(width).enumerate().for_each(|(q, row)| {
+            let a = self.a_at(q as i64 % s - x, q as i64 / s - y);
+            if a != 0.0 {
+                for (o, dv) in row.iter_mut().zip(d) {
+                    *o += a * dv;
+                }
+            }
+        });
+    }
+
+    /// Adds A ∗ δ to `c` for a change `d` of pixel `p` (A is symmetric).
+    pub fn add_at(&self, c: &mut [f64], width: usize, p: usize, d: &[f64]) {
+        let s = self.side as i64;
+        let (x, y) = ((p as i64) % s, (p as i64) / s);
+        for &(dx, dy, a) in &self.taps {
+            let q = ((y + dy).rem_euclid(s) * s + (x + dx).rem_euclid(s)) as usize;
+            for (o, dv) in c[q * width..][..width].iter_mut().zip(d) {
+                *o += a * dv;
+            }
+        }
+    }
+}
+
 impl State {
     /// The state of `tile` under `setup`.
     pub fn new(setup: &Setup, tile: Tile) -> State {
@@ -165,20 +245,9 @@ impl State {
                 }
             }
         });
-        // A's support: 4σ of G ∗ G (σ√2) and a little more.
-        let radius = 12i64;
-        let win = a_window(radius);
-        let w = (2 * radius + 1) as usize;
-        let mut a = vec![0.0; n];
-        for dy in -radius..=radius {
-            for dx in -radius..=radius {
-                let t = dy.rem_euclid(side as i64) as usize * side + dx.rem_euclid(side as i64) as usize;
-                a[t] += win[(dy + radius) as usize * w + (dx + radius) as usize];
-            }
-        }
-        let taps = (0..n).filter(|&t| a[t] != 0.0).map(|t| ((t % side) as i64, (t / side) as i64, a[t])).collect();
+        let torus = Torus::new(side);
         let mut st =
-            State { side, width, err, e: vec![0.0; n * width], c: vec![0.0; n * width], a, taps, tile, energy: 0.0 };
+            State { side, width, err, e: vec![0.0; n * width], c: vec![0.0; n * width], torus, tile, energy: 0.0 };
         st.rebuild();
         // Every count weighs the same at the start: its columns scaled so
         // its energy is 1 (a blue sampler's error falls faster than white
@@ -203,11 +272,6 @@ impl State {
         per
     }
 
-    fn a_at(&self, dx: i64, dy: i64) -> f64 {
-        let s = self.side as i64;
-        self.a[(dy.rem_euclid(s) * s + dx.rem_euclid(s)) as usize]
-    }
-
     /// E and C from the tile, and the energy, from scratch.
     pub fn rebuild(&mut self) {
         let (side, width) = (self.side, self.width);
@@ -218,22 +282,7 @@ impl State {
             let p = y * side + x;
             self.e[p * width..(p + 1) * width].copy_from_slice(&self.err[v * width..][..width]);
         }
-        let (e, taps) = (&self.e, &self.taps);
-        self.c = (0..n)
-            .into_par_iter()
-            .flat_map_iter(|p| {
-                let (x, y) = ((p % side) as i64, (p / side) as i64);
-                let mut acc = vec![0.0; width];
-                for &(dx, dy, a) in taps {
-                    let q =
-                        ((y + dy).rem_euclid(side as i64) as usize) * side + (x + dx).rem_euclid(side as i64) as usize;
-                    for (o, ev) in acc.iter_mut().zip(&e[q * width..(q + 1) * width]) {
-                        *o += a * ev;
-                    }
-                }
-                acc
-            })
-            .collect();
+        self.c = self.torus.convolve(&self.e, width);
         self.energy = self.e.iter().zip(&self.c).map(|(a, b)| a * b).sum();
     }
 
@@ -277,7 +326,7 @@ impl State {
         let s = self.side;
         for (i, (p, dp)) in deltas.iter().enumerate() {
             for (q, dq) in &deltas[i..] {
-                let a = self.a_at((q % s) as i64 - (p % s) as i64, (q / s) as i64 - (p / s) as i64);
+                let a = self.torus.a_at((q % s) as i64 - (p % s) as i64, (q / s) as i64 - (p / s) as i64);
                 if a == 0.0 {
                     continue;
                 }
@@ -294,7 +343,6 @@ impl State {
         let width = self.width;
         let px = self.subtree(l, node);
         self.tile.perms[level_offset(self.tile.levels, l) + node] = perm;
-        let s = self.side as i64;
         for &(p, m, _) in &px {
             let v = self.tile.local(m) as usize;
             let d: Vec<f64> =
@@ -303,13 +351,7 @@ impl State {
                 continue;
             }
             self.e[p * width..][..width].copy_from_slice(&self.err[v * width..][..width]);
-            let (x, y) = ((p as i64) % s, (p as i64) / s);
-            for &(dx, dy, a) in &self.taps {
-                let q = ((y + dy).rem_euclid(s) * s + (x + dx).rem_euclid(s)) as usize;
-                for (o, dv) in self.c[q * width..][..width].iter_mut().zip(&d) {
-                    *o += a * dv;
-                }
-            }
+            self.torus.add_at(&mut self.c, width, p, &d);
         }
         self.energy += delta;
     }

@@ -92,8 +92,13 @@ pub fn screen_tile(name: &str) -> Option<bluegrid::pixel::ScreenTile<'static>> {
     let t = &e.table;
     let order: Vec<u16> = t.array("order")?.values_u64().iter().map(|&v| v as u16).collect();
     let order: &'static [u16] = Box::leak(order.into_boxed_slice());
+    let first: Vec<u8> = t.array("first")?.values_u64().iter().map(|&v| v as u8).collect();
+    let first: &'static [u8] = Box::leak(first.into_boxed_slice());
     let key = |k: &str| t.param(k).map(|v| v as u32);
-    match bluegrid::pixel::ScreenTile::new(t.param("levels")? as u32, order, [key("key_x")?, key("key_y")?]) {
+    let bits = key("first_bits")?;
+    let tile = bluegrid::pixel::ScreenTile::new(t.param("levels")? as u32, order, [key("key_x")?, key("key_y")?])
+        .and_then(|tile| tile.with_first(bits, first));
+    match tile {
         Ok(tile) => Some(tile),
         Err(err) => {
             eprintln!("warning: tables/{name}.bin: {err}; the profile is left out");

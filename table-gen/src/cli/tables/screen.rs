@@ -2,6 +2,7 @@
 
 use super::*;
 use crate::analysis::screen::Edge;
+use crate::optimise::ranks::{self, FirstSetup, FirstState};
 use crate::optimise::zorder::{self, Setup, State, Tile};
 use crate::table::format::{self, Array, Param, SamplerKind};
 
@@ -26,6 +27,16 @@ pub struct ScreenTileArgs {
     /// Seed: the start's hashed permutations, the scramble keys, the edges.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// R: a progressive sampler's pixel owns 2^R samples (1..=8), and the
+    /// first-sample keys are optimised for every prefix 2^q < 2^R.
+    #[arg(long, default_value_t = 6)]
+    pub first_bits: u32,
+    /// Training edges of the first-sample keys (8..=8192).
+    #[arg(long, default_value_t = 2048)]
+    pub first_edges: usize,
+    /// Most sweeps over the pixels' first-sample keys (1..=64).
+    #[arg(long, default_value_t = 6)]
+    pub first_sweeps: usize,
     /// Output folder.
     #[arg(long, default_value = "tables")]
     pub out_dir: PathBuf,
@@ -34,6 +45,8 @@ pub struct ScreenTileArgs {
 /// Salts of the keys and the training edges.
 const KEYS: u64 = 0x2545_f491_4f6c_dd1d;
 const EDGES: u64 = 0x9e6c_63d0_676a_9a99;
+const FIRST_EDGES: u64 = 0x3f84_d5b5_b547_0917;
+const FIRST_START: u64 = 0x7137_4491_23ef_65cd;
 
 /// An optimised tile: its setup, node permutations and the training
 /// energies before and after.
@@ -46,6 +59,10 @@ pub struct Made {
     pub start: f64,
     /// The energy after.
     pub end: f64,
+    /// The first-sample keys (row-major).
+    pub first: Vec<u8>,
+    /// Their training energy, hashed start and after.
+    pub first_energy: [f64; 2],
 }
 
 /// `a`'s numbers in their ranges.
@@ -53,6 +70,9 @@ fn check_args(a: &ScreenTileArgs) -> Result<(), String> {
     in_range("levels", a.levels, 1, crate::table::check::MAX_TILE_LEVELS)?;
     in_range("edges", a.edges, 8, 4096)?;
     in_range("sweeps", a.sweeps, 1, 64)?;
+    in_range("first-bits", a.first_bits, 1, 8)?;
+    in_range("first-edges", a.first_edges, 8, 8192)?;
+    in_range("first-sweeps", a.first_sweeps, 1, 64)?;
     if a.spp.is_empty() || a.spp.iter().any(|&s| !s.is_power_of_two() || s > 1024) {
         return Err(format!("--spp must list powers of two in 1..=1024, got {:?}", a.spp));
     }
@@ -81,12 +101,46 @@ pub fn optimise(a: &ScreenTileArgs, mut tick: impl FnMut()) -> Result<Made, Stri
     if (kept - st.energy).abs() > 1e-6 * st.energy.abs() {
         return Err(format!("the kept energy {kept} drifted from the rebuilt {}", st.energy));
     }
-    Ok(Made { setup, tile: st.tile, start, end: st.energy })
+    let end = st.energy;
+    let (first, first_energy) = first_keys(a, &setup, &st.tile, &mut tick)?;
+    Ok(Made { setup, tile: st.tile, start, end, first, first_energy })
+}
+
+/// The first-sample keys of `tile`, optimised for every power-of-two
+/// prefix of a progressive sampler, and their energies before and after.
+fn first_keys(
+    a: &ScreenTileArgs,
+    setup: &Setup,
+    tile: &Tile,
+    tick: &mut impl FnMut(),
+) -> Result<(Vec<u8>, [f64; 2]), String> {
+    let side = 1usize << a.levels;
+    let n = side * side;
+    let first = FirstSetup {
+        rank_bits: a.first_bits,
+        order: tile.order(),
+        side,
+        edges: Edge::random(a.first_edges, a.seed ^ FIRST_EDGES),
+        keys: setup.keys,
+    };
+    let mut st = FirstState::new(first, ranks::hashed(n, a.first_bits, a.seed ^ FIRST_START));
+    let start = st.energy;
+    for _ in 0..a.first_sweeps {
+        if st.sweep(&mut *tick) == 0 {
+            break;
+        }
+    }
+    let kept = st.energy;
+    st.rebuild();
+    if (kept - st.energy).abs() > 1e-6 * st.energy.abs() {
+        return Err(format!("the first keys' kept energy {kept} drifted from the rebuilt {}", st.energy));
+    }
+    Ok((st.ranks, [start, st.energy]))
 }
 
 /// The table file of a tile.
 pub fn encode(a: &ScreenTileArgs, made: &Made) -> Result<Vec<u8>, String> {
-    let Made { setup, tile, start, end } = made;
+    let Made { setup, tile, start, end, first, first_energy } = made;
     let p = |name: &str, value: i64| Param { name: name.into(), value };
     let params = vec![
         p("levels", i64::from(tile.levels)),
@@ -96,9 +150,15 @@ pub fn encode(a: &ScreenTileArgs, made: &Made) -> Result<Vec<u8>, String> {
         p("edges", a.edges as i64),
         // The training energy after, in millionths of the hashed start's.
         p("energy_ppm", (end / start * 1e6).round() as i64),
+        p("first_bits", i64::from(a.first_bits)),
+        p("first_edges", a.first_edges as i64),
+        p("first_energy_ppm", (first_energy[1] / first_energy[0] * 1e6).round() as i64),
     ];
     let side = 1u32 << tile.levels;
-    let arrays = vec![Array::from_u16("order", vec![side, side], &tile.order())];
+    let arrays = vec![
+        Array::from_u16("order", vec![side, side], &tile.order()),
+        Array::from_u8("first", vec![side, side], first),
+    ];
     format::encode(SamplerKind::Pixel, "screen", params, arrays).map_err(|e| e.to_string())
 }
 
@@ -109,8 +169,8 @@ pub fn screen_tile(a: ScreenTileArgs) -> Result<(), String> {
     writable(&path)?;
     let levels = a.levels.min(crate::table::check::MAX_TILE_LEVELS);
     let bar = bar(
-        (zorder::node_count(levels) * a.sweeps.clamp(1, 64)) as u64,
-        "{bar:30} {pos}/{len} node permutations (sweeps stop at one that changes none) [{elapsed}]",
+        (zorder::node_count(levels) * a.sweeps.clamp(1, 64) + (1 << (2 * levels)) * a.first_sweeps.clamp(1, 64)) as u64,
+        "{bar:30} {pos}/{len} node permutations, then pixels' first samples (sweeps stop at one that changes none) [{elapsed}]",
     );
     let t = std::time::Instant::now();
     let made = optimise(&a, || bar.inc(1))?;
@@ -126,6 +186,13 @@ pub fn screen_tile(a: ScreenTileArgs) -> Result<(), String> {
         100.0 * end / start,
         t.elapsed().as_secs_f64()
     );
+    let [fs, fe] = made.first_energy;
+    eprintln!(
+        "first-sample keys for 2^{} spp, {} edges: training energy {fs:.4} → {fe:.4} ({:.1}% of the hashed start)",
+        a.first_bits,
+        a.first_edges,
+        100.0 * fe / fs
+    );
     write_file(&path, encode(&a, &made)?)?;
     println!("wrote {}", path.display());
     Ok(())
@@ -138,7 +205,17 @@ mod tests {
     use bluegrid::pixel::{Dim, ScreenSampler, ScreenTile};
 
     fn args(levels: u32) -> ScreenTileArgs {
-        ScreenTileArgs { levels, edges: 8, spp: vec![1, 4], sweeps: 1, seed: 3, out_dir: PathBuf::from("unused") }
+        ScreenTileArgs {
+            levels,
+            edges: 8,
+            spp: vec![1, 4],
+            sweeps: 1,
+            seed: 3,
+            first_bits: 3,
+            first_edges: 8,
+            first_sweeps: 1,
+            out_dir: PathBuf::from("unused"),
+        }
     }
 
     /// The runtime's coarse values are the optimiser's: over one tile's
