@@ -172,6 +172,17 @@ pub const fn sobol_pascal(i: u32) -> u32 {
         ^ PASCAL[768 + (i >> 24) as usize]
 }
 
+/// Word `k` (< 1,024) of [`sobol_pascal`]'s four byte tables, for a GPU
+/// buffer; 0 past the end.
+#[must_use]
+pub const fn pascal_word(k: usize) -> u32 {
+    if k < PASCAL.len() {
+        PASCAL[k]
+    } else {
+        0
+    }
+}
+
 /// A nested (Owen) scramble of 32-bit fixed point `v` by `seed`: each bit
 /// is flipped by a hash of the bits above it, so it maps every elementary
 /// interval onto one of the same shape and keeps a (0, m, 2)-net a net.

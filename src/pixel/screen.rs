@@ -143,6 +143,51 @@ impl<'a> ScreenTile<'a> {
         }
     }
 
+    /// Words of the tile's GPU storage buffer ([`ScreenTile::gpu_word`]):
+    /// 4^L/2 of the order, 4^L/4 of the first-sample keys and 1,024 of
+    /// Sobol' dimension 1's byte tables.
+    #[must_use]
+    pub const fn gpu_words(&self) -> usize {
+        let n = 1usize << (2 * self.levels);
+        n / 2 + n / 4 + 1024
+    }
+
+    /// Word `k` of the tile's GPU storage buffer, the layout the WGSL module
+    /// of `table-gen wgsl pixel-screen` reads: the order, two u16 per word
+    /// (low half first); then the first-sample keys, four u8 per word (low
+    /// byte first; zeros without keys); then
+    /// [`crate::parts::sobol_pascal`]'s four tables of 256 words. 0 past
+    /// the end.
+    #[must_use]
+    pub const fn gpu_word(&self, k: usize) -> u32 {
+        let n = 1usize << (2 * self.levels);
+        let (order, first) = (n / 2, n / 2 + n / 4);
+        if k < order {
+            // The constructor checked 4^L entries: always inside.
+            let (i, o) = (2 * k, self.order);
+            if i + 1 < o.len() {
+                o[i] as u32 | (o[i + 1] as u32) << 16
+            } else {
+                0
+            }
+        } else if k < first {
+            let b = 4 * (k - order);
+            let mut w = 0;
+            let mut i = 0;
+            while i < 4 {
+                if b + i < self.first.len() {
+                    w |= (self.first[b + i] as u32) << (8 * i);
+                }
+                i += 1;
+            }
+            w
+        } else if k < first + 1024 {
+            crate::parts::pascal_word(k - first)
+        } else {
+            0
+        }
+    }
+
     #[inline(always)]
     const fn cell(&self, x: u32, y: u32) -> usize {
         let m = (1 << self.levels) - 1;
@@ -336,6 +381,34 @@ impl<'a> ScreenSampler<'a> {
     #[must_use]
     pub const fn is_progressive(&self) -> bool {
         self.progressive
+    }
+
+    /// The sampler's state as the WGSL module's `ScreenState` holds it
+    /// (16 u32 words, 64 bytes): size, log₂ spp, index bits, fine mask,
+    /// tiles per row, frame offset, fine bits, progressive (0 or 1),
+    /// levels, keys, two zero words. With the tile's
+    /// [`ScreenTile::gpu_word`]s, a GPU computes every sample bit for bit
+    /// (`table-gen`'s GPU test on lavapipe).
+    #[must_use]
+    pub const fn gpu_state(&self) -> [u32; 16] {
+        [
+            self.size[0],
+            self.size[1],
+            self.log2_spp,
+            self.bits,
+            self.fine_mask,
+            self.tiles_x,
+            self.frame[0],
+            self.frame[1],
+            self.fine[0],
+            self.fine[1],
+            self.progressive as u32,
+            self.tile.levels,
+            self.tile.keys[0],
+            self.tile.keys[1],
+            0,
+            0,
+        ]
     }
 
     const fn reseeded(self, seed: u64) -> ScreenSampler<'a> {

@@ -3,7 +3,8 @@
 //! without a GPU path is a one-line error. With feature `gpu` (CI installs
 //! lavapipe), the modules run through wgpu give the bits of
 //! `Ldbn::point_f32`, `Art::progressive`, `Art::uniform_point` and AA's
-//! `for_each` and `fill_unit_f32` at the numeric extremes.
+//! `for_each` and `fill_unit_f32` at the numeric extremes, and of
+//! `ScreenSampler`'s pairs and 1D dimensions over whole frames.
 
 use bluegrid::ldbn::gpu::GpuTable;
 use bluegrid::ldbn::{BALANCED, BALANCED64};
@@ -274,4 +275,79 @@ fn the_gpu_gives_the_cpu_samples_of_aa_at_the_extremes() {
     assert!(e.contains("a row segment holds"), "{e}");
     assert!(kernel.run_art(&gpu, [0, 0], 16, 1).is_err());
     assert!(kernel.read(&gpu, 16).is_err());
+}
+
+/// The screen sampler's module validates at any binding, and its buffer is
+/// the tile's words: the order two to a word, the keys four, then Sobol'
+/// dimension 1's tables.
+#[test]
+fn the_screen_module_validates_and_its_buffer_holds_the_tile() {
+    for at in [Binding::default(), Binding { group: 3, binding: 999 }] {
+        let s = wgsl::module(wgsl::SCREEN, at, "the command").unwrap();
+        wgsl::validate(&s).unwrap();
+        assert!(s.contains(&format!("@group({}) @binding({}) var<storage, read> screen_tile", at.group, at.binding)));
+    }
+    let tile = wgsl::screen_tile().unwrap();
+    let w = wgsl::screen_words(&tile);
+    let n = 1usize << (2 * tile.levels());
+    assert_eq!(w.len(), n / 2 + n / 4 + 1024);
+    let side = 1u32 << tile.levels();
+    for c in [0usize, 1, 77, n - 1] {
+        let (x, y) = (c as u32 % side, c as u32 / side);
+        assert_eq!((w[c / 2] >> (16 * (c % 2))) & 0xffff, tile.local(x, y));
+        assert_eq!((w[n / 2 + c / 4] >> (8 * (c % 4))) & 0xff, tile.first(x, y));
+    }
+    for i in [0u32, 1, 255, 256, 0xdead_beef, u32::MAX] {
+        let p = n / 2 + n / 4;
+        let v = w[p + (i & 255) as usize]
+            ^ w[p + 256 + ((i >> 8) & 255) as usize]
+            ^ w[p + 512 + ((i >> 16) & 255) as usize]
+            ^ w[p + 768 + (i >> 24) as usize];
+        assert_eq!(v, bluegrid::parts::sobol_pascal(i));
+    }
+    assert_eq!(wgsl::table_bytes(wgsl::SCREEN).unwrap(), w.iter().flat_map(|v| v.to_le_bytes()).collect::<Vec<u8>>());
+}
+
+/// The WGSL screen sampler gives the CPU's bits (fixed point, f32 pairs and
+/// 1D values) for every pixel of 1920×1080 and of a 3840×2160 band, fixed
+/// counts 1, 16 and 1024 and the progressive form, first and last samples,
+/// pairs and dimensions 0, 7 and 31, frames. The control: the CPU's samples
+/// of the next frame differ from the GPU's.
+#[cfg(feature = "gpu")]
+#[test]
+fn the_gpu_screen_sampler_gives_the_cpu_bits() {
+    use bluegrid::pixel::{Dim, ScreenSampler};
+    use table_gen::gpu::run::{screen_samples, Gpu};
+    let gpu = Gpu::new().unwrap_or_else(|e| panic!("{e}"));
+    let tile = wgsl::screen_tile().unwrap();
+    let cases = [
+        (ScreenSampler::new(&tile, [1920, 1080], 16, 7).unwrap().with_frame(3), 1920 * 1080),
+        (ScreenSampler::new(&tile, [1920, 1080], 1, 0).unwrap(), 1920 * 1080),
+        (ScreenSampler::new(&tile, [1920, 1080], 1024, u64::MAX).unwrap(), 1920 * 64),
+        (ScreenSampler::progressive(&tile, [1920, 1080], 5).unwrap().with_frame(9), 1920 * 1080),
+        (ScreenSampler::progressive(&tile, [3840, 2160], 1).unwrap(), 3840 * 300),
+    ];
+    let mut checked = 0usize;
+    for (s, n) in cases {
+        let width = s.size()[0];
+        for index in [0, s.spp() - 1] {
+            for dim in [0u32, 7, 31] {
+                let got = screen_samples(&gpu, &tile, &s, [n, width], index, dim).unwrap();
+                let d = Dim::new(dim).unwrap();
+                let next = s.with_frame(1000);
+                let mut differ = 0;
+                for (q, (fixed, f, one)) in got.iter().enumerate() {
+                    let pixel = [q as u32 % width, q as u32 / width];
+                    let t = s.start(pixel, index).unwrap();
+                    assert_eq!(*fixed, t.get_2d_fixed(d), "pixel {pixel:?} index {index} dim {dim}");
+                    assert_eq!(f.map(f32::to_bits), t.get_2d(d).map(f32::to_bits));
+                    assert_eq!(one.to_bits(), t.get_1d(d).to_bits());
+                    differ += usize::from(next.start(pixel, index).unwrap().get_2d_fixed(d) != *fixed);
+                    checked += 1;
+                }
+                assert!(differ > got.len() / 2, "the control: the next frame matched the GPU");
+            }
+        }
+    }
+    eprintln!("{checked} samples on {}", gpu.describe());
 }

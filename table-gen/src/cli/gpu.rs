@@ -13,7 +13,8 @@ use std::path::PathBuf;
 pub struct WgslArgs {
     /// ldbn or any ldbn-* profile, ldbn-hashed (no table), art or
     /// art-progressive (one module for both), aa or any aa-* profile
-    /// (`table-gen list --gpu` names them all).
+    /// (`table-gen list --gpu` names them all), or pixel-screen (the pixel
+    /// sampler `ScreenSampler`).
     profile: String,
     /// Write the module here instead of to stdout.
     #[arg(long)]

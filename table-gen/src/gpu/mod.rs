@@ -1,4 +1,5 @@
-//! bluegrid on a GPU: the WGSL module of each LDBN table ([`wgsl`]), and
+//! bluegrid on a GPU: the WGSL module of each LDBN table, of ART, AA and
+//! the screen pixel sampler ([`wgsl`]), and
 //! (feature `gpu`) a wgpu compute kernel that runs it (`run`).
 
 #[cfg(feature = "gpu")]

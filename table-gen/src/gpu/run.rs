@@ -186,3 +186,116 @@ fn lookups(
     run(&kernel)?;
     Ok(kernel.read(gpu, n)?.iter().map(|p| [f64::from(p[0]), f64::from(p[1])]).collect())
 }
+
+/// The screen sampler's test kernel: for q < n, pixel (q mod width,
+/// q div width), sample `index`, writes pair `dim`'s fixed point and f32
+/// bits and 1D dimension `dim`'s f32 bits.
+const SCREEN_KERNEL: &str = "
+struct ScreenJob {
+    state: ScreenState,
+    index: u32,
+    dim: u32,
+    n: u32,
+    width: u32,
+}
+@group(0) @binding(1) var<uniform> job: ScreenJob;
+@group(0) @binding(2) var<storage, read_write> screen_out: array<vec4<u32>>;
+@group(0) @binding(3) var<storage, read_write> screen_out_1d: array<u32>;
+
+@compute @workgroup_size(64)
+fn samples(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) groups: vec3<u32>) {
+    var q = gid.x;
+    loop {
+        if q >= job.n {
+            break;
+        }
+        let pixel = vec2<u32>(q % job.width, q / job.width);
+        let v = screen_get_2d_fixed(job.state, pixel, job.index, job.dim);
+        let f = screen_get_2d(job.state, pixel, job.index, job.dim);
+        screen_out[q] = vec4<u32>(v.x, v.y, bitcast<u32>(f.x), bitcast<u32>(f.y));
+        screen_out_1d[q] = bitcast<u32>(screen_get_1d(job.state, pixel, job.index, job.dim));
+        q += groups.x * 64u;
+    }
+}
+";
+
+/// One GPU sample of a pixel: pair `dim`'s fixed point, its f32 values and
+/// 1D dimension `dim`'s f32.
+pub type ScreenOut = ([u32; 2], [f32; 2], f32);
+
+/// Sample `index` of pixels q = 0..n, pixel (q mod width, q div width),
+/// of `sampler` over `tile` on the GPU: pair `dim` and 1D dimension `dim`.
+pub fn screen_samples(
+    gpu: &Gpu,
+    tile: &bluegrid::pixel::ScreenTile<'_>,
+    sampler: &bluegrid::pixel::ScreenSampler<'_>,
+    [n, width]: [u32; 2],
+    index: u32,
+    dim: u32,
+) -> Result<Vec<ScreenOut>, String> {
+    let mut source = wgsl::module(wgsl::SCREEN, wgsl::Binding::default(), "table-gen's GPU test")?;
+    source.push_str(SCREEN_KERNEL);
+    wgsl::validate(&source)?;
+    let d = &gpu.device;
+    let pipeline = gpu.scoped("the screen kernel does not compile", || {
+        let module = d.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("pixel-screen"),
+            source: wgpu::ShaderSource::Wgsl(Cow::Owned(source)),
+        });
+        d.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+            label: Some("pixel-screen"),
+            layout: None,
+            module: &module,
+            entry_point: Some("samples"),
+            compilation_options: Default::default(),
+            cache: None,
+        })
+    })?;
+    let tile_words = wgsl::screen_words(tile);
+    let mut job: Vec<u32> = sampler.gpu_state().to_vec();
+    job.extend([index, dim, n, width.max(1)]);
+    let le = |w: &[u32]| w.iter().flat_map(|w| w.to_le_bytes()).collect::<Vec<u8>>();
+    let bytes = u64::from(n.max(1)) * 16;
+    let bytes_1d = u64::from(n.max(1)) * 4;
+    let (out, read, out_1d, read_1d) = gpu.scoped("the screen buffers cannot be made", || {
+        use wgpu::BufferUsages as U;
+        let buffer = |label, size, usage| {
+            d.create_buffer(&wgpu::BufferDescriptor { label: Some(label), size, usage, mapped_at_creation: false })
+        };
+        let table = buffer("screen tile", 4 * tile_words.len() as u64, U::STORAGE | U::COPY_DST);
+        gpu.queue.write_buffer(&table, 0, &le(&tile_words));
+        let uniform = buffer("screen job", 4 * job.len() as u64, U::UNIFORM | U::COPY_DST);
+        gpu.queue.write_buffer(&uniform, 0, &le(&job));
+        let out = buffer("screen samples", bytes, U::STORAGE | U::COPY_SRC);
+        let out_1d = buffer("screen 1d", bytes_1d, U::STORAGE | U::COPY_SRC);
+        let read = buffer("screen readback", bytes, U::MAP_READ | U::COPY_DST);
+        let read_1d = buffer("screen 1d readback", bytes_1d, U::MAP_READ | U::COPY_DST);
+        let bind = d.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: None,
+            layout: &pipeline.get_bind_group_layout(0),
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: table.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: uniform.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 2, resource: out.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 3, resource: out_1d.as_entire_binding() },
+            ],
+        });
+        let mut enc = d.create_command_encoder(&Default::default());
+        {
+            let mut pass = enc.begin_compute_pass(&Default::default());
+            pass.set_pipeline(&pipeline);
+            pass.set_bind_group(0, &bind, &[]);
+            pass.dispatch_workgroups(n.div_ceil(GROUP).clamp(1, MAX_GROUPS), 1, 1);
+        }
+        gpu.queue.submit([enc.finish()]);
+        (out, read, out_1d, read_1d)
+    })?;
+    let v = words(&read_back(gpu, &out, &read, bytes)?);
+    let v1 = words(&read_back(gpu, &out_1d, &read_1d, bytes_1d)?);
+    Ok((0..n as usize)
+        .map(|q| {
+            let w = &v[4 * q..4 * q + 4];
+            ([w[0], w[1]], [f32::from_bits(w[2]), f32::from_bits(w[3])], f32::from_bits(v1[q]))
+        })
+        .collect())
+}

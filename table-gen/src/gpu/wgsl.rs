@@ -21,7 +21,7 @@ use bluegrid::ldbn::gpu::{GpuTable, NOT_POW2};
 use bluegrid::ldbn::Ldbn;
 
 mod prelude;
-use prelude::{aa_module, art_module, hashed_module, ldbn_module};
+use prelude::{aa_module, art_module, hashed_module, ldbn_module, screen_module};
 
 /// The LDBN profiles with a WGSL module, by command-line name: `ldbn`
 /// (the default table, as in `table-gen points`) and every LDBN profile.
@@ -43,6 +43,21 @@ pub fn samplers() -> Vec<&'static str> {
 
 /// The table-free LDBN sampler.
 pub const HASHED: &str = "ldbn-hashed";
+
+/// The pixel sampler `bluegrid::pixel::ScreenSampler` (a module of its own:
+/// its samples are per pixel, not a point set, so `gpu-points` and
+/// [`samplers`] leave it out; `table-gen wgsl pixel-screen` writes it).
+pub const SCREEN: &str = "pixel-screen";
+
+/// The shipped screen tile, read from `tables/pixel-screen.bin`.
+pub fn screen_tile() -> Result<bluegrid::pixel::ScreenTile<'static>, String> {
+    crate::samplers::profiles::screen_tile(SCREEN).ok_or_else(|| "tables/pixel-screen.bin is missing".to_string())
+}
+
+/// The screen tile's storage buffer, in u32 words.
+pub fn screen_words(tile: &bluegrid::pixel::ScreenTile<'_>) -> Vec<u32> {
+    (0..tile.gpu_words()).map(|k| tile.gpu_word(k)).collect()
+}
 
 /// Whether `sampler` is an AA sampler (every one has a GPU path).
 pub fn is_aa(sampler: &str) -> bool {
@@ -101,6 +116,8 @@ pub const MAX_BINDING: u32 = 1000;
 pub fn table_bytes(sampler: &str) -> Result<Vec<u8>, String> {
     let words = if sampler == HASHED {
         Vec::new()
+    } else if sampler == SCREEN {
+        screen_words(&screen_tile()?)
     } else if is_art(sampler) {
         art_words(&crate::samplers::art::Loaded::from_profile("lloydfpo")?)?
     } else if is_aa(sampler) {
@@ -151,6 +168,9 @@ pub fn module(sampler: &str, at: Binding, command: &str) -> Result<String, Strin
     }
     if sampler == HASHED {
         return Ok(hashed_module(command));
+    }
+    if sampler == SCREEN {
+        return Ok(screen_module(&screen_tile()?, at, command));
     }
     ldbn_module(sampler, at, command)
 }
