@@ -303,7 +303,7 @@ mod aa {
 
 #[cfg(feature = "pixel-screen")]
 mod screen {
-    use bluegrid::pixel::{Dim, ScreenSampler, SCREEN};
+    use bluegrid::pixel::{Dim, PixelError, ScreenSampler, SCREEN};
 
     /// A renderer's sample: pair `dim` of sample `index` of pixel (x, y) on a
     /// w×h grid at `spp`, into `out`; false for bad input.
@@ -320,16 +320,7 @@ mod screen {
         dim: u32,
         out: *mut [f32; 2],
     ) -> bool {
-        let (Ok(s), Ok(d)) = (ScreenSampler::new(&SCREEN, [w, h], spp, seed), Dim::new(dim)) else { return false };
-        let Ok(t) = s.start([x, y], index) else { return false };
-        let out = super::buffer(out, 1);
-        match out.first_mut() {
-            Some(o) => {
-                *o = t.get_2d(d);
-                true
-            }
-            None => false,
-        }
+        write(ScreenSampler::new(&SCREEN, [w, h], spp, seed), [x, y], index, dim, out)
     }
 
     /// The progressive form: one sampler for up to 64 spp.
@@ -345,10 +336,21 @@ mod screen {
         dim: u32,
         out: *mut [f32; 2],
     ) -> bool {
-        let (Ok(s), Ok(d)) = (ScreenSampler::progressive(&SCREEN, [w, h], seed), Dim::new(dim)) else { return false };
-        let Ok(t) = s.start([x, y], index) else { return false };
-        let out = super::buffer(out, 1);
-        match out.first_mut() {
+        write(ScreenSampler::progressive(&SCREEN, [w, h], seed), [x, y], index, dim, out)
+    }
+
+    /// Pair `dim` of `pixel`'s sample `index` into `out`; false for bad input.
+    #[inline(always)]
+    fn write(
+        s: Result<ScreenSampler<'_>, PixelError>,
+        pixel: [u32; 2],
+        index: u32,
+        dim: u32,
+        out: *mut [f32; 2],
+    ) -> bool {
+        let (Ok(s), Ok(d)) = (s, Dim::new(dim)) else { return false };
+        let Ok(t) = s.start(pixel, index) else { return false };
+        match super::buffer(out, 1).first_mut() {
             Some(o) => {
                 *o = t.get_2d(d);
                 true

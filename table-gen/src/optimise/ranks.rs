@@ -14,7 +14,7 @@
 //! weighing 1 at the start, by coordinate descent: a pixel takes its best
 //! key, priced from the kept C = A ∗ E as in [`super::zorder`].
 
-use super::zorder::{point, Torus};
+use super::zorder::{best_move, point, Torus};
 use crate::analysis::screen::Edge;
 use bluegrid::parts::splitmix64;
 use rayon::prelude::*;
@@ -166,15 +166,9 @@ impl FirstState {
         self.energy = self.e.iter().zip(&self.c).map(|(a, b)| a * b).sum();
     }
 
-    /// The best of `candidates` (errors of each), ties to the first; a
-    /// move must beat rounding, so a sweep ends.
+    /// The best of `candidates` (errors of each), ties to the first.
     fn best(&self, p: usize, candidates: &[Vec<f64>]) -> Option<(usize, f64)> {
-        let best = candidates
-            .par_iter()
-            .enumerate()
-            .map(|(i, new)| (self.price(p, new), i))
-            .reduce(|| (0.0, usize::MAX), |a, b| if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1) { b } else { a });
-        (best.1 != usize::MAX && best.0 < -1e-12 * self.energy.abs()).then_some((best.1, best.0))
+        best_move(candidates.par_iter().enumerate().map(|(i, new)| (self.price(p, new), i)), self.energy)
     }
 
     /// One sweep: every pixel, in a scattered order, takes its best key

@@ -64,6 +64,14 @@ impl Tile {
     }
 }
 
+/// The candidate of `priced` (energy change, candidate) that lowers the
+/// energy most, ties to the lower candidate, if it beats rounding against
+/// `energy` (so a sweep ends): (candidate, change).
+pub fn best_move(priced: impl ParallelIterator<Item = (f64, usize)>, energy: f64) -> Option<(usize, f64)> {
+    let best = priced.reduce(|| (0.0, usize::MAX), |a, b| if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1) { b } else { a });
+    (best.1 != usize::MAX && best.0 < -1e-12 * energy.abs()).then_some((best.1, best.0))
+}
+
 /// Nodes of a tile of L levels: (4^L − 1) / 3.
 pub fn node_count(levels: u32) -> usize {
     ((1usize << (2 * levels)) - 1) / 3
@@ -364,13 +372,9 @@ impl State {
         for l in (1..=self.tile.levels).rev() {
             for node in 0..1usize << (2 * (self.tile.levels - l)) {
                 let px = self.subtree(l, node);
-                let best = (0..24u8)
-                    .into_par_iter()
-                    .map(|perm| (self.delta(l, node, perm, &px, true), perm))
-                    .reduce(|| (0.0, u8::MAX), |a, b| if b.0 < a.0 || (b.0 == a.0 && b.1 < a.1) { b } else { a });
-                // Moves must beat rounding, so a sweep ends.
-                if best.1 != u8::MAX && best.0 < -1e-12 * self.energy.abs() {
-                    self.apply(l, node, best.1, best.0);
+                let priced = (0..24u8).into_par_iter().map(|perm| (self.delta(l, node, perm, &px, true), perm.into()));
+                if let Some((perm, delta)) = best_move(priced, self.energy) {
+                    self.apply(l, node, perm as u8, delta);
                     moves += 1;
                 }
                 tick();
