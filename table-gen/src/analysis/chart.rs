@@ -64,13 +64,15 @@ pub fn pareto_front(marks: &[Mark], smaller_is_better: [bool; 2]) -> Vec<usize> 
     front
 }
 
-const PALETTE: [RGBColor; 6] = [
+const PALETTE: [RGBColor; 8] = [
     RGBColor(120, 120, 120),
     RGBColor(30, 90, 200),
     RGBColor(210, 90, 20),
     RGBColor(20, 150, 70),
     RGBColor(160, 40, 160),
     RGBColor(200, 30, 60),
+    RGBColor(0, 160, 180),
+    RGBColor(30, 30, 30),
 ];
 
 /// Registers DejaVu Sans (Debian's fonts-dejavu-core) as plotters'

@@ -235,7 +235,9 @@ pub fn error_images_png(
     use plotters::prelude::*;
     let GridLabels { title, note, rows: names, spp } = *labels;
     crate::analysis::chart::fonts()?;
-    let (scale, gap, left, top) = (2usize, 16usize, 210usize, 90usize);
+    // The label column fits the longest name (about 9 px a character).
+    let longest = names.iter().map(|n| n.chars().count()).max().unwrap_or(0);
+    let (scale, gap, left, top) = (2usize, 16usize, (9 * longest + 30).max(210), 90usize);
     let cell = side * scale;
     let w = left + spp.len() * (cell + gap) + gap;
     let h = top + names.len() * (cell + gap) + 60;

@@ -1,6 +1,7 @@
 //! `table-gen screen-error [--size N] [--spp 1,4,16,64] [--edges E]
-//! [--seed S]`: the screen-space error of bluegrid's pixel sampler beside
-//! its peers (white noise, Owen-Sobol per pixel, ZSobol), the measure a
+//! [--seed S] [--prefix-of K]`: the screen-space error of bluegrid's pixel
+//! samplers beside their peers (white noise, Owen-Sobol per pixel, ZSobol,
+//! Heitz et al. 2019's tables), the measure a
 //! renderer sees: blur2 (the error image's RMS after a σ = 2 px Gaussian)
 //! and the per-pixel RMSE, each the mean over E random edges.
 
@@ -258,11 +259,13 @@ pub fn report_markdown(out: &std::path::Path, seed: u64, full: bool) -> Result<S
          border), what the eye sees from a distance; RMSE is per pixel. Means over {edges} edges \
          (`table-gen screen-error` runs 24 and any count). White noise's blur2 is its RMSE × 0.141; below \
          that the error is blue in screen space. ZSobol is pbrt-v4's `ZSobolSampler` (Ahmed & Wonka 2020), \
-         built in table-gen. The issue's anchors on its own harness: Heitz et al. 2019 at 1 and 4 spp \
-         0.0203 and 0.0083, ZSobol at 16 and 64 spp 0.0030 and 0.0011.\n\n{}\n\
+         built in table-gen; Heitz et al. 2019 is their own tables (the `blue-noise-sampler` crate), the \
+         table made for each count. `ScreenSampler, progressive` is one sampler made for 64 spp read at its \
+         first n samples.\n\n{}\n\
          Prefixes: each sampler made for {k} spp and read at its first n samples per pixel (a renderer that \
-         stops early). ZSobol and `ScreenSampler` order pixels for their full count, so a prefix keeps the \
-         per-pixel nets but not the screen-space order.\n\n{}\n\
+         stops early). ZSobol and the fixed-count `ScreenSampler` order pixels for their full count, so a \
+         prefix keeps the per-pixel nets but not the screen-space order; Heitz's ranking keys and the \
+         progressive `ScreenSampler`'s first-sample keys keep both.\n\n{}\n\
          ![error images]({})\n\n![spectrum at 1 spp]({})\n\n![spectrum at 4 spp]({})\n",
         table(&rows, &spp),
         table(&prefix_rows, &counts),
