@@ -366,6 +366,15 @@ fn progressive_bad_input_is_refused() {
     let order: Vec<u16> = (0..16).rev().collect();
     let bare = ScreenTile::new(2, &order, [1, 2]).unwrap();
     assert_eq!(bare.first_bits(), 0);
+    assert_eq!(bare.first(3, 1), 0);
+    let keyed = bare.with_first(2, &[3; 16]).unwrap();
+    assert_eq!((keyed.first_bits(), keyed.first(3, 1)), (2, 3));
+    // The GPU words: the order two to a word, the keys four, then Sobol's
+    // tables, 0 past the end (a bare tile's keys are zeros).
+    assert_eq!(keyed.gpu_words(), 8 + 4 + 1024);
+    assert_eq!(keyed.gpu_word(0), u32::from(order[0]) | u32::from(order[1]) << 16);
+    assert_eq!((keyed.gpu_word(8), bare.gpu_word(8)), (0x0303_0303, 0));
+    assert_eq!(keyed.gpu_word(12 + 1024), 0);
     assert_eq!(ScreenSampler::progressive(&bare, [8, 8], 0).err(), Some(PixelError::BadTile));
     assert_eq!(bare.with_first(0, &[0; 16]).err(), Some(PixelError::BadTile));
     assert_eq!(bare.with_first(9, &[0; 16]).err(), Some(PixelError::BadTile));

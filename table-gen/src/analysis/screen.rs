@@ -24,6 +24,11 @@ pub trait PixelSamples: Sync {
     fn name(&self) -> String;
     /// Sample `index` of `pixel`.
     fn sample(&self, pixel: [u32; 2], index: u32) -> [f64; 2];
+    /// Whether its samples are the same at every count (a prefix of one
+    /// sampler), so a prefixes table names it without "made for".
+    fn progressive(&self) -> bool {
+        false
+    }
 }
 
 /// A random edge: the indicator of the half-plane n·p ≥ c, its line
@@ -488,6 +493,9 @@ impl PixelSamples for Screen<'_> {
         } else {
             "bluegrid ScreenSampler".into()
         }
+    }
+    fn progressive(&self) -> bool {
+        self.sampler.is_progressive()
     }
     fn sample(&self, pixel: [u32; 2], index: u32) -> [f64; 2] {
         match self.sampler.start(pixel, index) {

@@ -82,7 +82,7 @@ pub fn measure_prefixes(
     let rows = list
         .iter()
         .map(|x| Row {
-            name: if x.name().ends_with("progressive") { x.name() } else { format!("{}, made for {k}", x.name()) },
+            name: if x.progressive() { x.name() } else { format!("{}, made for {k}", x.name()) },
             at: counts
                 .iter()
                 .map(|&n| {
