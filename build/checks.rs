@@ -168,7 +168,8 @@ pub fn check_art_multiclass(table: &Table) -> Result<(), String> {
 
 /// A screen tile: `order` of u16, 4^L of them, a permutation of the local
 /// indices ([`check::screen_order`]); the keys fit `u32`; `first` of u8,
-/// 4^L keys below 2^`first_bits` ([`check::screen_first`]).
+/// 4^L keys below 2^`first_bits` ([`check::screen_first`]); `one` of u8,
+/// 4^L shifts of `one_bits` a coordinate ([`check::screen_one`]).
 pub fn check_pixel_screen(table: &Table) -> Result<(), String> {
     let levels = param_u32(table, "levels")?;
     param_u32(table, "key_x")?;
@@ -188,6 +189,12 @@ pub fn check_pixel_screen(table: &Table) -> Result<(), String> {
     let first: Vec<u8> = values(table, "first", ElemType::U8)?.iter().map(|&v| v as u8).collect();
     check::screen_first(&first, levels, bits).map_err(|f| match f {
         Fault::WrongLength => format!("`first` must hold 4^L = {} values, found {}", order.len(), first.len()),
+        f => fault(f),
+    })?;
+    let bits = param_u32(table, "one_bits")?;
+    let one: Vec<u8> = values(table, "one", ElemType::U8)?.iter().map(|&v| v as u8).collect();
+    check::screen_one(&one, levels, bits).map_err(|f| match f {
+        Fault::WrongLength => format!("`one` must hold 4^L = {} values, found {}", order.len(), one.len()),
         f => fault(f),
     })
 }

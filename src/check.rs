@@ -70,6 +70,10 @@ pub enum Fault {
     BadFirstBits,
     /// Screen tile: a first-sample key at or above 2^bits.
     FirstKeyTooLarge,
+    /// Screen tile: 1-spp shift bits outside 1..=4.
+    BadShiftBits,
+    /// Screen tile: a 1-spp shift with a nibble at or above 2^bits.
+    ShiftTooLarge,
 }
 
 impl Fault {
@@ -94,6 +98,8 @@ impl Fault {
             Fault::OrderNotBijection => "a screen tile's order is not a permutation of its 4^L local indices",
             Fault::BadFirstBits => "a screen tile's first-sample keys need 1 to 8 bits (2 to 256 samples a pixel)",
             Fault::FirstKeyTooLarge => "a screen tile's first-sample key is at or above 2^bits",
+            Fault::BadShiftBits => "a screen tile's 1-spp shifts need 1 to 4 bits per coordinate",
+            Fault::ShiftTooLarge => "a screen tile's 1-spp shift has a nibble at or above 2^bits",
         }
     }
 }
@@ -433,6 +439,26 @@ pub const fn screen_first(first: &[u8], levels: u32, bits: u32) -> Result<(), Fa
     while k < first.len() {
         if (first[k] as u32) >> bits != 0 {
             return Err(Fault::FirstKeyTooLarge);
+        }
+        k += 1;
+    }
+    Ok(())
+}
+
+/// A screen tile's 1-spp digital shifts: 1 ≤ `bits` ≤ 4, 4^L bytes (L ≤
+/// [`MAX_TILE_LEVELS`]), each nibble (x low, y high) below 2^bits.
+pub const fn screen_one(one: &[u8], levels: u32, bits: u32) -> Result<(), Fault> {
+    if bits == 0 || bits > 4 {
+        return Err(Fault::BadShiftBits);
+    }
+    if levels == 0 || levels > MAX_TILE_LEVELS || one.len() != 1usize << (2 * levels) {
+        return Err(Fault::WrongLength);
+    }
+    let m = (1u32 << bits) - 1;
+    let mut k = 0;
+    while k < one.len() {
+        if one[k] as u32 & !(m | m << 4) != 0 {
+            return Err(Fault::ShiftTooLarge);
         }
         k += 1;
     }

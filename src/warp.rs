@@ -26,6 +26,7 @@
 
 use core::f32::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
 
+pub mod fixed;
 #[cfg(feature = "glam")]
 pub mod vec;
 

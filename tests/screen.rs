@@ -369,12 +369,16 @@ fn progressive_bad_input_is_refused() {
     assert_eq!(bare.first(3, 1), 0);
     let keyed = bare.with_first(2, &[3; 16]).unwrap();
     assert_eq!((keyed.first_bits(), keyed.first(3, 1)), (2, 3));
-    // The GPU words: the order two to a word, the keys four, then Sobol's
-    // tables, 0 past the end (a bare tile's keys are zeros).
-    assert_eq!(keyed.gpu_words(), 8 + 4 + 1024);
+    // The GPU words: the order two to a word, the keys four, the 1-spp
+    // shifts four, then Sobol's tables, 0 past the end (a bare tile's keys
+    // and shifts are zeros).
+    assert_eq!(keyed.gpu_words(), 8 + 4 + 4 + 1024);
     assert_eq!(keyed.gpu_word(0), u32::from(order[0]) | u32::from(order[1]) << 16);
     assert_eq!((keyed.gpu_word(8), bare.gpu_word(8)), (0x0303_0303, 0));
-    assert_eq!(keyed.gpu_word(12 + 1024), 0);
+    let shifted = keyed.with_one(2, &[0x21; 16]).unwrap();
+    assert_eq!((shifted.gpu_word(12), keyed.gpu_word(12)), (0x2121_2121, 0));
+    assert_eq!(shifted.gpu_word(16), bluegrid::parts::pascal_word(0));
+    assert_eq!(keyed.gpu_word(16 + 1024), 0);
     assert_eq!(ScreenSampler::progressive(&bare, [8, 8], 0).err(), Some(PixelError::BadTile));
     assert_eq!(bare.with_first(0, &[0; 16]).err(), Some(PixelError::BadTile));
     assert_eq!(bare.with_first(9, &[0; 16]).err(), Some(PixelError::BadTile));
@@ -387,4 +391,52 @@ fn progressive_bad_input_is_refused() {
     assert!(ScreenSampler::progressive(&SCREEN, [7680, 4320], 0).is_ok());
     let s = ScreenSampler::progressive(&SCREEN, [8, 8], 0).unwrap();
     assert_eq!(s.start([0, 0], s.spp()).err(), Some(PixelError::IndexOutside));
+}
+
+/// A tile's 1-spp shifts flip the top bits of a 1-spp sample's x by the
+/// low nibble and y by the high, and nothing else; at 2 spp and up (the
+/// control) the samples are the unshifted tile's. Bad shifts are refused.
+#[test]
+fn one_spp_shifts_flip_only_the_top_bits_at_one_spp() {
+    let order: Vec<u16> = (0..16).rev().collect();
+    let bare = ScreenTile::new(2, &order, [1, 2]).unwrap();
+    assert_eq!((bare.one_bits(), bare.one(1, 2)), (0, 0));
+    let bytes: Vec<u8> = (0..16u8).map(|c| (c & 3) | (c >> 2) << 4).collect();
+    let shifted = bare.with_one(2, &bytes).unwrap();
+    assert_eq!((shifted.one_bits(), shifted.one(1, 2)), (2, 0x21));
+    for spp in [1, 2, 16] {
+        let (a, b) =
+            (ScreenSampler::new(&bare, [9, 7], spp, 3).unwrap(), ScreenSampler::new(&shifted, [9, 7], spp, 3).unwrap());
+        let mut flipped = 0;
+        for q in 0..63u32 {
+            let pixel = [q % 9, q / 9];
+            for dim in [Dim::ALL[0], Dim::ALL[5]] {
+                let (p, r) =
+                    (a.start(pixel, 0).unwrap().get_2d_fixed(dim), b.start(pixel, 0).unwrap().get_2d_fixed(dim));
+                let d = [p[0] ^ r[0], p[1] ^ r[1]];
+                assert_eq!(d.map(|v| v & 0x3fff_ffff), [0, 0], "spp {spp} pixel {pixel:?}: below the top bits");
+                let one = (a.start(pixel, 0).unwrap().get_1d(dim).to_bits()
+                    ^ b.start(pixel, 0).unwrap().get_1d(dim).to_bits())
+                    != 0;
+                if spp == 1 {
+                    flipped += usize::from(d != [0, 0]);
+                    assert_eq!(
+                        a.start(pixel, 0).unwrap().global_index(dim),
+                        b.start(pixel, 0).unwrap().global_index(dim)
+                    );
+                } else {
+                    assert!(d == [0, 0] && !one, "the control: spp {spp} pixel {pixel:?} moved");
+                }
+            }
+        }
+        if spp == 1 {
+            // 15 of a tile's 16 shifts are not 0.
+            assert!(flipped > 100, "only {flipped} of 126 samples moved");
+        }
+    }
+    assert_eq!(bare.with_one(0, &[0; 16]).err(), Some(PixelError::BadTile));
+    assert_eq!(bare.with_one(5, &[0; 16]).err(), Some(PixelError::BadTile));
+    assert_eq!(bare.with_one(2, &[0x04; 16]).err(), Some(PixelError::BadTile));
+    assert_eq!(bare.with_one(2, &[0x40; 16]).err(), Some(PixelError::BadTile));
+    assert_eq!(bare.with_one(2, &[0; 15]).err(), Some(PixelError::BadTile));
 }

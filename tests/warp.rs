@@ -186,3 +186,126 @@ fn no_nan_inf_or_out_of_domain_at_the_extremes() {
     }
     assert_eq!(Annulus::new(0.0, 1.0).unwrap().radii(), [0.0, 1.0]);
 }
+
+/// Fixed-point inputs: the extremes of each coordinate and 2^16 hashed.
+fn fixed_inputs() -> Vec<[u32; 2]> {
+    let edges =
+        [0u32, 1, 255, 256, (1 << 31) - 1, 1 << 31, (1 << 31) + 1, 0x2000_0000, 0xe000_0000, u32::MAX - 1, u32::MAX];
+    let mut v: Vec<[u32; 2]> = edges.iter().flat_map(|&a| edges.iter().map(move |&b| [a, b])).collect();
+    let mut h = 7u64;
+    for _ in 0..1 << 16 {
+        h = bluegrid::parts::splitmix64(h);
+        v.push([h as u32, (h >> 32) as u32]);
+    }
+    v
+}
+
+/// x·2^24 as an exact integer (the fixed warps' values are multiples of
+/// 2^−24 up to 1).
+fn q24(x: f32) -> i64 {
+    let q = f64::from(x) * 16_777_216.0;
+    assert_eq!(q, q.round(), "{x} is not a multiple of 2^-24");
+    q as i64
+}
+
+/// Squared length times 2^48, exactly.
+fn norm2(c: &[f32]) -> i64 {
+    c.iter().map(|&x| q24(x) * q24(x)).sum()
+}
+
+/// The maps the integer warps compute, in f64 from the same sample: the
+/// disk from all 32 bits, z from the top 24, the angle from all 32.
+mod exact {
+    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, TAU};
+    fn unit(v: u32) -> f64 {
+        f64::from(v) / 4_294_967_296.0
+    }
+    fn z24(v: u32) -> f64 {
+        f64::from(v >> 8) / 16_777_216.0
+    }
+    pub fn disk(u: [u32; 2]) -> [f64; 2] {
+        let (a, b) = (2.0 * unit(u[0]) - 1.0, 2.0 * unit(u[1]) - 1.0);
+        if a == 0.0 && b == 0.0 {
+            return [0.0, 0.0];
+        }
+        let (r, t) = if a.abs() > b.abs() { (a, FRAC_PI_4 * (b / a)) } else { (b, FRAC_PI_2 - FRAC_PI_4 * (a / b)) };
+        [r * t.cos(), r * t.sin()]
+    }
+    pub fn circle(z: f64, v: u32) -> [f64; 3] {
+        let r = (1.0 - z * z).max(0.0).sqrt();
+        let t = TAU * unit(v);
+        [r * t.cos(), r * t.sin(), z]
+    }
+    pub fn hemisphere(u: [u32; 2]) -> [f64; 3] {
+        circle(z24(u[0]), u[1])
+    }
+    pub fn sphere(u: [u32; 2]) -> [f64; 3] {
+        circle(1.0 - 2.0 * z24(u[0]), u[1])
+    }
+}
+
+/// The integer warps' promises as real numbers: every disk point has
+/// x² + y² ≤ 1 and every direction x² + y² + z² ≤ 1 exactly, within 2^−21
+/// of 1 in length; hemisphere z ≥ 0; each coordinate within 2^−22 of the
+/// exact map of the same sample (the cosine hemisphere's z, ill-conditioned
+/// at the rim, through its length), and z exact where it is u[0]'s. The
+/// control: the same check on a rim point pushed out by 2^−22 fails.
+#[test]
+fn the_fixed_warps_keep_their_bounds_exactly_and_match_the_exact_maps() {
+    let one = 1i64 << 48;
+    let tol = 1.0 / f64::from(1u32 << 22);
+    let near = |name: &str, u: [u32; 2], got: &[f32], want: &[f64]| {
+        for (g, w) in got.iter().zip(want) {
+            assert!((f64::from(*g) - w).abs() <= tol, "{name} {u:?}: {got:?} against the exact {want:?}");
+        }
+    };
+    let unit = |name: &str, u: [u32; 2], d: &[f32]| {
+        let n = norm2(d);
+        // |d| ≥ 1 − 2^−21 ⇔ n ≥ (1 − 2^−21)² · 2^48 > 2^48 − 2^28.
+        assert!(n <= one && n >= one - (1 << 28), "{name} {u:?}: |d|² · 2^48 = {n}");
+    };
+    let mut worst = 0.0f64;
+    for u in fixed_inputs() {
+        let d = warp::fixed::disk_concentric(u);
+        assert!(norm2(&d) <= one, "disk {u:?}: {d:?}");
+        near("disk", u, &d, &exact::disk(u));
+        let e = exact::disk(u);
+        worst = worst.max((f64::from(d[0]) - e[0]).abs().max((f64::from(d[1]) - e[1]).abs()));
+        let h = warp::fixed::hemisphere_uniform(u);
+        unit("hemisphere", u, &h);
+        near("hemisphere", u, &h, &exact::hemisphere(u));
+        assert!(h[2] >= 0.0 && f64::from(h[2]) == exact::hemisphere(u)[2]);
+        let c = warp::fixed::hemisphere_cosine(u);
+        unit("cosine", u, &c);
+        assert!(c[2] >= 0.0);
+        near("cosine", u, &c[..2], &exact::disk(u));
+        let s = warp::fixed::sphere_uniform(u);
+        unit("sphere", u, &s);
+        near("sphere", u, &s, &exact::sphere(u));
+        assert_eq!(f64::from(s[2]), exact::sphere(u)[2]);
+    }
+    assert!(worst > 0.0, "the disk is never rounded?");
+    // The control: a rim point pushed out by 2^−22.
+    let rim = warp::fixed::disk_concentric([u32::MAX, 0x8000_0000 + 12_345]);
+    let out = [rim[0] + 1.0 / 4_194_304.0, rim[1]];
+    assert!(norm2(&rim) <= one && norm2(&out) > one, "the control: {rim:?} and {out:?}");
+}
+
+/// The integer warps preserve measure: the moments of 2^20 LDBN points
+/// (as fixed point) match the domains' within 1e-3, as the f32 warps do.
+#[test]
+fn the_fixed_warps_preserve_measure() {
+    let u: Vec<[u32; 2]> = points().iter().map(|p| p.map(|c| (f64::from(c) * 4_294_967_296.0) as u32)).collect();
+    let disk: Vec<[f32; 2]> = u.iter().map(|&p| warp::fixed::disk_concentric(p)).collect();
+    close("disk E[x²]", mean(&disk, |p| p[0] * p[0]), 0.25);
+    close("disk E[r]", mean(&disk, |p| p[0].hypot(p[1])), 2.0 / 3.0);
+    let hemi: Vec<[f32; 3]> = u.iter().map(|&p| warp::fixed::hemisphere_uniform(p)).collect();
+    close("hemisphere E[z²]", mean(&hemi, |d| d[2] * d[2]), 1.0 / 3.0);
+    close("hemisphere E[x²]", mean(&hemi, |d| d[0] * d[0]), 1.0 / 3.0);
+    let cos: Vec<[f32; 3]> = u.iter().map(|&p| warp::fixed::hemisphere_cosine(p)).collect();
+    close("cosine E[z]", mean(&cos, |d| d[2]), 2.0 / 3.0);
+    let sphere: Vec<[f32; 3]> = u.iter().map(|&p| warp::fixed::sphere_uniform(p)).collect();
+    close("sphere E[z]", mean(&sphere, |d| d[2]), 0.0);
+    close("sphere E[y²]", mean(&sphere, |d| d[1] * d[1]), 1.0 / 3.0);
+    close("sphere E[xy]", mean(&sphere, |d| d[0] * d[1]), 0.0);
+}

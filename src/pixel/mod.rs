@@ -66,7 +66,10 @@ pub use screen::{Dim, ScreenSample, ScreenSampler, ScreenTile};
 macro_rules! screen_from_tables {
     ($t:ident) => {
         match ScreenTile::new($t::LEVELS as u32, &$t::ORDER, [$t::KEY_X as u32, $t::KEY_Y as u32]) {
-            Ok(tile) => tile.with_first($t::FIRST_BITS as u32, &$t::FIRST),
+            Ok(tile) => match tile.with_first($t::FIRST_BITS as u32, &$t::FIRST) {
+                Ok(tile) => tile.with_one($t::ONE_BITS as u32, &$t::ONE),
+                Err(e) => Err(e),
+            },
             Err(e) => Err(e),
         }
     };

@@ -58,6 +58,11 @@ pub struct ScreenTile<'a> {
     first: &'a [u8],
     /// R.
     first_bits: u32,
+    /// Per pixel, the 1-spp sample's digital shift: x's top bits in the
+    /// low nibble, y's in the high (empty: none).
+    one: &'a [u8],
+    /// Bits of each shift.
+    one_bits: u32,
 }
 
 impl<'a> ScreenTile<'a> {
@@ -73,7 +78,7 @@ impl<'a> ScreenTile<'a> {
     /// ```
     pub const fn new(levels: u32, order: &'a [u16], keys: [u32; 2]) -> Result<ScreenTile<'a>, PixelError> {
         match crate::check::screen_order(order, levels) {
-            Ok(()) => Ok(ScreenTile { levels, order, keys, first: &[], first_bits: 0 }),
+            Ok(()) => Ok(ScreenTile { levels, order, keys, first: &[], first_bits: 0, one: &[], one_bits: 0 }),
             Err(_) => Err(PixelError::BadTile),
         }
     }
@@ -96,6 +101,47 @@ impl<'a> ScreenTile<'a> {
         match crate::check::screen_first(first, self.levels, bits) {
             Ok(()) => Ok(ScreenTile { first, first_bits: bits, ..self }),
             Err(_) => Err(PixelError::BadTile),
+        }
+    }
+
+    /// The same tile with 1-spp digital shifts, for [`ScreenSampler::new`]
+    /// at 1 spp: the sample of the pixel reading tile pixel (x, y) has the
+    /// top `bits` bits of x flipped by the low nibble of `one[y·2^L + x]`
+    /// and those of y by its high nibble (`table-gen screen-tile`
+    /// optimises them for the 1-spp error image, as Heitz et al. 2019
+    /// optimise their per-pixel scrambles). Refused
+    /// ([`PixelError::BadTile`]): `bits` outside 1..=4, a length other
+    /// than 4^L, a nibble ≥ 2^bits.
+    ///
+    /// ```
+    /// use bluegrid::pixel::{PixelError, ScreenTile};
+    /// let t = ScreenTile::new(1, &[3, 1, 0, 2], [1, 2]).unwrap();
+    /// assert!(t.with_one(2, &[0x00, 0x31, 0x13, 0x33]).is_ok());
+    /// assert_eq!(t.with_one(2, &[0x04, 0, 0, 0]).err(), Some(PixelError::BadTile));
+    /// assert_eq!(t.with_one(5, &[0; 4]).err(), Some(PixelError::BadTile));
+    /// ```
+    pub const fn with_one(self, bits: u32, one: &'a [u8]) -> Result<ScreenTile<'a>, PixelError> {
+        match crate::check::screen_one(one, self.levels, bits) {
+            Ok(()) => Ok(ScreenTile { one, one_bits: bits, ..self }),
+            Err(_) => Err(PixelError::BadTile),
+        }
+    }
+
+    /// Bits of each 1-spp shift; 0 without.
+    #[must_use]
+    pub const fn one_bits(&self) -> u32 {
+        self.one_bits
+    }
+
+    /// The 1-spp shift byte of the tile pixel at (x, y) modulo 2^L (x's
+    /// nibble low, y's high; 0 without shifts).
+    #[must_use]
+    pub const fn one(&self, x: u32, y: u32) -> u32 {
+        let c = self.cell(x, y);
+        if c < self.one.len() {
+            self.one[c] as u32
+        } else {
+            0
         }
     }
 
@@ -144,24 +190,24 @@ impl<'a> ScreenTile<'a> {
     }
 
     /// Words of the tile's GPU storage buffer ([`ScreenTile::gpu_word`]):
-    /// 4^L/2 of the order, 4^L/4 of the first-sample keys and 1,024 of
-    /// Sobol' dimension 1's byte tables.
+    /// 4^L/2 of the order, 4^L/4 of the first-sample keys, 4^L/4 of the
+    /// 1-spp shifts and 1,024 of Sobol' dimension 1's byte tables.
     #[must_use]
     pub const fn gpu_words(&self) -> usize {
         let n = 1usize << (2 * self.levels);
-        n / 2 + n / 4 + 1024
+        n + 1024
     }
 
     /// Word `k` of the tile's GPU storage buffer, the layout the WGSL module
     /// of `table-gen wgsl pixel-screen` reads: the order, two u16 per word
     /// (low half first); then the first-sample keys, four u8 per word (low
-    /// byte first; zeros without keys); then
-    /// [`crate::parts::sobol_pascal`]'s four tables of 256 words. 0 past
-    /// the end.
+    /// byte first; zeros without keys); then the 1-spp shifts, the same
+    /// way; then [`crate::parts::sobol_pascal`]'s four tables of 256 words.
+    /// 0 past the end.
     #[must_use]
     pub const fn gpu_word(&self, k: usize) -> u32 {
         let n = 1usize << (2 * self.levels);
-        let (order, first) = (n / 2, n / 2 + n / 4);
+        let (order, first, one) = (n / 2, n / 2 + n / 4, n);
         if k < order {
             // The constructor checked 4^L entries: always inside.
             let (i, o) = (2 * k, self.order);
@@ -171,18 +217,11 @@ impl<'a> ScreenTile<'a> {
                 0
             }
         } else if k < first {
-            let b = 4 * (k - order);
-            let mut w = 0;
-            let mut i = 0;
-            while i < 4 {
-                if b + i < self.first.len() {
-                    w |= (self.first[b + i] as u32) << (8 * i);
-                }
-                i += 1;
-            }
-            w
-        } else if k < first + 1024 {
-            crate::parts::pascal_word(k - first)
+            bytes_word(self.first, 4 * (k - order))
+        } else if k < one {
+            bytes_word(self.one, 4 * (k - first))
+        } else if k < one + 1024 {
+            crate::parts::pascal_word(k - one)
         } else {
             0
         }
@@ -193,6 +232,20 @@ impl<'a> ScreenTile<'a> {
         let m = (1 << self.levels) - 1;
         (((y & m) << self.levels) | (x & m)) as usize
     }
+}
+
+/// Bytes `b..b + 4` of `bytes` in one word, low byte first (0 past the
+/// end).
+const fn bytes_word(bytes: &[u8], b: usize) -> u32 {
+    let mut w = 0;
+    let mut i = 0;
+    while i < 4 {
+        if b + i < bytes.len() {
+            w |= (bytes[b + i] as u32) << (8 * i);
+        }
+        i += 1;
+    }
+    w
 }
 
 /// A dimension slot: [`ScreenSample::get_2d`] reads pair d,
@@ -386,7 +439,7 @@ impl<'a> ScreenSampler<'a> {
     /// The sampler's state as the WGSL module's `ScreenState` holds it
     /// (16 u32 words, 64 bytes): size, log₂ spp, index bits, fine mask,
     /// tiles per row, frame offset, fine bits, progressive (0 or 1),
-    /// levels, keys, two zero words. With the tile's
+    /// levels, keys, the tile's 1-spp shift bits, a zero word. With the tile's
     /// [`ScreenTile::gpu_word`]s, a GPU computes every sample bit for bit
     /// (`table-gen`'s GPU test on lavapipe).
     #[must_use]
@@ -406,7 +459,7 @@ impl<'a> ScreenSampler<'a> {
             self.tile.levels,
             self.tile.keys[0],
             self.tile.keys[1],
-            0,
+            self.tile.one_bits,
             0,
         ]
     }
@@ -462,6 +515,14 @@ impl<'a> ScreenSampler<'a> {
     /// (0..64), and its tile ordinal's place: (index, ordinal << bits).
     #[inline(always)]
     pub(super) const fn global(&self, pixel: [u32; 2], index: u32, slot: u32) -> [u32; 2] {
+        let [lo, high, _] = self.parts(pixel, index, slot);
+        [lo, high]
+    }
+
+    /// [`ScreenSampler::global`] and the sample's digital shift: the tile
+    /// pixel's 1-spp shift byte at 1 spp, else 0.
+    #[inline(always)]
+    const fn parts(&self, pixel: [u32; 2], index: u32, slot: u32) -> [u32; 3] {
         let l = self.tile.levels;
         let [qx, qy] = self.place(pixel, slot);
         let local = self.tile.local(qx, qy);
@@ -474,8 +535,9 @@ impl<'a> ScreenSampler<'a> {
         // is unchanged and its first 2^k samples are still an aligned
         // block, but two pairs no longer pair sample j with the same cell
         // of their nets (Sobol' padding's decorrelation).
-        let j = if self.log2_spp == 0 {
-            0
+        let (j, flip) = if self.log2_spp == 0 {
+            // One sample: no digits, and the tile's 1-spp shift.
+            (0, self.tile.one(qx, qy))
         } else {
             let seed = local.wrapping_mul(0x9e37_79b9) ^ high ^ slot.wrapping_mul(0x85eb_ca6b) ^ self.fine[1];
             let shift = 32 - self.log2_spp;
@@ -483,12 +545,12 @@ impl<'a> ScreenSampler<'a> {
             if self.progressive {
                 // ω(0) cancels: the first sample is the key's, and prefix
                 // 2^q the aligned block holding it, whatever the seed.
-                j ^ (owen_scramble(0, seed) >> shift) ^ self.tile.first(qx, qy)
+                (j ^ (owen_scramble(0, seed) >> shift) ^ self.tile.first(qx, qy), 0)
             } else {
-                j
+                (j, 0)
             }
         };
-        [(local << self.log2_spp) | j, high]
+        [(local << self.log2_spp) | j, high, flip]
     }
 
     /// The tile coordinates of `pixel` in slot `slot`.
@@ -504,21 +566,29 @@ impl<'a> ScreenSampler<'a> {
     /// Sobol' dimension 0 of the whole index (the ordinal lands in the fine
     /// bits), and with it the index's parts for [`ScreenSampler::y`].
     #[inline(always)]
-    pub(super) const fn x(&self, pixel: [u32; 2], index: u32, slot: u32) -> (u32, [u32; 2]) {
-        let [lo, high] = self.global(pixel, index, slot);
+    pub(super) const fn x(&self, pixel: [u32; 2], index: u32, slot: u32) -> (u32, [u32; 3]) {
+        let parts = self.parts(pixel, index, slot);
+        let [lo, high, shift] = parts;
         let salt = slot.wrapping_mul(0x9e37_79b9);
         let x = (lo | high).reverse_bits() ^ ((self.fine[0] ^ salt) & self.fine_mask);
-        (owen_scramble(x, self.tile.keys[0]), [lo, high])
+        (owen_scramble(x, self.tile.keys[0]) ^ self.top(shift), parts)
+    }
+
+    /// A shift nibble's flip of a value's top bits.
+    #[inline(always)]
+    const fn top(&self, nibble: u32) -> u32 {
+        // A 64-bit shift: at 0 bits it flips nothing.
+        (((nibble & 15) as u64) << 32 >> self.tile.one_bits) as u32
     }
 
     /// The y of the sample whose index parts `x` gave: Sobol' dimension 1
     /// of the tile's part, the ordinal's bits hashed into the fine bits, so
     /// every tile has the coarse values the order was optimised on.
     #[inline(always)]
-    pub(super) const fn y(&self, [lo, high]: [u32; 2], slot: u32) -> u32 {
+    pub(super) const fn y(&self, [lo, high, shift]: [u32; 3], slot: u32) -> u32 {
         let salt = slot.wrapping_mul(0x9e37_79b9);
         let fine = (high.reverse_bits().wrapping_mul(0x85eb_ca6b) ^ self.fine[1] ^ salt) & self.fine_mask;
-        owen_scramble(sobol_pascal(lo) ^ fine, self.tile.keys[1])
+        owen_scramble(sobol_pascal(lo) ^ fine, self.tile.keys[1]) ^ self.top(shift >> 4)
     }
 
     /// Slot `slot`'s point of `pixel`'s sample `index`, 32-bit fixed point.

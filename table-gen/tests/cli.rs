@@ -486,10 +486,11 @@ fn screen_tile_writes_a_checked_table_and_refuses_bad_input() {
 }
 
 /// The promise of `ScreenSampler`'s docs: its error is blue in screen
-/// space, below ZSobol's blur2 at 1, 4 and 16 spp (and Heitz et al. 2019's
-/// table for the count at 4 and 16) and below half of white noise's, with
-/// a per-pixel RMSE within 5% of Owen-Sobol's. (The control
-/// is in the unit tests: a row-major order over the same points fails.)
+/// space, below ZSobol's blur2 and Heitz et al. 2019's table for the count
+/// at 1, 4 and 16 spp and below half of white noise's, with a per-pixel
+/// RMSE within 5% of Owen-Sobol's. (The controls are in the unit tests: a
+/// row-major order over the same points loses to ZSobol, and the tile
+/// without its 1-spp shifts to Heitz at 1 spp.)
 #[test]
 fn the_screen_sampler_beats_zsobol_in_screen_space() {
     let args = ["screen-error", "--size", "128", "--spp", "1,4,16", "--edges", "16", "--prefix-of", "0"];
@@ -502,10 +503,8 @@ fn the_screen_sampler_beats_zsobol_in_screen_space() {
     for c in 0..3 {
         let (b, e) = (2 * c, 2 * c + 1);
         assert!(s[b] < z[b], "count {c}: blur2 {} not below ZSobol's {}", s[b], z[b]);
-        // The README's claim: below Heitz's table for the count from 4 spp.
-        if c > 0 {
-            assert!(s[b] < heitz[b], "count {c}: blur2 {} not below Heitz's {}", s[b], heitz[b]);
-        }
+        // The README's claim: below Heitz's table for the count at each.
+        assert!(s[b] < heitz[b], "count {c}: blur2 {} not below Heitz's {}", s[b], heitz[b]);
         assert!(s[b] < 0.5 * white[b], "count {c}: blur2 {} not below half of white's {}", s[b], white[b]);
         assert!(s[e] < 1.05 * owen[e], "count {c}: RMSE {} over 1.05 × Owen-Sobol's {}", s[e], owen[e]);
     }

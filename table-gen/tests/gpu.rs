@@ -278,8 +278,8 @@ fn the_gpu_gives_the_cpu_samples_of_aa_at_the_extremes() {
 }
 
 /// The screen sampler's module validates at any binding, and its buffer is
-/// the tile's words: the order two to a word, the keys four, then Sobol'
-/// dimension 1's tables.
+/// the tile's words: the order two to a word, the keys four, the 1-spp
+/// shifts four, then Sobol' dimension 1's tables.
 #[test]
 fn the_screen_module_validates_and_its_buffer_holds_the_tile() {
     for at in [Binding::default(), Binding { group: 3, binding: 999 }] {
@@ -290,15 +290,16 @@ fn the_screen_module_validates_and_its_buffer_holds_the_tile() {
     let tile = wgsl::screen_tile().unwrap();
     let w = wgsl::screen_words(&tile);
     let n = 1usize << (2 * tile.levels());
-    assert_eq!(w.len(), n / 2 + n / 4 + 1024);
+    assert_eq!(w.len(), n + 1024);
     let side = 1u32 << tile.levels();
     for c in [0usize, 1, 77, n - 1] {
         let (x, y) = (c as u32 % side, c as u32 / side);
         assert_eq!((w[c / 2] >> (16 * (c % 2))) & 0xffff, tile.local(x, y));
         assert_eq!((w[n / 2 + c / 4] >> (8 * (c % 4))) & 0xff, tile.first(x, y));
+        assert_eq!((w[3 * n / 4 + c / 4] >> (8 * (c % 4))) & 0xff, tile.one(x, y));
     }
     for i in [0u32, 1, 255, 256, 0xdead_beef, u32::MAX] {
-        let p = n / 2 + n / 4;
+        let p = n;
         let v = w[p + (i & 255) as usize]
             ^ w[p + 256 + ((i >> 8) & 255) as usize]
             ^ w[p + 512 + ((i >> 16) & 255) as usize]
@@ -350,4 +351,46 @@ fn the_gpu_screen_sampler_gives_the_cpu_bits() {
         }
     }
     eprintln!("{checked} samples on {}", gpu.describe());
+}
+
+/// The WGSL warps give `bluegrid::warp::fixed`'s bits: the disk, both
+/// hemispheres and the sphere, at the inputs' extremes, on 2^18 hashed
+/// inputs and on the screen sampler's own samples. The control: the CPU's
+/// f32 warps (libm's trigonometry) differ from the GPU's bits somewhere.
+#[cfg(feature = "gpu")]
+#[test]
+fn the_gpu_warps_give_the_cpu_bits() {
+    use bluegrid::pixel::{Dim, ScreenSampler};
+    use bluegrid::warp::{self, fixed};
+    use table_gen::gpu::run::{warps, Gpu};
+    let gpu = Gpu::new().unwrap_or_else(|e| panic!("{e}"));
+    let edges =
+        [0u32, 1, 255, 256, (1 << 29) - 1, 1 << 29, (1 << 31) - 1, 1 << 31, (1 << 31) + 1, u32::MAX - 1, u32::MAX];
+    let mut inputs: Vec<[u32; 2]> = edges.iter().flat_map(|&a| edges.iter().map(move |&b| [a, b])).collect();
+    let mut h = 3u64;
+    for _ in 0..1 << 18 {
+        h = bluegrid::parts::splitmix64(h);
+        inputs.push([h as u32, (h >> 32) as u32]);
+    }
+    let tile = wgsl::screen_tile().unwrap();
+    let s = ScreenSampler::new(&tile, [256, 256], 4, 1).unwrap();
+    inputs.extend((0..256 * 256u32).map(|q| s.start([q % 256, q / 256], q % 4).unwrap().get_2d_fixed(Dim::ALL[1])));
+    let got = warps(&gpu, &inputs).unwrap();
+    assert_eq!(got.len(), inputs.len());
+    let mut differ = 0usize;
+    for (u, g) in inputs.iter().zip(&got) {
+        let mut cpu = [0f32; 11];
+        cpu[..2].copy_from_slice(&fixed::disk_concentric(*u));
+        cpu[2..5].copy_from_slice(&fixed::hemisphere_uniform(*u));
+        cpu[5..8].copy_from_slice(&fixed::hemisphere_cosine(*u));
+        cpu[8..].copy_from_slice(&fixed::sphere_uniform(*u));
+        assert_eq!(g.map(f32::to_bits), cpu.map(f32::to_bits), "input {u:?}: GPU {g:?}, CPU {cpu:?}");
+        let f = u.map(bluegrid::parts::to_f32);
+        differ += usize::from(
+            warp::hemisphere_uniform(f).map(f32::to_bits)[..2]
+                != g[2..4].iter().map(|v| v.to_bits()).collect::<Vec<_>>()[..],
+        );
+    }
+    assert!(differ > 0, "the control: libm's warps matched the GPU's bits everywhere");
+    eprintln!("{} inputs' warps on {}", inputs.len(), gpu.describe());
 }

@@ -233,52 +233,133 @@ pub fn screen_samples(
     index: u32,
     dim: u32,
 ) -> Result<Vec<ScreenOut>, String> {
+    let mut job: Vec<u32> = sampler.gpu_state().to_vec();
+    job.extend([index, dim, n, width.max(1)]);
+    let n1 = u64::from(n.max(1));
+    let out = compute(
+        gpu,
+        SCREEN_KERNEL,
+        "samples",
+        &[(0, wgsl::screen_words(tile), false), (1, job, true)],
+        &[(2, n1 * 16), (3, n1 * 4)],
+        n,
+    )?;
+    let (v, v1) = (&out[0], &out[1]);
+    Ok((0..n as usize)
+        .map(|q| {
+            let w = &v[4 * q..4 * q + 4];
+            ([w[0], w[1]], [f32::from_bits(w[2]), f32::from_bits(w[3])], f32::from_bits(v1[q]))
+        })
+        .collect())
+}
+
+/// The warps' test kernel: for each fixed-point input, the disk, the two
+/// hemispheres and the sphere of `bluegrid::warp::fixed`, as f32 bits.
+const WARP_KERNEL: &str = "
+@group(0) @binding(4) var<storage, read> warp_in: array<vec2<u32>>;
+@group(0) @binding(5) var<storage, read_write> warp_out: array<u32>;
+
+@compute @workgroup_size(64)
+fn warps(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) groups: vec3<u32>) {
+    var q = gid.x;
+    loop {
+        if q >= arrayLength(&warp_in) {
+            break;
+        }
+        let u = warp_in[q];
+        let d = warp_disk_concentric(u);
+        let h = warp_hemisphere_uniform(u);
+        let c = warp_hemisphere_cosine(u);
+        let s = warp_sphere_uniform(u);
+        let o = 12u * q;
+        warp_out[o] = bitcast<u32>(d.x);
+        warp_out[o + 1u] = bitcast<u32>(d.y);
+        for (var k = 0u; k < 3u; k = k + 1u) {
+            warp_out[o + 2u + k] = bitcast<u32>(h[k]);
+            warp_out[o + 5u + k] = bitcast<u32>(c[k]);
+            warp_out[o + 8u + k] = bitcast<u32>(s[k]);
+        }
+        q += groups.x * 64u;
+    }
+}
+";
+
+/// The GPU's warps of `inputs`: per input, the disk (2 values), the uniform
+/// and cosine hemispheres and the sphere (3 each), as `bluegrid::warp::fixed`
+/// computes them on the CPU.
+pub fn warps(gpu: &Gpu, inputs: &[[u32; 2]]) -> Result<Vec<[f32; 11]>, String> {
+    let n = inputs.len() as u32;
+    let words: Vec<u32> = inputs.iter().flatten().copied().collect();
+    let out = compute(gpu, WARP_KERNEL, "warps", &[(4, words, false)], &[(5, u64::from(n.max(1)) * 48)], n)?;
+    Ok(out[0].chunks_exact(12).take(inputs.len()).map(|w| core::array::from_fn(|k| f32::from_bits(w[k]))).collect())
+}
+
+/// Runs `kernel`'s entry `entry` (appended to the screen module)
+/// over `n` items: `inputs` are (binding, words, uniform?), `outputs`
+/// (binding, bytes); returns each output's words.
+fn compute(
+    gpu: &Gpu,
+    kernel: &str,
+    entry: &str,
+    inputs: &[(u32, Vec<u32>, bool)],
+    outputs: &[(u32, u64)],
+    n: u32,
+) -> Result<Vec<Vec<u32>>, String> {
     let mut source = wgsl::module(wgsl::SCREEN, wgsl::Binding::default(), "table-gen's GPU test")?;
-    source.push_str(SCREEN_KERNEL);
+    source.push_str(kernel);
     wgsl::validate(&source)?;
     let d = &gpu.device;
-    let pipeline = gpu.scoped("the screen kernel does not compile", || {
+    let pipeline = gpu.scoped("the test kernel does not compile", || {
         let module = d.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("pixel-screen"),
+            label: Some(entry),
             source: wgpu::ShaderSource::Wgsl(Cow::Owned(source)),
         });
         d.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some("pixel-screen"),
+            label: Some(entry),
             layout: None,
             module: &module,
-            entry_point: Some("samples"),
+            entry_point: Some(entry),
             compilation_options: Default::default(),
             cache: None,
         })
     })?;
-    let tile_words = wgsl::screen_words(tile);
-    let mut job: Vec<u32> = sampler.gpu_state().to_vec();
-    job.extend([index, dim, n, width.max(1)]);
     let le = |w: &[u32]| w.iter().flat_map(|w| w.to_le_bytes()).collect::<Vec<u8>>();
-    let bytes = u64::from(n.max(1)) * 16;
-    let bytes_1d = u64::from(n.max(1)) * 4;
-    let (out, read, out_1d, read_1d) = gpu.scoped("the screen buffers cannot be made", || {
+    let buffers = gpu.scoped("the test buffers cannot be made", || {
         use wgpu::BufferUsages as U;
-        let buffer = |label, size, usage| {
-            d.create_buffer(&wgpu::BufferDescriptor { label: Some(label), size, usage, mapped_at_creation: false })
+        let buffer = |size: u64, usage| {
+            d.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(entry),
+                size: size.max(4),
+                usage,
+                mapped_at_creation: false,
+            })
         };
-        let table = buffer("screen tile", 4 * tile_words.len() as u64, U::STORAGE | U::COPY_DST);
-        gpu.queue.write_buffer(&table, 0, &le(&tile_words));
-        let uniform = buffer("screen job", 4 * job.len() as u64, U::UNIFORM | U::COPY_DST);
-        gpu.queue.write_buffer(&uniform, 0, &le(&job));
-        let out = buffer("screen samples", bytes, U::STORAGE | U::COPY_SRC);
-        let out_1d = buffer("screen 1d", bytes_1d, U::STORAGE | U::COPY_SRC);
-        let read = buffer("screen readback", bytes, U::MAP_READ | U::COPY_DST);
-        let read_1d = buffer("screen 1d readback", bytes_1d, U::MAP_READ | U::COPY_DST);
+        let ins: Vec<(u32, wgpu::Buffer)> = inputs
+            .iter()
+            .map(|(b, words, uniform)| {
+                let usage = if *uniform { U::UNIFORM } else { U::STORAGE };
+                let buf = buffer(4 * words.len() as u64, usage | U::COPY_DST);
+                gpu.queue.write_buffer(&buf, 0, &le(words));
+                (*b, buf)
+            })
+            .collect();
+        let outs: Vec<(u32, wgpu::Buffer, wgpu::Buffer, u64)> = outputs
+            .iter()
+            .map(|&(b, bytes)| {
+                (b, buffer(bytes, U::STORAGE | U::COPY_SRC), buffer(bytes, U::MAP_READ | U::COPY_DST), bytes)
+            })
+            .collect();
+        let mut entries: Vec<wgpu::BindGroupEntry<'_>> = ins
+            .iter()
+            .map(|(b, buf)| wgpu::BindGroupEntry { binding: *b, resource: buf.as_entire_binding() })
+            .collect();
+        entries.extend(
+            outs.iter().map(|(b, buf, _, _)| wgpu::BindGroupEntry { binding: *b, resource: buf.as_entire_binding() }),
+        );
         let bind = d.create_bind_group(&wgpu::BindGroupDescriptor {
             label: None,
             layout: &pipeline.get_bind_group_layout(0),
-            entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: table.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: uniform.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 2, resource: out.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 3, resource: out_1d.as_entire_binding() },
-            ],
+            entries: &entries,
         });
         let mut enc = d.create_command_encoder(&Default::default());
         {
@@ -288,14 +369,7 @@ pub fn screen_samples(
             pass.dispatch_workgroups(n.div_ceil(GROUP).clamp(1, MAX_GROUPS), 1, 1);
         }
         gpu.queue.submit([enc.finish()]);
-        (out, read, out_1d, read_1d)
+        outs
     })?;
-    let v = words(&read_back(gpu, &out, &read, bytes)?);
-    let v1 = words(&read_back(gpu, &out_1d, &read_1d, bytes_1d)?);
-    Ok((0..n as usize)
-        .map(|q| {
-            let w = &v[4 * q..4 * q + 4];
-            ([w[0], w[1]], [f32::from_bits(w[2]), f32::from_bits(w[3])], f32::from_bits(v1[q]))
-        })
-        .collect())
+    buffers.iter().map(|(_, out, read, bytes)| Ok(words(&read_back(gpu, out, read, *bytes)?))).collect()
 }

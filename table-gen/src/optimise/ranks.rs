@@ -13,16 +13,33 @@
 //! prefixes 2^q < 2^R (the full count does not depend on r), each prefix
 //! weighing 1 at the start, by coordinate descent: a pixel takes its best
 //! key, priced from the kept C = A ∗ E as in [`super::zorder`].
+//!
+//! The same descent picks the 1-spp digital shifts ([`Kind::Shifts`]): a
+//! pixel's one sample (index v) with the top b bits of x and y flipped,
+//! one of 4^b points per pixel, priced at the single prefix 1 (the freedom
+//! Heitz et al. 2019's per-pixel scrambles have at 1 spp).
 
 use super::zorder::{best_move, point, Torus};
 use crate::analysis::screen::Edge;
 use bluegrid::parts::splitmix64;
 use rayon::prelude::*;
 
+/// What a pixel's choice is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// Its first-sample key among 2^R samples, priced at every prefix.
+    Keys,
+    /// The 1-spp sample's flips of the top b bits of x (low nibble) and y
+    /// (high nibble), priced at 1 spp.
+    Shifts(u32),
+}
+
 /// What the optimiser minimises over.
 #[derive(Clone, Debug)]
 pub struct FirstSetup {
-    /// R: a pixel owns 2^R samples.
+    /// What a pixel chooses.
+    pub kind: Kind,
+    /// R: a pixel owns 2^R samples (keys).
     pub rank_bits: u32,
     /// The tile's order (local index of pixel y·side + x).
     pub order: Vec<u16>,
@@ -35,9 +52,23 @@ pub struct FirstSetup {
 }
 
 impl FirstSetup {
-    /// The prefixes priced: 2^q for q < R.
+    /// The prefixes priced: 2^q for q < R (keys), or 1 (shifts).
     fn prefixes(&self) -> usize {
-        self.rank_bits as usize
+        match self.kind {
+            Kind::Keys => self.rank_bits as usize,
+            Kind::Shifts(_) => 1,
+        }
+    }
+
+    /// Pixel p's 1-spp point flipped by shift byte `v`, in [0, 1)².
+    pub fn shifted(&self, p: usize, v: u8) -> [f64; 2] {
+        let b = match self.kind {
+            Kind::Shifts(b) => b,
+            Kind::Keys => 0,
+        };
+        let flip = |n: u8| ((u64::from(n & 15) << 32) >> b) as u32;
+        let [x, y] = point(u32::from(self.order[p]), self.keys);
+        [x ^ flip(v), y ^ flip(v >> 4)].map(|u| f64::from(u) / 4_294_967_296.0)
     }
 
     /// Sample t of pixel p, in [0, 1)².
@@ -58,7 +89,8 @@ pub struct FirstState {
     weight: Vec<f64>,
     e: Vec<f64>,
     c: Vec<f64>,
-    /// The first-sample key of each pixel (row-major), < 2^R.
+    /// Each pixel's choice (row-major): its first-sample key, < 2^R, or
+    /// its shift byte.
     pub ranks: Vec<u8>,
     /// Σ ⟨E, A ∗ E⟩ over prefixes and edges.
     pub energy: f64,
@@ -130,6 +162,51 @@ impl FirstState {
         }
     }
 
+    /// The weighted 1-spp errors of pixel `p` under shift byte `v`.
+    fn shift_errors(&self, p: usize, v: u8, out: &mut [f64]) {
+        let q = self.setup.shifted(p, v);
+        let w = self.weight[0];
+        for ((o, e), tr) in out.iter_mut().zip(&self.setup.edges).zip(&self.truth) {
+            *o = (if e.at(q) > 0.5 { 1.0 } else { 0.0 } - tr) * w;
+        }
+    }
+
+    /// Pixel p's errors under its current choice.
+    fn current(&self, p: usize) -> Vec<f64> {
+        let mut out = vec![0.0; self.width];
+        match self.setup.kind {
+            Kind::Keys => self.errors(&self.counts(p), self.ranks[p] as usize, &mut out),
+            Kind::Shifts(_) => self.shift_errors(p, self.ranks[p], &mut out),
+        }
+        out
+    }
+
+    /// Every choice of pixel `p`, with its errors, in increasing order.
+    fn candidates(&self, p: usize) -> Vec<(u8, Vec<f64>)> {
+        let width = self.width;
+        match self.setup.kind {
+            Kind::Keys => {
+                let counts = self.counts(p);
+                (0..1usize << self.setup.rank_bits)
+                    .map(|r| {
+                        let mut out = vec![0.0; width];
+                        self.errors(&counts, r, &mut out);
+                        (r as u8, out)
+                    })
+                    .collect()
+            }
+            Kind::Shifts(b) => (0..1usize << (2 * b))
+                .into_par_iter()
+                .map(|i| {
+                    let v = ((i & ((1 << b) - 1)) | (i >> b) << 4) as u8;
+                    let mut out = vec![0.0; width];
+                    self.shift_errors(p, v, &mut out);
+                    (v, out)
+                })
+                .collect(),
+        }
+    }
+
     /// The energy change of giving pixel `p` errors `new`.
     fn price(&self, p: usize, new: &[f64]) -> f64 {
         let width = self.width;
@@ -151,14 +228,7 @@ impl FirstState {
     pub fn rebuild(&mut self) {
         let n = self.setup.side * self.setup.side;
         let width = self.width;
-        let rows: Vec<Vec<f64>> = (0..n)
-            .into_par_iter()
-            .map(|p| {
-                let mut out = vec![0.0; width];
-                self.errors(&self.counts(p), self.ranks[p] as usize, &mut out);
-                out
-            })
-            .collect();
+        let rows: Vec<Vec<f64>> = (0..n).into_par_iter().map(|p| self.current(p)).collect();
         for (p, row) in rows.iter().enumerate() {
             self.e[p * width..(p + 1) * width].copy_from_slice(row);
         }
@@ -167,31 +237,23 @@ impl FirstState {
     }
 
     /// The best of `candidates` (errors of each), ties to the first.
-    fn best(&self, p: usize, candidates: &[Vec<f64>]) -> Option<(usize, f64)> {
-        best_move(candidates.par_iter().enumerate().map(|(i, new)| (self.price(p, new), i)), self.energy)
+    fn best(&self, p: usize, candidates: &[(u8, Vec<f64>)]) -> Option<(usize, f64)> {
+        best_move(candidates.par_iter().enumerate().map(|(i, (_, new))| (self.price(p, new), i)), self.energy)
     }
 
-    /// One sweep: every pixel, in a scattered order, takes its best key
+    /// One sweep: every pixel, in a scattered order, takes its best choice
     /// (ties to the lower). Calls `tick` after each pixel; returns the
     /// pixels changed.
     pub fn sweep(&mut self, mut tick: impl FnMut()) -> usize {
         let n = self.setup.side * self.setup.side;
-        let width = self.width;
         let mut moves = 0;
         // An odd stride visits every pixel once, neighbours far apart.
         for i in 0..n {
             let p = (i * 2213) % n;
-            let counts = self.counts(p);
-            let keys: Vec<Vec<f64>> = (0..1usize << self.setup.rank_bits)
-                .map(|r| {
-                    let mut out = vec![0.0; width];
-                    self.errors(&counts, r, &mut out);
-                    out
-                })
-                .collect();
-            if let Some((r, delta)) = self.best(p, &keys) {
-                self.apply(p, &keys[r], delta);
-                self.ranks[p] = r as u8;
+            let choices = self.candidates(p);
+            if let Some((r, delta)) = self.best(p, &choices) {
+                self.apply(p, &choices[r].1, delta);
+                self.ranks[p] = choices[r].0;
                 moves += 1;
             }
             tick();
@@ -207,6 +269,7 @@ mod tests {
 
     fn small() -> FirstSetup {
         FirstSetup {
+            kind: Kind::Keys,
             rank_bits: 3,
             order: Tile::hashed(3, 2).order(),
             side: 8,
@@ -245,5 +308,24 @@ mod tests {
             st.ranks
         };
         assert_eq!(run(), run());
+    }
+
+    /// The shift descent keeps its energy too, and lowers it from the
+    /// unshifted start; a shift byte moves the 1-spp point's top bits only.
+    #[test]
+    fn shift_descent_keeps_its_energy_and_flips_only_top_bits() {
+        let setup = FirstSetup { kind: Kind::Shifts(2), ..small() };
+        let [x0, y0] = setup.shifted(9, 0);
+        let [x1, y1] = setup.shifted(9, 0x21);
+        let fine = |a: f64, b: f64| (a * 4_294_967_296.0) as u32 ^ (b * 4_294_967_296.0) as u32;
+        assert_eq!((fine(x0, x1), fine(y0, y1)), (1 << 30, 2 << 30));
+        let mut st = FirstState::new(setup, vec![0; 64]);
+        let start = st.energy;
+        assert!(st.sweep(|| {}) > 0);
+        let kept = st.energy;
+        st.rebuild();
+        assert!((kept - st.energy).abs() < 1e-9 * st.energy, "kept {kept}, rebuilt {}", st.energy);
+        assert!(st.energy < 0.9 * start, "little descent: {start} to {}", st.energy);
+        assert!(st.ranks.iter().all(|&v| v & 0xcc == 0), "a nibble above 2 bits");
     }
 }

@@ -94,10 +94,13 @@ pub fn screen_tile(name: &str) -> Option<bluegrid::pixel::ScreenTile<'static>> {
     let order: &'static [u16] = Box::leak(order.into_boxed_slice());
     let first: Vec<u8> = t.array("first")?.values_u64().iter().map(|&v| v as u8).collect();
     let first: &'static [u8] = Box::leak(first.into_boxed_slice());
+    let one: Vec<u8> = t.array("one")?.values_u64().iter().map(|&v| v as u8).collect();
+    let one: &'static [u8] = Box::leak(one.into_boxed_slice());
     let key = |k: &str| t.param(k).map(|v| v as u32);
-    let bits = key("first_bits")?;
+    let (bits, one_bits) = (key("first_bits")?, key("one_bits")?);
     let tile = bluegrid::pixel::ScreenTile::new(t.param("levels")? as u32, order, [key("key_x")?, key("key_y")?])
-        .and_then(|tile| tile.with_first(bits, first));
+        .and_then(|tile| tile.with_first(bits, first))
+        .and_then(|tile| tile.with_one(one_bits, one));
     match tile {
         Ok(tile) => Some(tile),
         Err(err) => {

@@ -2,7 +2,7 @@
 
 use super::*;
 use crate::analysis::screen::Edge;
-use crate::optimise::ranks::{self, FirstSetup, FirstState};
+use crate::optimise::ranks::{self, FirstSetup, FirstState, Kind};
 use crate::optimise::zorder::{self, Setup, State, Tile};
 use crate::table::format::{self, Array, Param, SamplerKind};
 
@@ -37,6 +37,16 @@ pub struct ScreenTileArgs {
     /// Most sweeps over the pixels' first-sample keys (1..=64).
     #[arg(long, default_value_t = 6)]
     pub first_sweeps: usize,
+    /// b: a fixed 1-spp sampler flips the top b bits of each coordinate
+    /// by its tile pixel's shift (1..=4), optimised at 1 spp.
+    #[arg(long, default_value_t = 4)]
+    pub one_bits: u32,
+    /// Training edges of the 1-spp shifts (8..=8192).
+    #[arg(long, default_value_t = 4096)]
+    pub one_edges: usize,
+    /// Most sweeps over the pixels' 1-spp shifts (1..=64).
+    #[arg(long, default_value_t = 6)]
+    pub one_sweeps: usize,
     /// Output folder.
     #[arg(long, default_value = "tables")]
     pub out_dir: PathBuf,
@@ -47,6 +57,7 @@ const KEYS: u64 = 0x2545_f491_4f6c_dd1d;
 const EDGES: u64 = 0x9e6c_63d0_676a_9a99;
 const FIRST_EDGES: u64 = 0x3f84_d5b5_b547_0917;
 const FIRST_START: u64 = 0x7137_4491_23ef_65cd;
+const ONE_EDGES: u64 = 0xb5c0_fbcf_ec4d_3b2f;
 
 /// An optimised tile: its setup, node permutations and the training
 /// energies before and after.
@@ -63,6 +74,10 @@ pub struct Made {
     pub first: Vec<u8>,
     /// Their training energy, hashed start and after.
     pub first_energy: [f64; 2],
+    /// The 1-spp shifts (row-major).
+    pub one: Vec<u8>,
+    /// Their training energy, unshifted start and after.
+    pub one_energy: [f64; 2],
 }
 
 /// `a`'s numbers in their ranges.
@@ -73,6 +88,9 @@ fn check_args(a: &ScreenTileArgs) -> Result<(), String> {
     in_range("first-bits", a.first_bits, 1, 8)?;
     in_range("first-edges", a.first_edges, 8, 8192)?;
     in_range("first-sweeps", a.first_sweeps, 1, 64)?;
+    in_range("one-bits", a.one_bits, 1, 4)?;
+    in_range("one-edges", a.one_edges, 8, 8192)?;
+    in_range("one-sweeps", a.one_sweeps, 1, 64)?;
     if a.spp.is_empty() || a.spp.iter().any(|&s| !s.is_power_of_two() || s > 1024) {
         return Err(format!("--spp must list powers of two in 1..=1024, got {:?}", a.spp));
     }
@@ -102,30 +120,41 @@ pub fn optimise(a: &ScreenTileArgs, mut tick: impl FnMut()) -> Result<Made, Stri
         return Err(format!("the kept energy {kept} drifted from the rebuilt {}", st.energy));
     }
     let end = st.energy;
-    let (first, first_energy) = first_keys(a, &setup, &st.tile, &mut tick)?;
-    Ok(Made { setup, tile: st.tile, start, end, first, first_energy })
-}
-
-/// The first-sample keys of `tile`, optimised for every power-of-two
-/// prefix of a progressive sampler, and their energies before and after.
-fn first_keys(
-    a: &ScreenTileArgs,
-    setup: &Setup,
-    tile: &Tile,
-    tick: &mut impl FnMut(),
-) -> Result<(Vec<u8>, [f64; 2]), String> {
-    let side = 1usize << a.levels;
-    let n = side * side;
     let first = FirstSetup {
+        kind: Kind::Keys,
         rank_bits: a.first_bits,
-        order: tile.order(),
-        side,
+        order: st.tile.order(),
+        side: 1 << a.levels,
         edges: Edge::random(a.first_edges, a.seed ^ FIRST_EDGES),
         keys: setup.keys,
     };
-    let mut st = FirstState::new(first, ranks::hashed(n, a.first_bits, a.seed ^ FIRST_START));
+    let start_keys = ranks::hashed(first.side * first.side, a.first_bits, a.seed ^ FIRST_START);
+    let (first, first_energy) = descend("first keys'", first, start_keys, a.first_sweeps, &mut tick)?;
+    let one = FirstSetup {
+        kind: Kind::Shifts(a.one_bits),
+        rank_bits: 0,
+        order: st.tile.order(),
+        side: 1 << a.levels,
+        edges: Edge::random(a.one_edges, a.seed ^ ONE_EDGES),
+        keys: setup.keys,
+    };
+    let unshifted = vec![0; one.side * one.side];
+    let (one, one_energy) = descend("1-spp shifts'", one, unshifted, a.one_sweeps, &mut tick)?;
+    Ok(Made { setup, tile: st.tile, start, end, first, first_energy, one, one_energy })
+}
+
+/// The per-pixel choices of `setup` from `start` after at most `sweeps`
+/// sweeps, and their energies before and after.
+fn descend(
+    what: &str,
+    setup: FirstSetup,
+    start: Vec<u8>,
+    sweeps: usize,
+    tick: &mut impl FnMut(),
+) -> Result<(Vec<u8>, [f64; 2]), String> {
+    let mut st = FirstState::new(setup, start);
     let start = st.energy;
-    for _ in 0..a.first_sweeps {
+    for _ in 0..sweeps {
         if st.sweep(&mut *tick) == 0 {
             break;
         }
@@ -133,14 +162,14 @@ fn first_keys(
     let kept = st.energy;
     st.rebuild();
     if (kept - st.energy).abs() > 1e-6 * st.energy.abs() {
-        return Err(format!("the first keys' kept energy {kept} drifted from the rebuilt {}", st.energy));
+        return Err(format!("the {what} kept energy {kept} drifted from the rebuilt {}", st.energy));
     }
     Ok((st.ranks, [start, st.energy]))
 }
 
 /// The table file of a tile.
 pub fn encode(a: &ScreenTileArgs, made: &Made) -> Result<Vec<u8>, String> {
-    let Made { setup, tile, start, end, first, first_energy } = made;
+    let Made { setup, tile, start, end, first, first_energy, one, one_energy } = made;
     let p = |name: &str, value: i64| Param { name: name.into(), value };
     let params = vec![
         p("levels", i64::from(tile.levels)),
@@ -153,11 +182,15 @@ pub fn encode(a: &ScreenTileArgs, made: &Made) -> Result<Vec<u8>, String> {
         p("first_bits", i64::from(a.first_bits)),
         p("first_edges", a.first_edges as i64),
         p("first_energy_ppm", (first_energy[1] / first_energy[0] * 1e6).round() as i64),
+        p("one_bits", i64::from(a.one_bits)),
+        p("one_edges", a.one_edges as i64),
+        p("one_energy_ppm", (one_energy[1] / one_energy[0] * 1e6).round() as i64),
     ];
     let side = 1u32 << tile.levels;
     let arrays = vec![
         Array::from_u16("order", vec![side, side], &tile.order()),
         Array::from_u8("first", vec![side, side], first),
+        Array::from_u8("one", vec![side, side], one),
     ];
     format::encode(SamplerKind::Pixel, "screen", params, arrays).map_err(|e| e.to_string())
 }
@@ -169,8 +202,9 @@ pub fn screen_tile(a: ScreenTileArgs) -> Result<(), String> {
     writable(&path)?;
     let levels = a.levels.min(crate::table::check::MAX_TILE_LEVELS);
     let bar = bar(
-        (zorder::node_count(levels) * a.sweeps.clamp(1, 64) + (1 << (2 * levels)) * a.first_sweeps.clamp(1, 64)) as u64,
-        "{bar:30} {pos}/{len} node permutations, then pixels' first samples (sweeps stop at one that changes none) [{elapsed}]",
+        (zorder::node_count(levels) * a.sweeps.clamp(1, 64)
+            + (1 << (2 * levels)) * (a.first_sweeps.clamp(1, 64) + a.one_sweeps.clamp(1, 64))) as u64,
+        "{bar:30} {pos}/{len} node permutations, then pixels' first samples and 1-spp shifts (sweeps stop at one that changes none) [{elapsed}]",
     );
     let t = std::time::Instant::now();
     let made = optimise(&a, || bar.inc(1))?;
@@ -193,6 +227,13 @@ pub fn screen_tile(a: ScreenTileArgs) -> Result<(), String> {
         a.first_edges,
         100.0 * fe / fs
     );
+    let [os, oe] = made.one_energy;
+    eprintln!(
+        "1-spp shifts of {} bits, {} edges: training energy {os:.4} → {oe:.4} ({:.1}% of the unshifted start)",
+        a.one_bits,
+        a.one_edges,
+        100.0 * oe / os
+    );
     write_file(&path, encode(&a, &made)?)?;
     println!("wrote {}", path.display());
     Ok(())
@@ -214,6 +255,9 @@ mod tests {
             first_bits: 3,
             first_edges: 8,
             first_sweeps: 1,
+            one_bits: 2,
+            one_edges: 8,
+            one_sweeps: 1,
             out_dir: PathBuf::from("unused"),
         }
     }
@@ -271,5 +315,30 @@ mod tests {
             assert!(p < z, "pair {d}: {p} against ZSobol {z}");
         }
         assert!(b > z, "the control: row-major {b} against ZSobol {z}");
+    }
+
+    /// The shipped 1-spp shifts are what puts 1 spp below Heitz et al.
+    /// 2019's table made for 1 spp: the shipped tile is below it, and the
+    /// same tile without its shifts (the control) is above it.
+    #[test]
+    fn the_one_spp_shifts_beat_heitz_and_the_unshifted_tile_does_not() {
+        use crate::analysis::screen::Heitz;
+        let Some(shipped) = crate::samplers::profiles::screen_tile("pixel-screen") else {
+            panic!("tables/pixel-screen.bin is missing");
+        };
+        let levels = shipped.levels();
+        let n = 1usize << (2 * levels);
+        let order: Vec<u16> =
+            (0..n).map(|c| shipped.local(c as u32 % (1 << levels), c as u32 >> levels) as u16).collect();
+        let bare = ScreenTile::new(levels, &order, shipped.keys()).unwrap();
+        let (grid, edges) = ([128, 128], Edge::random(16, 1));
+        let blur = |t: &ScreenTile<'_>| {
+            let s = Screen { sampler: ScreenSampler::new(t, grid, 1, 1).unwrap(), dim: Dim::ALL[0] };
+            screen_error(&s, grid, 1, &edges).blur2
+        };
+        let heitz = screen_error(&Heitz::new(1).unwrap(), grid, 1, &edges).blur2;
+        let (good, bad) = (blur(&shipped), blur(&bare));
+        assert!(shipped.one_bits() > 0 && good < heitz, "shipped {good} against Heitz {heitz}");
+        assert!(bad > heitz, "the control: unshifted {bad} against Heitz {heitz}");
     }
 }

@@ -262,11 +262,14 @@ pub(super) fn screen_module(tile: &bluegrid::pixel::ScreenTile<'_>, at: Binding,
 // Use:
 //   let uv = screen_get_2d(state, pixel, index, dim);   // in [0, 1)^2
 //   let t = screen_get_1d(state, pixel, index, dim);
+//   let d = warp_hemisphere_cosine(screen_get_2d_fixed(state, pixel, index, dim));
 // where `state` holds the 16 u32 words of the Rust
 // `ScreenSampler::gpu_state()` (a uniform or storage struct in the layout of
 // `ScreenState` below). Make the sampler on the CPU, which checks the grid
 // and count; check pixel < size and index < spp (1 << log2_spp) before a
-// call, as `ScreenSampler::start` does, and dim < 32.
+// call, as `ScreenSampler::start` does, and dim < 32. The warps
+// (warp_disk_concentric, warp_hemisphere_uniform, warp_hemisphere_cosine,
+// warp_sphere_uniform) are `bluegrid::warp::fixed`'s, bit for bit.
 //
 // The tile is the storage buffer `screen_tile` at @group({group})
 // @binding({binding}): {n_words} u32 words, {n_bytes} bytes, the Rust
@@ -283,5 +286,6 @@ pub(super) fn screen_module(tile: &bluegrid::pixel::ScreenTile<'_>, at: Binding,
         binding = at.binding,
     );
     s.push_str(include_str!("screen.wgsl"));
+    s.push_str(include_str!("warp.wgsl"));
     s
 }

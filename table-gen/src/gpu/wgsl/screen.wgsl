@@ -11,7 +11,8 @@ struct ScreenState {
     progressive: u32,
     levels: u32,
     keys: vec2<u32>,
-    unused: vec2<u32>,
+    one_bits: u32,
+    unused: u32,
 }
 
 // bluegrid::parts::owen_scramble: Laine & Karras's hash on the reversed value.
@@ -27,8 +28,7 @@ fn screen_owen(v: u32, seed: u32) -> u32 {
 
 // bluegrid::parts::sobol_pascal: Sobol' dimension 1 by four table lookups.
 fn screen_pascal(s: ScreenState, i: u32) -> u32 {
-    let n = 1u << (2u * s.levels);
-    let p = (n >> 1u) + (n >> 2u);
+    let p = 1u << (2u * s.levels);
     return screen_tile[p + (i & 255u)] ^ screen_tile[p + 256u + ((i >> 8u) & 255u)]
         ^ screen_tile[p + 512u + ((i >> 16u) & 255u)] ^ screen_tile[p + 768u + (i >> 24u)];
 }
@@ -51,8 +51,25 @@ fn screen_first(s: ScreenState, q: vec2<u32>) -> u32 {
     return (screen_tile[base + (c >> 2u)] >> ((c & 3u) * 8u)) & 0xffu;
 }
 
-// The sample index of `pixel`'s sample `index` in slot `slot`: (index, ordinal << bits).
-fn screen_global(s: ScreenState, pixel: vec2<u32>, index: u32, slot: u32) -> vec2<u32> {
+// The tile pixel's 1-spp shift byte (x's nibble low, y's high), stored as the keys.
+fn screen_one(s: ScreenState, q: vec2<u32>) -> u32 {
+    let c = screen_cell(s, q);
+    let n = 1u << (2u * s.levels);
+    let base = (n >> 1u) + (n >> 2u);
+    return (screen_tile[base + (c >> 2u)] >> ((c & 3u) * 8u)) & 0xffu;
+}
+
+// A shift nibble's flip of a value's top one_bits bits.
+fn screen_top(s: ScreenState, nibble: u32) -> u32 {
+    if s.one_bits == 0u {
+        return 0u;
+    }
+    return (nibble & 15u) << (32u - s.one_bits);
+}
+
+// The sample index of `pixel`'s sample `index` in slot `slot`, (index,
+// ordinal << bits, the 1-spp shift byte or 0).
+fn screen_global(s: ScreenState, pixel: vec2<u32>, index: u32, slot: u32) -> vec3<u32> {
     let l = s.levels;
     let o = vec2<u32>(slot & 63u, (slot * 19u) & 63u);
     let q = pixel + s.frame + vec2<u32>((o.x << l) >> 6u, (o.y << l) >> 6u);
@@ -63,7 +80,10 @@ fn screen_global(s: ScreenState, pixel: vec2<u32>, index: u32, slot: u32) -> vec
         high = ordinal << s.bits;
     }
     var j = 0u;
-    if s.log2_spp != 0u {
+    var flip = 0u;
+    if s.log2_spp == 0u {
+        flip = screen_one(s, q);
+    } else {
         let seed = (local * 0x9e3779b9u) ^ high ^ (slot * 0x85ebca6bu) ^ s.fine.y;
         let shift = 32u - s.log2_spp;
         j = screen_owen(index << shift, seed) >> shift;
@@ -71,18 +91,18 @@ fn screen_global(s: ScreenState, pixel: vec2<u32>, index: u32, slot: u32) -> vec
             j = j ^ (screen_owen(0u, seed) >> shift) ^ screen_first(s, q);
         }
     }
-    return vec2<u32>((local << s.log2_spp) | j, high);
+    return vec3<u32>((local << s.log2_spp) | j, high, flip);
 }
 
-fn screen_x(s: ScreenState, g: vec2<u32>, slot: u32) -> u32 {
+fn screen_x(s: ScreenState, g: vec3<u32>, slot: u32) -> u32 {
     let salt = slot * 0x9e3779b9u;
-    return screen_owen(reverseBits(g.x | g.y) ^ ((s.fine.x ^ salt) & s.fine_mask), s.keys.x);
+    return screen_owen(reverseBits(g.x | g.y) ^ ((s.fine.x ^ salt) & s.fine_mask), s.keys.x) ^ screen_top(s, g.z);
 }
 
-fn screen_y(s: ScreenState, g: vec2<u32>, slot: u32) -> u32 {
+fn screen_y(s: ScreenState, g: vec3<u32>, slot: u32) -> u32 {
     let salt = slot * 0x9e3779b9u;
     let fine = ((reverseBits(g.y) * 0x85ebca6bu) ^ s.fine.y ^ salt) & s.fine_mask;
-    return screen_owen(screen_pascal(s, g.x) ^ fine, s.keys.y);
+    return screen_owen(screen_pascal(s, g.x) ^ fine, s.keys.y) ^ screen_top(s, g.z >> 4u);
 }
 
 // Pair `dim` (0..32) of `pixel`'s sample `index`, 32-bit fixed point:
