@@ -595,6 +595,42 @@ fn warps(c: &mut Criterion) {
         })
     });
     g.finish();
+    // The integer warps beside the f32 ones on the same samples (fixed
+    // point in, the f32 warps reading its top 24 bits).
+    let mut g = c.benchmark_group("warp_fixed");
+    g.throughput(Throughput::Elements(BATCH as u64));
+    let mut h = 5u64;
+    let fixed: Vec<[u32; 2]> = (0..BATCH)
+        .map(|_| {
+            h = bluegrid::parts::splitmix64(h);
+            [h as u32, (h >> 32) as u32]
+        })
+        .collect();
+    let unit: Vec<[f32; 2]> = fixed.iter().map(|u| u.map(bluegrid::parts::to_f32)).collect();
+    macro_rules! pair_of_rows {
+        ($name:literal, $out:ident, $f32:path, $fixed:path) => {
+            g.bench_function(concat!($name, "_f32"), |b| {
+                b.iter(|| {
+                    for (d, p) in $out.iter_mut().zip(black_box(&unit)) {
+                        *d = $f32(*p);
+                    }
+                    black_box(&$out);
+                })
+            });
+            g.bench_function(concat!($name, "_fixed"), |b| {
+                b.iter(|| {
+                    for (d, p) in $out.iter_mut().zip(black_box(&fixed)) {
+                        *d = $fixed(*p);
+                    }
+                    black_box(&$out);
+                })
+            });
+        };
+    }
+    pair_of_rows!("disk_concentric", buf, warp::disk_concentric, warp::fixed::disk_concentric);
+    pair_of_rows!("hemisphere_cosine", dirs, warp::hemisphere_cosine, warp::fixed::hemisphere_cosine);
+    pair_of_rows!("sphere_uniform", dirs, warp::sphere_uniform, warp::fixed::sphere_uniform);
+    g.finish();
 }
 
 #[cfg(not(feature = "libm"))]

@@ -105,7 +105,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("|---:|---|---:|---:|");
     let (film, lens, light) = (Dim::ALL[0], Dim::ALL[1], Dim::ALL[2]);
     let size = [W as u32, H as u32];
-    for spp in [1u32, 4, 16] {
+    for spp in [1u32, 4, 16, 64] {
         // Averaged over 8 frames (seeds), so one lucky frame does not decide.
         let frames = 8;
         let names = ["bluegrid ScreenSampler", "bluegrid PixelSampler", "sobol_burley (6D Sobol, Owen)", "white noise"];

@@ -16,7 +16,12 @@
 //!   Morton order with per-node digit permutations (ZSobol, Ahmed & Wonka
 //!   2020). Every tile has the same coarse values: the tile's ordinal moves
 //!   only the bits below the 2L + log₂ spp the order and the sample fix
-//!   (so sample indices, and x values, differ between every two pixels).
+//!   (so sample indices differ between every two pixels, and x values
+//!   too from 2 spp up).
+//! * **1 spp.** A tile's 1-spp shifts ([`ScreenTile::with_one`]) flip the
+//!   top bits of a pixel's one sample, optimised for the 1-spp error image
+//!   (below Heitz et al. 2019's table made for 1 spp in `table-gen
+//!   screen-error`).
 //! * **Dimensions.** [`Dim`] d (d < [`Dim::COUNT`]) reads the tile at its
 //!   own offset, 64 offsets on a rank-1 lattice at least 0.119 tile sides
 //!   apart (7.6 px on the shipped 64-pixel tile): pairs are decorrelated

@@ -1,8 +1,8 @@
 //! The disk, hemisphere and sphere warps on integers: from a 32-bit fixed
 //! point sample (what every sampler's `*_fixed` read gives) to f32 values
-//! that are multiples of 2^−24, every step an integer operation with one
-//! definition (products' floors, a bit-by-bit square root and division,
-//! polynomial sine and cosine on an octant).
+//! that are multiples of 2^−24, every step an integer operation whose
+//! result is one number (the floors of products, a square root and a
+//! quotient; polynomial sine and cosine on an octant).
 //!
 //! * **The same bits everywhere.** No float operation is rounded, so every
 //!   CPU, firmware core and GPU computes the same values; the WGSL module
@@ -73,40 +73,17 @@ const fn sincos_octant(t: u32) -> (u32, u32) {
 /// Units of 2^−31 taken off the octant's sine and cosine.
 const MARGIN: u32 = 4;
 
-/// ⌊√n⌋ for n < 2^50, digit by digit (the remainder stays below 2^27, so
-/// a 32-bit GPU runs the same steps).
+/// ⌊√n⌋ for n < 2^50 (the WGSL form runs it digit by digit, a 32-bit
+/// remainder; the floor is one number either way).
 #[inline(always)]
 const fn isqrt(n: u64) -> u32 {
-    let (mut root, mut rem) = (0u32, 0u32);
-    let mut i = 25;
-    while i > 0 {
-        i -= 1;
-        rem = (rem << 2) | ((n >> (2 * i)) & 3) as u32;
-        root <<= 1;
-        let cand = (root << 1) | 1;
-        if rem >= cand {
-            rem -= cand;
-            root |= 1;
-        }
-    }
-    root
+    n.isqrt() as u32
 }
 
-/// ⌊n·2^32 / m⌋ for n < m ≤ 2^31, bit by bit (32-bit steps only).
+/// ⌊n·2^32 / m⌋ for n < m ≤ 2^31 (the WGSL form: bit by bit).
 #[inline(always)]
 const fn ratio(n: u32, m: u32) -> u32 {
-    let (mut q, mut rem) = (0u32, n);
-    let mut i = 0;
-    while i < 32 {
-        rem <<= 1;
-        q <<= 1;
-        if rem >= m {
-            rem -= m;
-            q |= 1;
-        }
-        i += 1;
-    }
-    q
+    (((n as u64) << 32) / m as u64) as u32
 }
 
 /// A Q24 magnitude with a sign, as f32 (exact: at most 2^24).
@@ -271,7 +248,8 @@ mod tests {
         assert!(above, "the control: the margin was never needed");
     }
 
-    /// The digit-by-digit root and the bit-by-bit ratio are the floors.
+    /// The root and the ratio are the floors (what the WGSL form's
+    /// digit-by-digit loops compute).
     #[test]
     fn root_and_ratio_are_floors() {
         for n in [0u64, 1, 2, 3, 4, 15, 16, 17, 1 << 48, (1 << 48) - 1, (1 << 50) - 1, 123_456_789_012_345] {
