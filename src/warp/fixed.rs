@@ -73,17 +73,70 @@ const fn sincos_octant(t: u32) -> (u32, u32) {
 /// Units of 2^−31 taken off the octant's sine and cosine.
 const MARGIN: u32 = 4;
 
-/// ⌊√n⌋ for n < 2^50 (the WGSL form runs it digit by digit, a 32-bit
-/// remainder; the floor is one number either way).
+/// ⌊√n⌋ for n < 2^50: one number, computed by `u64::isqrt` on 64-bit
+/// targets and digit by digit elsewhere (no 64-bit helper on firmware; the
+/// WGSL form's loop).
 #[inline(always)]
 const fn isqrt(n: u64) -> u32 {
-    n.isqrt() as u32
+    #[cfg(target_pointer_width = "64")]
+    {
+        n.isqrt() as u32
+    }
+    #[cfg(not(target_pointer_width = "64"))]
+    {
+        isqrt_digits(n)
+    }
 }
 
-/// ⌊n·2^32 / m⌋ for n < m ≤ 2^31 (the WGSL form: bit by bit).
+/// ⌊√n⌋ for n < 2^50, digit by digit (the remainder stays below 2^27).
+#[cfg(any(test, not(target_pointer_width = "64")))]
+#[inline(always)]
+const fn isqrt_digits(n: u64) -> u32 {
+    let (mut root, mut rem) = (0u32, 0u32);
+    let mut i = 25;
+    while i > 0 {
+        i -= 1;
+        rem = (rem << 2) | ((n >> (2 * i)) & 3) as u32;
+        root <<= 1;
+        let cand = (root << 1) | 1;
+        if rem >= cand {
+            rem -= cand;
+            root |= 1;
+        }
+    }
+    root
+}
+
+/// ⌊n·2^32 / m⌋ for n < m ≤ 2^31: a 64-bit division on 64-bit targets,
+/// bit by bit elsewhere (and in the WGSL form).
 #[inline(always)]
 const fn ratio(n: u32, m: u32) -> u32 {
-    (((n as u64) << 32) / m as u64) as u32
+    #[cfg(target_pointer_width = "64")]
+    {
+        (((n as u64) << 32) / m as u64) as u32
+    }
+    #[cfg(not(target_pointer_width = "64"))]
+    {
+        ratio_bits(n, m)
+    }
+}
+
+/// ⌊n·2^32 / m⌋ for n < m ≤ 2^31, bit by bit (32-bit steps only).
+#[cfg(any(test, not(target_pointer_width = "64")))]
+#[inline(always)]
+const fn ratio_bits(n: u32, m: u32) -> u32 {
+    let (mut q, mut rem) = (0u32, n);
+    let mut i = 0;
+    while i < 32 {
+        rem <<= 1;
+        q <<= 1;
+        if rem >= m {
+            rem -= m;
+            q |= 1;
+        }
+        i += 1;
+    }
+    q
 }
 
 /// A Q24 magnitude with a sign, as f32 (exact: at most 2^24).
@@ -252,12 +305,29 @@ mod tests {
     /// digit-by-digit loops compute).
     #[test]
     fn root_and_ratio_are_floors() {
-        for n in [0u64, 1, 2, 3, 4, 15, 16, 17, 1 << 48, (1 << 48) - 1, (1 << 50) - 1, 123_456_789_012_345] {
+        let root = |n: u64| {
             let r = u64::from(isqrt(n));
             assert!(r * r <= n && (r + 1) * (r + 1) > n, "isqrt({n}) = {r}");
+            assert_eq!(isqrt_digits(n), r as u32, "digits of {n}");
+        };
+        let quotient = |n: u32, m: u32| {
+            let q = (u64::from(n) << 32) / u64::from(m);
+            assert_eq!((u64::from(ratio(n, m)), u64::from(ratio_bits(n, m))), (q, q), "{n}/{m}");
+        };
+        for n in [0u64, 1, 2, 3, 4, 15, 16, 17, 1 << 48, (1 << 48) - 1, (1 << 50) - 1] {
+            root(n);
         }
-        for (n, m) in [(0u32, 1u32), (1, 2), (5, 7), (ONE - 1, ONE), (12_345, 1 << 31), (1 << 30, (1 << 30) + 1)] {
-            assert_eq!(u64::from(ratio(n, m)), (u64::from(n) << 32) / u64::from(m), "{n}/{m}");
+        for (n, m) in [(0, 1), (1, 2), (5, 7), (ONE - 1, ONE), (12_345, 1 << 31)] {
+            quotient(n, m);
+        }
+        let mut h = 9u64;
+        for _ in 0..100_000 {
+            h = crate::parts::splitmix64(h);
+            root(h >> 14);
+            let r = (h >> 40) as u32;
+            root(u64::from(r) * u64::from(r) - u64::from(r > 0));
+            let m = ((h as u32) >> 1).max(1);
+            quotient((h >> 32) as u32 % m, m);
         }
     }
 }

@@ -506,6 +506,23 @@ mod warps {
         *out = [warp::sphere_uniform(*u), warp::triangle_uniform(*u)];
     }
 
+    /// The integer warps, one export each (their code bytes are read per
+    /// symbol).
+    #[no_mangle]
+    pub extern "C" fn bluegrid_warp_fixed_disk(u: &[u32; 2], out: &mut [f32; 2]) {
+        *out = warp::fixed::disk_concentric(*u);
+    }
+
+    #[no_mangle]
+    pub extern "C" fn bluegrid_warp_fixed_hemisphere_cosine(u: &[u32; 2], out: &mut [f32; 3]) {
+        *out = warp::fixed::hemisphere_cosine(*u);
+    }
+
+    #[no_mangle]
+    pub extern "C" fn bluegrid_warp_fixed_sphere(u: &[u32; 2], out: &mut [f32; 3]) {
+        *out = warp::fixed::sphere_uniform(*u);
+    }
+
     #[no_mangle]
     pub extern "C" fn bluegrid_warp_triangle_point(u: &[f32; 2], corners: &[[f32; 3]; 3], out: &mut [f32; 3]) {
         let c = corners.map(glam::Vec3::from);
