@@ -522,6 +522,20 @@ fn per_point(c: &mut Criterion) {
             black_box(&out);
         })
     });
+    // A joint pair: Sobol' dimensions 2 and 3 of pair 0's own index (a
+    // loop over the index's set bits instead of byte tables).
+    let joint = bluegrid::pixel::Joint::ALL[0];
+    g.bench_function("pixel_screen_joint_1920x1080_16spp_index5", |b| {
+        b.iter(|| {
+            per_index!(&mut k, &mut out, |q| {
+                match screen.start([q % 1920, (q >> 16) % 1080], 5) {
+                    Ok(s) => s.get_joint(joint),
+                    Err(_) => [0.0; 2],
+                }
+            });
+            black_box(&out);
+        })
+    });
     g.bench_function("pixel_sobol_burley_sample_4d_1920x1080_16spp_index5", |b| {
         b.iter(|| {
             per_index!(&mut k, &mut out, |q| {

@@ -1,6 +1,7 @@
 //! Renders a small analytic scene with a lens and an area light, six
-//! dimensions per sample (film, lens and light pairs), at 1, 4 and 16
-//! samples per pixel, with bluegrid's `ScreenSampler` and `PixelSampler`,
+//! dimensions per sample (film, lens and light pairs), at 1, 4, 16 and 64
+//! samples per pixel, with bluegrid's `ScreenSampler` (its joint pairs, six
+//! jointly stratified dimensions, and its decorrelated pairs) and `PixelSampler`,
 //! Owen-scrambled Sobol (`sobol_burley`, six jointly stratified dimensions,
 //! one scramble per pixel, as a path tracer would seed it) and white noise.
 //!
@@ -14,7 +15,7 @@
 //! `cargo run --release --example pixel_sampler`
 
 use bluegrid::ldbn::BALANCED;
-use bluegrid::pixel::{Dim, PixelSampler, ScreenSampler, SCREEN};
+use bluegrid::pixel::{Dim, Joint, PixelSampler, ScreenSampler, SCREEN};
 use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
 
@@ -108,11 +109,24 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for spp in [1u32, 4, 16, 64] {
         // Averaged over 8 frames (seeds), so one lucky frame does not decide.
         let frames = 8;
-        let names = ["bluegrid ScreenSampler", "bluegrid PixelSampler", "sobol_burley (6D Sobol, Owen)", "white noise"];
+        let names = [
+            "bluegrid ScreenSampler, joint pairs",
+            "bluegrid ScreenSampler",
+            "bluegrid PixelSampler",
+            "sobol_burley (6D Sobol, Owen)",
+            "white noise",
+        ];
         for name in names {
             let (mut rms, mut low) = (0.0, 0.0);
             for frame in 0..frames {
                 let img = match name {
+                    "bluegrid ScreenSampler, joint pairs" => {
+                        let s = ScreenSampler::new(&SCREEN, size, spp, 1)?.with_frame(frame);
+                        render(spp, |x, y, i| match s.start([x, y], i) {
+                            Ok(t) => [t.get_2d(film), t.get_joint(Joint::ALL[0]), t.get_joint(Joint::ALL[1])],
+                            Err(_) => [[0.5; 2]; 3],
+                        })
+                    }
                     "bluegrid ScreenSampler" => {
                         let s = ScreenSampler::new(&SCREEN, size, spp, 1)?.with_frame(frame);
                         render(spp, |x, y, i| match s.start([x, y], i) {
@@ -131,7 +145,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     _ => render(spp, |x, y, i| sobol6(x, y, i, frame as u32)),
                 };
                 if frame == 0 {
-                    let tag = name.split([' ', '(']).take(2).collect::<Vec<_>>().join("-").to_lowercase();
+                    let words = name.split('(').next().unwrap_or(name).replace(',', "");
+                    let tag = words.split_whitespace().collect::<Vec<_>>().join("-").to_lowercase();
                     save(&format!("out/pixel-{spp}spp-{tag}.png"), &img)?;
                 }
                 let (r, l) = errors(&img, &reference);

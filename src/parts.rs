@@ -172,6 +172,68 @@ pub const fn sobol_pascal(i: u32) -> u32 {
         ^ PASCAL[768 + (i >> 24) as usize]
 }
 
+/// The generator matrices of Sobol' dimensions 2 to 5, 32 columns each
+/// (column k for index bit k), from Joe & Kuo's direction numbers (the
+/// lines of their dimensions 3 to 6: s = 2, 3, 3, 4; a = 1, 1, 2, 1; m =
+/// 1 3, 1 3 1, 1 1 1, 1 1 3 3), by their recurrence.
+const SOBOL_2_5: [[u32; 32]; 4] = {
+    const S: [usize; 4] = [2, 3, 3, 4];
+    const A: [u32; 4] = [1, 1, 2, 1];
+    const M: [[u32; 4]; 4] = [[1, 3, 0, 0], [1, 3, 1, 0], [1, 1, 1, 0], [1, 1, 3, 3]];
+    let mut out = [[0u32; 32]; 4];
+    let mut d = 0;
+    while d < 4 {
+        let s = S[d];
+        let mut i = 0;
+        while i < 32 {
+            out[d][i] = if i < s {
+                M[d][i] << (31 - i)
+            } else {
+                let mut v = out[d][i - s] ^ (out[d][i - s] >> s);
+                let mut k = 1;
+                while k < s {
+                    if (A[d] >> (s - 1 - k)) & 1 == 1 {
+                        v ^= out[d][i - k];
+                    }
+                    k += 1;
+                }
+                v
+            };
+            i += 1;
+        }
+        d += 1;
+    }
+    out
+};
+
+/// Sobol' dimension `d` (2..=5; others read as 2 + d mod 4) of index `i`,
+/// 32-bit fixed point: the XOR of its matrix's columns at i's set bits.
+/// With [`van_der_corput`] and [`sobol_pascal`], every aligned block of
+/// 2^m indices is stratified in all six dimensions jointly, as Sobol's
+/// (t, m, 6)-net.
+#[inline]
+#[must_use]
+pub const fn sobol_dim(d: u32, i: u32) -> u32 {
+    let m = &SOBOL_2_5[(d.wrapping_sub(2) & 3) as usize];
+    let (mut v, mut i) = (0, i);
+    while i != 0 {
+        v ^= m[(i.trailing_zeros() & 31) as usize];
+        i &= i - 1;
+    }
+    v
+}
+
+/// Column `k` (< 128) of [`sobol_dim`]'s matrices, dimension 2 + k/32
+/// column k mod 32, for a GPU; 0 past the end.
+#[must_use]
+pub const fn sobol_dim_column(k: usize) -> u32 {
+    if k < 128 {
+        SOBOL_2_5[k / 32][k % 32]
+    } else {
+        0
+    }
+}
+
 /// Word `k` (< 1,024) of [`sobol_pascal`]'s four byte tables, for a GPU
 /// buffer; 0 past the end.
 #[must_use]

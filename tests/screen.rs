@@ -4,7 +4,7 @@
 //! are decorrelated, the extremes of grids and counts, and bad input. Each
 //! property has a negative control that the same check catches.
 
-use bluegrid::pixel::{Dim, PixelError, ScreenSampler, ScreenTile, SCREEN};
+use bluegrid::pixel::{Dim, Joint, PixelError, ScreenSampler, ScreenTile, SCREEN};
 use std::collections::HashSet;
 
 /// Whether `pts` (32-bit fixed point, 2^k of them) hold exactly one point
@@ -109,6 +109,12 @@ fn reentering_a_sample_gives_the_same_values() {
         assert_eq!(first, twin);
         for &d in &Dim::ALL {
             assert_eq!(a.start(pixel, index).unwrap().get_1d(d), b.start(pixel, index).unwrap().get_1d(d));
+        }
+        for k in Joint::ALL {
+            let j = a.start(pixel, index).unwrap().get_joint(k);
+            let _ = a.start([2, 3], 4).unwrap().get_joint(k);
+            assert_eq!((j, j), (a.start(pixel, index).unwrap().get_joint(k), b.start(pixel, index).unwrap().get_joint(k)));
+            assert_ne!(j, c.start(pixel, index).unwrap().get_joint(k), "the control: joint {k:?} in another frame");
         }
         // The control: another frame changes them.
         let other: Vec<[f32; 2]> = Dim::ALL.iter().map(|&d| c.start(pixel, index).unwrap().get_2d(d)).collect();
@@ -439,4 +445,88 @@ fn one_spp_shifts_flip_only_the_top_bits_at_one_spp() {
     assert_eq!(bare.with_one(2, &[0x04; 16]).err(), Some(PixelError::BadTile));
     assert_eq!(bare.with_one(2, &[0x40; 16]).err(), Some(PixelError::BadTile));
     assert_eq!(bare.with_one(2, &[0; 15]).err(), Some(PixelError::BadTile));
+}
+
+/// The largest t such that some 4D elementary interval of volume 2^(t−m)
+/// (a + b + c + d = m − t digits) holds other than 2^t of `pts`' 2^m
+/// points; 0 when every interval is balanced (exact, integer bits only).
+fn t_value_4d(pts: &[[u32; 4]]) -> u32 {
+    let m = pts.len().trailing_zeros();
+    for t in 0..=m {
+        let k = m - t;
+        let mut balanced = true;
+        for a in 0..=k {
+            for b in 0..=k - a {
+                for c in 0..=k - a - b {
+                    let d = k - a - b - c;
+                    let mut count = vec![0u32; 1 << k];
+                    for p in pts {
+                        let digit = |v: u32, n: u32| if n == 0 { 0 } else { (v >> (32 - n)) as usize };
+                        let cell =
+                            (((digit(p[3], d) << c | digit(p[2], c)) << b | digit(p[1], b)) << a) | digit(p[0], a);
+                        count[cell] += 1;
+                    }
+                    balanced &= count.iter().all(|&n| n == 1 << t);
+                }
+            }
+        }
+        if balanced {
+            return t;
+        }
+    }
+    m
+}
+
+/// Pair 0 and a joint pair are four jointly stratified dimensions: a
+/// pixel's first 2^m samples (m = 4..8) are a block of Sobol' dimensions
+/// 0..3's net, t ≤ 3 (every 4D elementary interval of volume 2^(t−m)
+/// holds 2^t), pair 0 with joint pair 1 Sobol's 0, 1, 4, 5 at t ≤ 4, at
+/// fixed counts and progressive, corners and far pixels; each joint
+/// coordinate is stratified alone. The control: pair 0 with the
+/// decorrelated pair 1 (`get_2d`) is only two independent nets (t = m − 1
+/// measured; above 3 from m = 5).
+#[test]
+fn joint_pairs_are_jointly_stratified_with_pair_0() {
+    let size = [3840, 2160];
+    for (s, ms) in [
+        (ScreenSampler::new(&SCREEN, size, 256, 7).unwrap().with_frame(4), 4..=8),
+        (ScreenSampler::progressive(&SCREEN, size, 1).unwrap(), 4..=6),
+    ] {
+        for pixel in [[0, 0], [3839, 2159], [1234, 777]] {
+            for m in ms.clone() {
+                let n = 1u32 << m;
+                let four = |k: Joint| -> Vec<[u32; 4]> {
+                    (0..n)
+                        .map(|i| {
+                            let t = s.start(pixel, i).unwrap();
+                            let ([x, y], [z, w]) = (t.get_2d_fixed(Dim::ALL[0]), t.get_joint_fixed(k));
+                            [x, y, z, w]
+                        })
+                        .collect()
+                };
+                assert!(t_value_4d(&four(Joint::ALL[0])) <= 3, "m {m} pixel {pixel:?}: pair 0 with joint 0");
+                assert!(t_value_4d(&four(Joint::ALL[1])) <= 4, "m {m} pixel {pixel:?}: pair 0 with joint 1");
+                for k in Joint::ALL {
+                    for c in 0..2 {
+                        let mut cells: Vec<u32> = four(k).iter().map(|p| p[2 + c] >> (32 - m)).collect();
+                        cells.sort_unstable();
+                        assert!(
+                            cells.iter().enumerate().all(|(i, &v)| v == i as u32),
+                            "m {m}: joint {k:?} coordinate {c}"
+                        );
+                    }
+                }
+                let padded: Vec<[u32; 4]> = (0..n)
+                    .map(|i| {
+                        let t = s.start(pixel, i).unwrap();
+                        let ([x, y], [z, w]) = (t.get_2d_fixed(Dim::ALL[0]), t.get_2d_fixed(Dim::ALL[1]));
+                        [x, y, z, w]
+                    })
+                    .collect();
+                if m >= 5 {
+                    assert!(t_value_4d(&padded) > 3, "the control: padded pairs at m {m} are jointly stratified");
+                }
+            }
+        }
+    }
 }

@@ -58,7 +58,7 @@ mod sample;
 mod screen;
 #[cfg(test)]
 mod tests;
-pub use screen::{Dim, ScreenSample, ScreenSampler, ScreenTile};
+pub use screen::{Dim, Joint, ScreenSample, ScreenSampler, ScreenTile};
 
 /// Builds a [`ScreenTile`] from a generated table module (build.rs's
 /// `const`s), with the check build.rs made.

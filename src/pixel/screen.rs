@@ -49,7 +49,7 @@
 //! ```
 
 use super::PixelError;
-use crate::parts::{owen_scramble, sobol_pascal, splitmix64, to_f32};
+use crate::parts::{owen_scramble, sobol_dim, sobol_pascal, splitmix64, to_f32};
 
 /// A screen tile: the optimised pixel order of a 2^L × 2^L tile and the
 /// scramble keys it was optimised under. `Copy`; built from a table's
@@ -238,6 +238,44 @@ impl<'a> ScreenTile<'a> {
         (((y & m) << self.levels) | (x & m)) as usize
     }
 }
+
+/// A pair jointly stratified with pair 0 ([`ScreenSample::get_joint`]):
+/// Sobol' dimensions 2k + 2 and 2k + 3 of pair 0's own sample, k <
+/// [`Joint::COUNT`]. Checked once ([`Joint::new`], [`Joint::ALL`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Joint(u8);
+
+impl Joint {
+    /// Joint pairs: with pair 0, six jointly stratified dimensions.
+    pub const COUNT: u32 = 2;
+
+    /// Every joint pair.
+    pub const ALL: [Joint; 2] = [Joint(0), Joint(1)];
+
+    /// Joint pair `k`, if k < [`Joint::COUNT`].
+    ///
+    /// ```
+    /// use bluegrid::pixel::{Joint, PixelError};
+    /// assert_eq!(Joint::new(1), Ok(Joint::ALL[1]));
+    /// assert_eq!(Joint::new(2), Err(PixelError::DimOutside));
+    /// ```
+    pub const fn new(k: u32) -> Result<Joint, PixelError> {
+        if k < Joint::COUNT {
+            Ok(Joint(k as u8))
+        } else {
+            Err(PixelError::DimOutside)
+        }
+    }
+
+    /// k.
+    #[must_use]
+    pub const fn get(self) -> u32 {
+        self.0 as u32
+    }
+}
+
+/// Salts of the joint dimensions' scrambles and fine bits.
+const JOINT_SALT: [u32; 4] = [0x6a09_e667, 0xbb67_ae85, 0x3c6e_f372, 0xa54f_f53a];
 
 /// Bytes `b..b + 4` of `bytes` in one word, low byte first (0 past the
 /// end).
@@ -596,6 +634,26 @@ impl<'a> ScreenSampler<'a> {
         owen_scramble(sobol_pascal(lo) ^ fine, self.tile.keys[1]) ^ self.top(shift >> 4)
     }
 
+    /// Joint pair `k`'s point of `pixel`'s sample `index`: Sobol'
+    /// dimensions 2k + 2 and 2k + 3 of slot 0's own index, each with its
+    /// fine bits and scramble.
+    #[inline(always)]
+    pub(super) const fn joint(&self, pixel: [u32; 2], index: u32, k: u32) -> [u32; 2] {
+        let [lo, high, _] = self.parts(pixel, index, 0);
+        let ordinal = high.reverse_bits().wrapping_mul(0x85eb_ca6b);
+        let d = 2 * (k & 1);
+        [self.joint_value(lo, ordinal, d), self.joint_value(lo, ordinal, d + 1)]
+    }
+
+    /// Sobol' dimension d + 2 (d < 4) of tile index `lo`, with its fine
+    /// bits (from the hashed `ordinal` and the frame) and scramble.
+    #[inline(always)]
+    const fn joint_value(&self, lo: u32, ordinal: u32, d: u32) -> u32 {
+        let salt = JOINT_SALT[(d & 3) as usize];
+        let fine = (ordinal ^ self.fine[(d & 1) as usize] ^ salt) & self.fine_mask;
+        owen_scramble(sobol_dim(d + 2, lo) ^ fine, self.tile.keys[(d & 1) as usize] ^ salt)
+    }
+
     /// Slot `slot`'s point of `pixel`'s sample `index`, 32-bit fixed point.
     #[inline(always)]
     pub(super) const fn fixed(&self, pixel: [u32; 2], index: u32, slot: u32) -> [u32; 2] {
@@ -627,6 +685,28 @@ impl ScreenSample<'_, '_> {
     #[must_use]
     pub const fn get_2d_fixed(&self, dim: Dim) -> [u32; 2] {
         self.sampler.fixed(self.pixel, self.index, dim.0 as u32)
+    }
+
+    /// Joint pair `k` of this sample, in `[0, 1)²`: Sobol' dimensions 2k + 2
+    /// and 2k + 3 of pair 0's own sample index, so pair 0 and the joint
+    /// pairs are six jointly stratified dimensions (the first 2^m samples
+    /// of a pixel are a block of Sobol's 6D net), as one Owen-scrambled 6D
+    /// Sobol' sequence per pixel is. Pairs read by [`ScreenSample::get_2d`]
+    /// are instead each blue in screen space and only decorrelated; a
+    /// joint pair is not optimised in screen space. Which pays is the
+    /// renderer's measure (docs/pixel.md).
+    #[inline(always)]
+    #[must_use]
+    pub const fn get_joint(&self, k: Joint) -> [f32; 2] {
+        let [x, y] = self.sampler.joint(self.pixel, self.index, k.0 as u32);
+        [to_f32(x), to_f32(y)]
+    }
+
+    /// [`ScreenSample::get_joint`] in 32-bit fixed point.
+    #[inline(always)]
+    #[must_use]
+    pub const fn get_joint_fixed(&self, k: Joint) -> [u32; 2] {
+        self.sampler.joint(self.pixel, self.index, k.0 as u32)
     }
 
     /// Single dimension `dim` of this sample, in `[0, 1)`: the first

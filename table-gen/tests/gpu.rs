@@ -309,15 +309,15 @@ fn the_screen_module_validates_and_its_buffer_holds_the_tile() {
     assert_eq!(wgsl::table_bytes(wgsl::SCREEN).unwrap(), w.iter().flat_map(|v| v.to_le_bytes()).collect::<Vec<u8>>());
 }
 
-/// The WGSL screen sampler gives the CPU's bits (fixed point, f32 pairs and
-/// 1D values) for every pixel of 1920×1080 and of a 3840×2160 band, fixed
+/// The WGSL screen sampler gives the CPU's bits (fixed point, f32 pairs, 1D
+/// values and the joint pairs) for every pixel of 1920×1080 and of a 3840×2160 band, fixed
 /// counts 1, 16 and 1024 and the progressive form, first and last samples,
 /// pairs and dimensions 0, 7 and 31, frames. The control: the CPU's samples
 /// of the next frame differ from the GPU's.
 #[cfg(feature = "gpu")]
 #[test]
 fn the_gpu_screen_sampler_gives_the_cpu_bits() {
-    use bluegrid::pixel::{Dim, ScreenSampler};
+    use bluegrid::pixel::{Dim, Joint, ScreenSampler};
     use table_gen::gpu::run::{screen_samples, Gpu};
     let gpu = Gpu::new().unwrap_or_else(|e| panic!("{e}"));
     let tile = wgsl::screen_tile().unwrap();
@@ -337,12 +337,13 @@ fn the_gpu_screen_sampler_gives_the_cpu_bits() {
                 let d = Dim::new(dim).unwrap();
                 let next = s.with_frame(1000);
                 let mut differ = 0;
-                for (q, (fixed, f, one)) in got.iter().enumerate() {
+                for (q, (fixed, f, one, joint)) in got.iter().enumerate() {
                     let pixel = [q as u32 % width, q as u32 / width];
                     let t = s.start(pixel, index).unwrap();
                     assert_eq!(*fixed, t.get_2d_fixed(d), "pixel {pixel:?} index {index} dim {dim}");
                     assert_eq!(f.map(f32::to_bits), t.get_2d(d).map(f32::to_bits));
                     assert_eq!(one.to_bits(), t.get_1d(d).to_bits());
+                    assert_eq!(*joint, t.get_joint_fixed(Joint::ALL[(dim & 1) as usize]), "joint {pixel:?}");
                     differ += usize::from(next.start(pixel, index).unwrap().get_2d_fixed(d) != *fixed);
                     checked += 1;
                 }

@@ -303,7 +303,7 @@ mod aa {
 
 #[cfg(feature = "pixel-screen")]
 mod screen {
-    use bluegrid::pixel::{Dim, PixelError, ScreenSampler, SCREEN};
+    use bluegrid::pixel::{Dim, Joint, PixelError, ScreenSampler, SCREEN};
 
     /// A renderer's sample: pair `dim` of sample `index` of pixel (x, y) on a
     /// w×h grid at `spp`, into `out`; false for bad input.
@@ -337,6 +337,32 @@ mod screen {
         out: *mut [f32; 2],
     ) -> bool {
         write(ScreenSampler::progressive(&SCREEN, [w, h], seed), [x, y], index, dim, out)
+    }
+
+    /// Pair 0 and the two joint pairs (six jointly stratified dimensions)
+    /// of `pixel`'s sample `index` at a fixed count into `out`.
+    #[no_mangle]
+    #[allow(clippy::too_many_arguments)]
+    pub extern "C" fn bluegrid_screen_joint_sample(
+        w: u32,
+        h: u32,
+        spp: u32,
+        seed: u64,
+        x: u32,
+        y: u32,
+        index: u32,
+        out: *mut [f32; 2],
+    ) -> bool {
+        let Ok(s) = ScreenSampler::new(&SCREEN, [w, h], spp, seed) else { return false };
+        let Ok(t) = s.start([x, y], index) else { return false };
+        let o = super::buffer(out, 3);
+        if o.len() < 3 {
+            return false;
+        }
+        o[0] = t.get_2d(Dim::ALL[0]);
+        o[1] = t.get_joint(Joint::ALL[0]);
+        o[2] = t.get_joint(Joint::ALL[1]);
+        true
     }
 
     /// Pair `dim` of `pixel`'s sample `index` into `out`; false for bad input.

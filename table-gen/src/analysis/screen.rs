@@ -15,6 +15,7 @@
 
 use crate::analysis::peers::rng;
 use bluegrid::parts::owen_scramble;
+use bluegrid::pixel::{Dim, Joint};
 use rand::Rng;
 
 /// A pixel sampler as a renderer calls it: sample `index` of `pixel`, in
@@ -28,6 +29,12 @@ pub trait PixelSamples: Sync {
     /// sampler), so a prefixes table names it without "made for".
     fn progressive(&self) -> bool {
         false
+    }
+    /// Three pairs of sample `index` of `pixel` (a renderer's film, lens
+    /// and light), where the sampler has six dimensions; `None` where it
+    /// has not.
+    fn sample_6d(&self, _pixel: [u32; 2], _index: u32) -> Option<[[f64; 2]; 3]> {
+        None
     }
 }
 
@@ -94,6 +101,48 @@ pub fn error_image(sampler: &dyn PixelSamples, size: [u32; 2], spp: u32, edge: &
             sum / f64::from(spp) - truth
         })
         .collect()
+}
+
+/// The error image of the 6D product integrand: per pixel the mean over
+/// `spp` samples of the product of `edges`' three indicators, each on one
+/// pair of [`PixelSamples::sample_6d`], minus the product of their truths;
+/// `None` for a sampler without six dimensions.
+pub fn product_image(sampler: &dyn PixelSamples, size: [u32; 2], spp: u32, edges: &[Edge; 3]) -> Option<Vec<f64>> {
+    use rayon::prelude::*;
+    sampler.sample_6d([0, 0], 0)?;
+    let truth: f64 = edges.iter().map(Edge::truth).product();
+    let img = (0..size[0] as usize * size[1] as usize)
+        .into_par_iter()
+        .map(|k| {
+            let pixel = [(k % size[0] as usize) as u32, (k / size[0] as usize) as u32];
+            let sum: f64 = (0..spp)
+                .map(|i| match sampler.sample_6d(pixel, i) {
+                    Some(p) => edges.iter().zip(&p).map(|(e, q)| e.at(*q)).product(),
+                    None => 0.0,
+                })
+                .sum();
+            sum / f64::from(spp) - truth
+        })
+        .collect();
+    Some(img)
+}
+
+/// blur2 and RMSE of the 6D product integrand, each the mean over
+/// `triples` of edges; `None` for a sampler without six dimensions.
+pub fn product_error(
+    sampler: &dyn PixelSamples,
+    size: [u32; 2],
+    spp: u32,
+    triples: &[[Edge; 3]],
+) -> Option<ScreenError> {
+    let (mut b, mut r) = (0.0, 0.0);
+    for t in triples {
+        let img = product_image(sampler, size, spp, t)?;
+        b += rms(&blur(&img, size, 2.0));
+        r += rms(&img);
+    }
+    let n = triples.len().max(1) as f64;
+    Some(ScreenError { blur2: b / n, rmse: r / n })
 }
 
 /// The normalised Gaussian of σ pixels, truncated at 4σ (as SciPy's
@@ -291,6 +340,11 @@ impl PixelSamples for White {
         let mut r = rng(h);
         [r.random::<f64>(), r.random::<f64>()]
     }
+    fn sample_6d(&self, pixel: [u32; 2], index: u32) -> Option<[[f64; 2]; 3]> {
+        let h = mix(self.seed ^ mix(((pixel[1] as u64) << 32 | pixel[0] as u64) ^ mix(index as u64 + 1)));
+        let mut r = rng(h);
+        Some([(); 3].map(|_| [r.random::<f64>(), r.random::<f64>()]))
+    }
 }
 
 /// Owen-scrambled Sobol' per pixel: every pixel its own seed.
@@ -306,6 +360,13 @@ impl PixelSamples for OwenSobolPerPixel {
     fn sample(&self, pixel: [u32; 2], index: u32) -> [f64; 2] {
         let s = mix(self.seed ^ ((pixel[1] as u64) << 32 | pixel[0] as u64)) as u32;
         [f64::from(sobol_burley::sample(index, 0, s)), f64::from(sobol_burley::sample(index, 1, s))]
+    }
+    /// Six jointly stratified dimensions: one Owen-scrambled 6D Sobol'
+    /// sequence per pixel.
+    fn sample_6d(&self, pixel: [u32; 2], index: u32) -> Option<[[f64; 2]; 3]> {
+        let s = mix(self.seed ^ ((pixel[1] as u64) << 32 | pixel[0] as u64)) as u32;
+        let d = |k: u32| f64::from(sobol_burley::sample(index, k, s));
+        Some([[d(0), d(1)], [d(2), d(3)], [d(4), d(5)]])
     }
 }
 
@@ -373,6 +434,15 @@ impl ZSobol {
         ZSobol { seed, log2_spp, digits: res.ilog2() + log2_spp.div_ceil(2) }
     }
 
+    /// The pair of dimension `dim`: Sobol' dimensions 0 and 1 of its own
+    /// scrambled index, each Owen-scrambled by the dimension.
+    fn pair(&self, pixel: [u32; 2], index: u32, dim: u64) -> [f64; 2] {
+        let s = sobol2(self.index(pixel, index, dim));
+        let h = mix(dim ^ self.seed);
+        let unit = |v: u32| f64::from(v) / 4_294_967_296.0;
+        [unit(owen_scramble(s[0], h as u32)), unit(owen_scramble(s[1], (h >> 32) as u32))]
+    }
+
     /// The scrambled sample index of `pixel`'s sample `index` in dimension
     /// pair `dim` (pbrt-v4's `GetSampleIndex`).
     pub fn index(&self, pixel: [u32; 2], index: u32, dim: u64) -> u64 {
@@ -399,10 +469,11 @@ impl PixelSamples for ZSobol {
         "ZSobol".into()
     }
     fn sample(&self, pixel: [u32; 2], index: u32) -> [f64; 2] {
-        let s = sobol2(self.index(pixel, index, 2));
-        let h = mix(2 ^ self.seed);
-        let unit = |v: u32| f64::from(v) / 4_294_967_296.0;
-        [unit(owen_scramble(s[0], h as u32)), unit(owen_scramble(s[1], (h >> 32) as u32))]
+        self.pair(pixel, index, 2)
+    }
+    /// pbrt-v4's padding: pair k is dimension 2 + 2k's own index.
+    fn sample_6d(&self, pixel: [u32; 2], index: u32) -> Option<[[f64; 2]; 3]> {
+        Some([2, 4, 6].map(|d| self.pair(pixel, index, d)))
     }
 }
 
@@ -459,6 +530,10 @@ impl PixelSamples for Heitz {
     fn sample(&self, pixel: [u32; 2], index: u32) -> [f64; 2] {
         [self.value(pixel, index, 0), self.value(pixel, index, 1)]
     }
+    /// Dimensions 0..6 of the tables (optimised jointly, 8 a pixel).
+    fn sample_6d(&self, pixel: [u32; 2], index: u32) -> Option<[[f64; 2]; 3]> {
+        Some([0, 2, 4].map(|d| [self.value(pixel, index, d), self.value(pixel, index, d + 1)]))
+    }
 }
 
 /// bluegrid's [`bluegrid::pixel::PixelSampler`], pair 0.
@@ -502,6 +577,41 @@ impl PixelSamples for Screen<'_> {
             Ok(s) => s.get_2d_fixed(self.dim).map(|v| f64::from(v) / 4_294_967_296.0),
             Err(_) => [0.0; 2],
         }
+    }
+    /// Pairs `dim`, `dim` + 1 and `dim` + 2 (`get_2d`): each blue in screen
+    /// space, decorrelated from the others.
+    fn sample_6d(&self, pixel: [u32; 2], index: u32) -> Option<[[f64; 2]; 3]> {
+        let s = self.sampler.start(pixel, index).ok()?;
+        let unit = |p: [u32; 2]| p.map(|v| f64::from(v) / 4_294_967_296.0);
+        let d = self.dim.get();
+        let pair = |k: u32| Dim::new((d + k) % Dim::COUNT).map(|dim| unit(s.get_2d_fixed(dim)));
+        Some([pair(0).ok()?, pair(1).ok()?, pair(2).ok()?])
+    }
+}
+
+/// bluegrid's [`bluegrid::pixel::ScreenSampler`] with jointly stratified
+/// pairs: pair 0 and the two joint pairs (`get_joint`), six dimensions
+/// of one Sobol' net per pixel. In 2D, pair 0.
+pub struct ScreenJoint<'a> {
+    /// The sampler.
+    pub sampler: bluegrid::pixel::ScreenSampler<'a>,
+}
+
+impl PixelSamples for ScreenJoint<'_> {
+    fn name(&self) -> String {
+        "bluegrid ScreenSampler, joint pairs".into()
+    }
+    fn progressive(&self) -> bool {
+        self.sampler.is_progressive()
+    }
+    fn sample(&self, pixel: [u32; 2], index: u32) -> [f64; 2] {
+        Screen { sampler: self.sampler, dim: Dim::ALL[0] }.sample(pixel, index)
+    }
+    fn sample_6d(&self, pixel: [u32; 2], index: u32) -> Option<[[f64; 2]; 3]> {
+        let s = self.sampler.start(pixel, index).ok()?;
+        let unit = |p: [u32; 2]| p.map(|v| f64::from(v) / 4_294_967_296.0);
+        let [a, b] = Joint::ALL.map(|k| unit(s.get_joint_fixed(k)));
+        Some([unit(s.get_2d_fixed(Dim::ALL[0])), a, b])
     }
 }
 

@@ -7,7 +7,8 @@
 
 use super::in_range;
 use crate::analysis::screen::{
-    screen_error, Bluegrid, Edge, Heitz, OwenSobolPerPixel, PixelSamples, Screen, White, ZLdbn, ZSobol,
+    product_error, screen_error, Bluegrid, Edge, Heitz, OwenSobolPerPixel, PixelSamples, Screen, ScreenJoint, White,
+    ZLdbn, ZSobol,
 };
 use bluegrid::ldbn::BALANCED;
 use bluegrid::pixel::{Dim, PixelSampler, ScreenSampler};
@@ -95,6 +96,41 @@ pub fn measure_prefixes(
     Ok((rows, counts))
 }
 
+/// Salt of the 6D product's edges.
+const PRODUCT: u64 = 0x1f83_d9ab_fb41_bd6b;
+
+/// The 6D product integrand (three random edges, one per pair: a
+/// renderer's film, lens and light) for every sampler with six dimensions,
+/// at fixed counts: `ScreenSampler` with its decorrelated pairs and with
+/// its joint pairs, beside 6D Owen-Sobol per pixel, ZSobol's padding,
+/// Heitz's tables and white noise.
+pub fn measure_product(size: u32, spp: &[u32], edges: usize, seed: u64) -> Result<Vec<Row>, String> {
+    let grid = [size, size];
+    let e = Edge::random(3 * edges, seed ^ PRODUCT);
+    let triples: Vec<[Edge; 3]> = e.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
+    let mut rows: Vec<Row> = Vec::new();
+    for (c, &s) in spp.iter().enumerate() {
+        let mut list = samplers(grid, s, seed, false)?;
+        if let Some(tile) = crate::samplers::profiles::screen_tile("pixel-screen") {
+            let sampler = ScreenSampler::new(&tile, grid, s, seed).map_err(|e| e.to_string())?;
+            list.push(Box::new(ScreenJoint { sampler }));
+        }
+        for sampler in list.iter().filter(|x| !x.progressive()) {
+            let Some(m) = product_error(sampler.as_ref(), grid, s, &triples) else { continue };
+            let name = sampler.name();
+            let k = match rows.iter().position(|r| r.name == name) {
+                Some(k) => k,
+                None => {
+                    rows.push(Row { name, at: vec![None; spp.len()] });
+                    rows.len() - 1
+                }
+            };
+            rows[k].at[c] = Some((m.blur2, m.rmse));
+        }
+    }
+    Ok(rows)
+}
+
 /// One table row: a sampler's blur2 and RMSE at each count.
 pub struct Row {
     /// The sampler's name.
@@ -175,6 +211,12 @@ pub fn run(a: ScreenErrorArgs) -> Result<(), String> {
         println!("\nPrefixes: each sampler made for {} spp, its first n samples per pixel\n", a.prefix_of);
         print!("{}", table(&rows, &counts));
     }
+    let rows = measure_product(a.size, &a.spp, a.edges, a.seed)?;
+    println!(
+        "\n6D product: per pixel the product of three random edges, one on each pair (film, lens, light), {} triples\n",
+        a.edges
+    );
+    print!("{}", table(&rows, &a.spp));
     Ok(())
 }
 

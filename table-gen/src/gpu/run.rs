@@ -201,6 +201,7 @@ struct ScreenJob {
 @group(0) @binding(1) var<uniform> job: ScreenJob;
 @group(0) @binding(2) var<storage, read_write> screen_out: array<vec4<u32>>;
 @group(0) @binding(3) var<storage, read_write> screen_out_1d: array<u32>;
+@group(0) @binding(6) var<storage, read_write> screen_out_joint: array<vec2<u32>>;
 
 @compute @workgroup_size(64)
 fn samples(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) groups: vec3<u32>) {
@@ -214,14 +215,15 @@ fn samples(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroup
         let f = screen_get_2d(job.state, pixel, job.index, job.dim);
         screen_out[q] = vec4<u32>(v.x, v.y, bitcast<u32>(f.x), bitcast<u32>(f.y));
         screen_out_1d[q] = bitcast<u32>(screen_get_1d(job.state, pixel, job.index, job.dim));
+        screen_out_joint[q] = screen_get_joint_fixed(job.state, pixel, job.index, job.dim & 1u);
         q += groups.x * 64u;
     }
 }
 ";
 
-/// One GPU sample of a pixel: pair `dim`'s fixed point, its f32 values and
-/// 1D dimension `dim`'s f32.
-pub type ScreenOut = ([u32; 2], [f32; 2], f32);
+/// One GPU sample of a pixel: pair `dim`'s fixed point, its f32 values,
+/// 1D dimension `dim`'s f32 and joint pair `dim` mod 2's fixed point.
+pub type ScreenOut = ([u32; 2], [f32; 2], f32, [u32; 2]);
 
 /// Sample `index` of pixels q = 0..n, pixel (q mod width, q div width),
 /// of `sampler` over `tile` on the GPU: pair `dim` and 1D dimension `dim`.
@@ -241,14 +243,15 @@ pub fn screen_samples(
         SCREEN_KERNEL,
         "samples",
         &[(0, wgsl::screen_words(tile), false), (1, job, true)],
-        &[(2, n1 * 16), (3, n1 * 4)],
+        &[(2, n1 * 16), (3, n1 * 4), (6, n1 * 8)],
         n,
     )?;
-    let (v, v1) = (&out[0], &out[1]);
+    let (v, v1, vj) = (&out[0], &out[1], &out[2]);
     Ok((0..n as usize)
         .map(|q| {
             let w = &v[4 * q..4 * q + 4];
-            ([w[0], w[1]], [f32::from_bits(w[2]), f32::from_bits(w[3])], f32::from_bits(v1[q]))
+            let joint = [vj[2 * q], vj[2 * q + 1]];
+            ([w[0], w[1]], [f32::from_bits(w[2]), f32::from_bits(w[3])], f32::from_bits(v1[q]), joint)
         })
         .collect())
 }

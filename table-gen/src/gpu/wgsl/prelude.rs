@@ -262,6 +262,7 @@ pub(super) fn screen_module(tile: &bluegrid::pixel::ScreenTile<'_>, at: Binding,
 // Use:
 //   let uv = screen_get_2d(state, pixel, index, dim);   // in [0, 1)^2
 //   let t = screen_get_1d(state, pixel, index, dim);
+//   let lens = screen_get_joint(state, pixel, index, 0u); // jointly stratified with pair 0
 //   let d = warp_hemisphere_cosine(screen_get_2d_fixed(state, pixel, index, dim));
 // where `state` holds the 16 u32 words of the Rust
 // `ScreenSampler::gpu_state()` (a uniform or storage struct in the layout of
@@ -284,6 +285,13 @@ pub(super) fn screen_module(tile: &bluegrid::pixel::ScreenTile<'_>, at: Binding,
         n_bytes = tile.gpu_words() * 4,
         group = at.group,
         binding = at.binding,
+    );
+    let columns: Vec<String> = (0..128).map(|k| format!("{}u", bluegrid::parts::sobol_dim_column(k))).collect();
+    let _ = writeln!(
+        s,
+        "// bluegrid::parts::sobol_dim's matrices: Sobol' dimensions 2..5, 32 columns each.\n\
+         var<private> screen_sobol_2_5: array<u32, 128> = array<u32, 128>({});\n",
+        columns.join(", ")
     );
     s.push_str(include_str!("screen.wgsl"));
     s.push_str(include_str!("warp.wgsl"));

@@ -128,3 +128,48 @@ fn screen_get_1d(s: ScreenState, pixel: vec2<u32>, index: u32, dim: u32) -> f32 
     let g = screen_global(s, pixel, index, 32u + dim);
     return screen_to_f32(screen_x(s, g, 32u + dim));
 }
+
+// bluegrid::parts::sobol_dim: Sobol' dimension d (2..=5) of index i.
+fn screen_sobol_dim(d: u32, i: u32) -> u32 {
+    let base = ((d - 2u) & 3u) * 32u;
+    var v = 0u;
+    var x = i;
+    loop {
+        if x == 0u {
+            break;
+        }
+        v = v ^ screen_sobol_2_5[base + countTrailingZeros(x)];
+        x = x & (x - 1u);
+    }
+    return v;
+}
+
+fn screen_joint_salt(d: u32) -> u32 {
+    switch d & 3u {
+        case 0u: { return 0x6a09e667u; }
+        case 1u: { return 0xbb67ae85u; }
+        case 2u: { return 0x3c6ef372u; }
+        default: { return 0xa54ff53au; }
+    }
+}
+
+fn screen_joint_value(s: ScreenState, lo: u32, ordinal: u32, d: u32) -> u32 {
+    let salt = screen_joint_salt(d);
+    let fine = (ordinal ^ s.fine[d & 1u] ^ salt) & s.fine_mask;
+    return screen_owen(screen_sobol_dim(d + 2u, lo) ^ fine, s.keys[d & 1u] ^ salt);
+}
+
+// `ScreenSample::get_joint_fixed`: joint pair k (0 or 1), Sobol' dimensions
+// 2k + 2 and 2k + 3 of pair 0's own index.
+fn screen_get_joint_fixed(s: ScreenState, pixel: vec2<u32>, index: u32, k: u32) -> vec2<u32> {
+    let g = screen_global(s, pixel, index, 0u);
+    let ordinal = reverseBits(g.y) * 0x85ebca6bu;
+    let d = 2u * (k & 1u);
+    return vec2<u32>(screen_joint_value(s, g.x, ordinal, d), screen_joint_value(s, g.x, ordinal, d + 1u));
+}
+
+// `ScreenSample::get_joint`: in the pixel's [0, 1)^2.
+fn screen_get_joint(s: ScreenState, pixel: vec2<u32>, index: u32, k: u32) -> vec2<f32> {
+    let v = screen_get_joint_fixed(s, pixel, index, k);
+    return vec2<f32>(screen_to_f32(v.x), screen_to_f32(v.y));
+}
