@@ -260,3 +260,29 @@ pub const fn owen_scramble(v: u32, seed: u32) -> u32 {
     x ^= x.wrapping_mul(0x53a2_2864);
     x.reverse_bits()
 }
+
+#[cfg(test)]
+mod sobol_dim_tests {
+    /// The first 16 columns of Sobol' dimensions 2..5, bit-reversed, as
+    /// `sobol_burley`'s build generates them from Joe & Kuo's file: the
+    /// recurrence here gives the same matrices. The control: dimension 1's
+    /// (the Pascal matrix) differs.
+    #[test]
+    fn sobol_dims_2_to_5_are_joe_and_kuo_s() {
+        let want: [[u32; 16]; 4] = [
+            [1, 3, 6, 9, 23, 58, 113, 163, 278, 825, 1655, 2474, 5633, 14595, 30470, 43529],
+            [1, 3, 4, 10, 31, 46, 69, 201, 283, 676, 1946, 2919, 4126, 12333, 16449, 41155],
+            [1, 2, 4, 13, 31, 59, 94, 185, 346, 1012, 1669, 3343, 4443, 9206, 18049, 56578],
+            [1, 2, 6, 12, 19, 36, 106, 223, 263, 526, 1557, 3112, 4985, 9467, 27501, 56785],
+        ];
+        for (d, cols) in want.iter().enumerate() {
+            for (k, &c) in cols.iter().enumerate() {
+                assert_eq!(super::sobol_dim(d as u32 + 2, 1 << k).reverse_bits(), c, "dimension {} column {k}", d + 2);
+                assert_eq!(super::sobol_dim_column(32 * d + k), super::sobol_dim(d as u32 + 2, 1 << k));
+            }
+        }
+        assert_eq!(super::sobol_dim(3, 5), super::sobol_dim(3, 1) ^ super::sobol_dim(3, 4));
+        assert_ne!(super::sobol_pascal(1 << 3).reverse_bits(), want[0][3], "the control");
+        assert_eq!(super::sobol_dim_column(128), 0);
+    }
+}

@@ -113,7 +113,10 @@ fn reentering_a_sample_gives_the_same_values() {
         for k in Joint::ALL {
             let j = a.start(pixel, index).unwrap().get_joint(k);
             let _ = a.start([2, 3], 4).unwrap().get_joint(k);
-            assert_eq!((j, j), (a.start(pixel, index).unwrap().get_joint(k), b.start(pixel, index).unwrap().get_joint(k)));
+            assert_eq!(
+                (j, j),
+                (a.start(pixel, index).unwrap().get_joint(k), b.start(pixel, index).unwrap().get_joint(k))
+            );
             assert_ne!(j, c.start(pixel, index).unwrap().get_joint(k), "the control: joint {k:?} in another frame");
         }
         // The control: another frame changes them.

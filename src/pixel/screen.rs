@@ -26,7 +26,10 @@
 //!   own offset, 64 offsets on a rank-1 lattice at least 0.119 tile sides
 //!   apart (7.6 px on the shipped 64-pixel tile): pairs are decorrelated
 //!   and each is blue in screen space. [`ScreenSampler::with_frame`] moves
-//!   every offset and the fine bits.
+//!   every offset and the fine bits. [`ScreenSample::get_joint`] reads two
+//!   more pairs jointly stratified with pair 0 instead (six dimensions of
+//!   one Sobol' net per pixel), for a renderer's lens and light from
+//!   16 spp up (`table-gen screen-error`'s 6D table).
 //! * **Fixed count or progressive.** [`ScreenSampler::new`] serves the
 //!   count it is built for; a prefix of it keeps the per-pixel nets but
 //!   not the screen-space property. [`ScreenSampler::progressive`] is made
