@@ -117,18 +117,23 @@ pub fn measure_product(size: u32, spp: &[u32], edges: usize, seed: u64) -> Resul
         }
         for sampler in list.iter().filter(|x| !x.progressive()) {
             let Some(m) = product_error(sampler.as_ref(), grid, s, &triples) else { continue };
-            let name = sampler.name();
-            let k = match rows.iter().position(|r| r.name == name) {
-                Some(k) => k,
-                None => {
-                    rows.push(Row { name, at: vec![None; spp.len()] });
-                    rows.len() - 1
-                }
-            };
-            rows[k].at[c] = Some((m.blur2, m.rmse));
+            put(&mut rows, sampler.name(), spp.len(), c, (m.blur2, m.rmse));
         }
     }
     Ok(rows)
+}
+
+/// Puts `value` at count `c` of `name`'s row (a new row of `counts`
+/// cells, in first-seen order, when it has none).
+fn put(rows: &mut Vec<Row>, name: String, counts: usize, c: usize, value: (f64, f64)) {
+    let k = match rows.iter().position(|r| r.name == name) {
+        Some(k) => k,
+        None => {
+            rows.push(Row { name, at: vec![None; counts] });
+            rows.len() - 1
+        }
+    };
+    rows[k].at[c] = Some(value);
 }
 
 /// One table row: a sampler's blur2 and RMSE at each count.
@@ -158,15 +163,7 @@ pub fn measure(size: u32, spp: &[u32], edges: usize, seed: u64) -> Result<Vec<Ro
     for (c, &s) in spp.iter().enumerate() {
         for sampler in samplers(grid, s, seed, true)? {
             let m = screen_error(sampler.as_ref(), grid, s, &e);
-            let name = sampler.name();
-            let k = match rows.iter().position(|r| r.name == name) {
-                Some(k) => k,
-                None => {
-                    rows.push(Row { name, at: vec![None; spp.len()] });
-                    rows.len() - 1
-                }
-            };
-            rows[k].at[c] = Some((m.blur2, m.rmse));
+            put(&mut rows, sampler.name(), spp.len(), c, (m.blur2, m.rmse));
         }
     }
     Ok(rows)
@@ -308,9 +305,14 @@ pub fn report_markdown(out: &std::path::Path, seed: u64, full: bool) -> Result<S
          stops early). ZSobol and the fixed-count `ScreenSampler` order pixels for their full count, so a \
          prefix keeps the per-pixel nets but not the screen-space order; Heitz's ranking keys and the \
          progressive `ScreenSampler`'s first-sample keys keep both.\n\n{}\n\
+         6D product: every pixel estimates the product of three random edges, one on each pair (a \
+         renderer's film, lens and light), from its own samples: `ScreenSampler`'s decorrelated pairs \
+         (`get_2d`) and its joint pairs (`get_joint`, six jointly stratified dimensions) beside 6D \
+         Owen-Sobol per pixel, ZSobol's padding and Heitz's tables; {edges} triples.\n\n{}\n\
          ![error images]({})\n\n![spectrum at 1 spp]({})\n\n![spectrum at 4 spp]({})\n",
         table(&rows, &spp),
         table(&prefix_rows, &counts),
+        table(&measure_product(size, &spp, edges, seed)?, &spp),
         file(&img_png),
         file(&pngs[0]),
         file(&pngs[1]),

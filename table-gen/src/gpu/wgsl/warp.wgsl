@@ -4,8 +4,8 @@
 // 2^-24, bit for bit the CPU's (table-gen's GPU test). One definition per
 // step: floors of products, a digit-by-digit root and a bit-by-bit ratio.
 
-// floor(a*b / 2^31) for a, b <= 2^31: the 64-bit product by 16-bit halves.
-fn warp_mul31(a: u32, b: u32) -> u32 {
+// a*b as (lo, hi): the 64-bit product by 16-bit halves.
+fn warp_wide(a: u32, b: u32) -> vec2<u32> {
     let a0 = a & 0xffffu;
     let a1 = a >> 16u;
     let b0 = b & 0xffffu;
@@ -16,8 +16,18 @@ fn warp_mul31(a: u32, b: u32) -> u32 {
     let p00 = a0 * b0;
     let lo = p00 + (mid << 16u);
     let carry_lo = select(0u, 1u, lo < p00);
-    let hi = a1 * b1 + (mid >> 16u) + carry_mid + carry_lo;
-    return (hi << 1u) | (lo >> 31u);
+    return vec2<u32>(lo, a1 * b1 + (mid >> 16u) + carry_mid + carry_lo);
+}
+
+// floor(a*b / 2^31) for a, b <= 2^31.
+fn warp_mul31(a: u32, b: u32) -> u32 {
+    let w = warp_wide(a, b);
+    return (w.y << 1u) | (w.x >> 31u);
+}
+
+// floor(a*b / 2^32).
+fn warp_mulhi(a: u32, b: u32) -> u32 {
+    return warp_wide(a, b).y;
 }
 
 fn warp_step(p: u32, h: u32, inv: u32) -> u32 {
@@ -40,21 +50,6 @@ fn warp_sincos_octant(t: u32) -> vec2<u32> {
     c = warp_step(p, c, 0x80000000u / 12u);
     c = warp_step(p, c, 0x80000000u / 2u);
     return vec2<u32>(select(s - 4u, 0u, s < 4u), c - 4u);
-}
-
-// floor(a*b / 2^32).
-fn warp_mulhi(a: u32, b: u32) -> u32 {
-    let a0 = a & 0xffffu;
-    let a1 = a >> 16u;
-    let b0 = b & 0xffffu;
-    let b1 = b >> 16u;
-    let p01 = a0 * b1;
-    let mid = p01 + a1 * b0;
-    let carry_mid = select(0u, 0x10000u, mid < p01);
-    let p00 = a0 * b0;
-    let lo = p00 + (mid << 16u);
-    let carry_lo = select(0u, 1u, lo < p00);
-    return a1 * b1 + (mid >> 16u) + carry_mid + carry_lo;
 }
 
 // floor(sqrt(n)) for n = hi * 2^32 + lo < 2^50, digit by digit.
@@ -103,27 +98,14 @@ fn warp_signed(m: u32, negative: bool) -> f32 {
 
 // 2^48 - a^2 - b^2 as (hi, lo), for Q24 magnitudes with a^2 + b^2 <= 2^48.
 fn warp_rim2(a: u32, b: u32) -> vec2<u32> {
-    // a^2 = mulhi(a << 8, a << 8) * 2^16 + ...: the exact 48-bit square by
-    // halves of a (a <= 2^24 has at most 25 bits).
-    let sa = warp_square(a);
-    let sb = warp_square(b);
-    let lo = sa.y + sb.y;
-    let hi = sa.x + sb.x + select(0u, 1u, lo < sa.y);
+    let sa = warp_wide(a, a);
+    let sb = warp_wide(b, b);
+    let lo = sa.x + sb.x;
+    let hi = sa.y + sb.y + select(0u, 1u, lo < sa.x);
     // 2^48 - (hi, lo).
     let nlo = 0u - lo;
     let nhi = 0x10000u - hi - select(0u, 1u, lo != 0u);
     return vec2<u32>(nhi, nlo);
-}
-
-// a^2 as (hi, lo) for a <= 2^24.
-fn warp_square(a: u32) -> vec2<u32> {
-    let a0 = a & 0xffffu;
-    let a1 = a >> 16u;
-    let p00 = a0 * a0;
-    let mid = 2u * a0 * a1; // a1 <= 256: below 2^25
-    let lo = p00 + (mid << 16u);
-    let hi = a1 * a1 + (mid >> 16u) + select(0u, 1u, lo < p00);
-    return vec2<u32>(hi, lo);
 }
 
 struct WarpPolar {
