@@ -449,6 +449,10 @@ fn screen_tile_writes_a_checked_table_and_refuses_bad_input() {
     refused(&["screen-tile", "--first-bits", "9"]);
     refused(&["screen-tile", "--first-edges", "4"]);
     refused(&["screen-tile", "--first-sweeps", "0"]);
+    refused(&["screen-tile", "--one-bits", "0"]);
+    refused(&["screen-tile", "--one-bits", "5"]);
+    refused(&["screen-tile", "--one-edges", "4"]);
+    refused(&["screen-tile", "--one-sweeps", "0"]);
     let dir = std::env::temp_dir().join(format!("table-gen-screen-{}", std::process::id()));
     let d = dir.to_str().unwrap();
     let args = [
@@ -467,6 +471,10 @@ fn screen_tile_writes_a_checked_table_and_refuses_bad_input() {
         "16",
         "--first-sweeps",
         "2",
+        "--one-bits",
+        "3",
+        "--one-edges",
+        "32",
         "--out-dir",
         d,
     ];
@@ -478,6 +486,9 @@ fn screen_tile_writes_a_checked_table_and_refuses_bad_input() {
     assert_eq!(t.param("levels"), Some(3));
     assert_eq!(t.param("first_bits"), Some(4));
     assert_eq!(t.array("first").map(|a| a.values_u64().len()), Some(64));
+    assert_eq!(t.param("one_bits"), Some(3));
+    let one = t.array("one").map(|a| a.values_u64()).unwrap_or_default();
+    assert!(one.len() == 64 && one.iter().all(|&v| v & !0x77 == 0) && one.iter().any(|&v| v != 0), "{one:?}");
     // Same seed, same bytes.
     let r = run(&args, Duration::from_secs(60));
     assert_eq!(r.code, Some(0), "{}", r.stderr);
