@@ -10,20 +10,6 @@ struct AaWindow {
     scale: vec2<u32>,
 }
 
-// a * b as (low, high) words from 16-bit limbs (WGSL has no u64).
-fn aa_mul_wide(a: u32, b: u32) -> vec2<u32> {
-    let a0 = a & 0xffffu;
-    let a1 = a >> 16u;
-    let b0 = b & 0xffffu;
-    let b1 = b >> 16u;
-    let p00 = a0 * b0;
-    let p01 = a0 * b1;
-    let p10 = a1 * b0;
-    let p11 = a1 * b1;
-    let mid = (p00 >> 16u) + (p01 & 0xffffu) + (p10 & 0xffffu);
-    return vec2<u32>((p00 & 0xffffu) | (mid << 16u), p11 + (p01 >> 16u) + (p10 >> 16u) + (mid >> 16u));
-}
-
 // a * x mod 2^64.
 fn aa_mul64(a: vec2<u32>, x: vec2<u32>) -> vec2<u32> {
     let w = aa_mul_wide(a.x, x.x);

@@ -220,8 +220,15 @@ const AA_STEP2: vec3<u32> = vec3<u32>({s20}u, {s21}u, {s22}u);
         s21 = p.steps[2][1],
         s22 = p.steps[2][2],
     );
+    s.push_str(&wide_fn("aa"));
     s.push_str(include_str!("aa.wgsl"));
     s
+}
+
+/// The 64-bit product of two u32 by 16-bit limbs, `{prefix}_mul_wide`:
+/// one text for the AA and warp modules.
+fn wide_fn(prefix: &str) -> String {
+    format!("\n{}", include_str!("wide.wgsl").replace("PREFIX", prefix))
 }
 
 /// The window struct, in the layout of `GpuWindow::words` (LDBN's and
@@ -294,6 +301,7 @@ pub(super) fn screen_module(tile: &bluegrid::pixel::ScreenTile<'_>, at: Binding,
         columns.join(", ")
     );
     s.push_str(include_str!("screen.wgsl"));
+    s.push_str(&wide_fn("warp"));
     s.push_str(include_str!("warp.wgsl"));
     s
 }

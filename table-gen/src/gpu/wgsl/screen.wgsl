@@ -44,19 +44,20 @@ fn screen_local(s: ScreenState, q: vec2<u32>) -> u32 {
     return (screen_tile[c >> 1u] >> ((c & 1u) * 16u)) & 0xffffu;
 }
 
-// The tile pixel's first-sample key: four u8 a word, low byte first.
-fn screen_first(s: ScreenState, q: vec2<u32>) -> u32 {
-    let c = screen_cell(s, q);
-    let base = (1u << (2u * s.levels)) >> 1u;
+// Byte `c` of the byte array at word `base`: four u8 a word, low byte first.
+fn screen_byte(base: u32, c: u32) -> u32 {
     return (screen_tile[base + (c >> 2u)] >> ((c & 3u) * 8u)) & 0xffu;
 }
 
-// The tile pixel's 1-spp shift byte (x's nibble low, y's high), stored as the keys.
+// The tile pixel's first-sample key.
+fn screen_first(s: ScreenState, q: vec2<u32>) -> u32 {
+    return screen_byte((1u << (2u * s.levels)) >> 1u, screen_cell(s, q));
+}
+
+// The tile pixel's 1-spp shift byte (x's nibble low, y's high).
 fn screen_one(s: ScreenState, q: vec2<u32>) -> u32 {
-    let c = screen_cell(s, q);
     let n = 1u << (2u * s.levels);
-    let base = (n >> 1u) + (n >> 2u);
-    return (screen_tile[base + (c >> 2u)] >> ((c & 3u) * 8u)) & 0xffu;
+    return screen_byte((n >> 1u) + (n >> 2u), screen_cell(s, q));
 }
 
 // A shift nibble's flip of a value's top one_bits bits.

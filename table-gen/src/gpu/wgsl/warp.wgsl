@@ -4,30 +4,15 @@
 // 2^-24, bit for bit the CPU's (table-gen's GPU test). One definition per
 // step: floors of products, a digit-by-digit root and a bit-by-bit ratio.
 
-// a*b as (lo, hi): the 64-bit product by 16-bit halves.
-fn warp_wide(a: u32, b: u32) -> vec2<u32> {
-    let a0 = a & 0xffffu;
-    let a1 = a >> 16u;
-    let b0 = b & 0xffffu;
-    let b1 = b >> 16u;
-    let p01 = a0 * b1;
-    let mid = p01 + a1 * b0;
-    let carry_mid = select(0u, 0x10000u, mid < p01);
-    let p00 = a0 * b0;
-    let lo = p00 + (mid << 16u);
-    let carry_lo = select(0u, 1u, lo < p00);
-    return vec2<u32>(lo, a1 * b1 + (mid >> 16u) + carry_mid + carry_lo);
-}
-
 // floor(a*b / 2^31) for a, b <= 2^31.
 fn warp_mul31(a: u32, b: u32) -> u32 {
-    let w = warp_wide(a, b);
+    let w = warp_mul_wide(a, b);
     return (w.y << 1u) | (w.x >> 31u);
 }
 
 // floor(a*b / 2^32).
 fn warp_mulhi(a: u32, b: u32) -> u32 {
-    return warp_wide(a, b).y;
+    return warp_mul_wide(a, b).y;
 }
 
 fn warp_step(p: u32, h: u32, inv: u32) -> u32 {
@@ -98,8 +83,8 @@ fn warp_signed(m: u32, negative: bool) -> f32 {
 
 // 2^48 - a^2 - b^2 as (hi, lo), for Q24 magnitudes with a^2 + b^2 <= 2^48.
 fn warp_rim2(a: u32, b: u32) -> vec2<u32> {
-    let sa = warp_wide(a, a);
-    let sb = warp_wide(b, b);
+    let sa = warp_mul_wide(a, a);
+    let sb = warp_mul_wide(b, b);
     let lo = sa.x + sb.x;
     let hi = sa.y + sb.y + select(0u, 1u, lo < sa.x);
     // 2^48 - (hi, lo).
