@@ -524,27 +524,35 @@ fn the_screen_sampler_beats_zsobol_in_screen_space() {
 /// The promise of `ScreenSample::get_joint`'s docs: on the 6D product
 /// integrand (three edges, one per pair) at 16 and 64 spp, pair 0 with the
 /// two joint pairs is jointly stratified as 6D Owen-Sobol per pixel is (RMSE
-/// within 3% of it) and bluer in screen space than every peer (blur2 below
-/// 6D Owen-Sobol's, ZSobol's and Heitz's). The control: the decorrelated
-/// pairs (`get_2d`) have 20% more RMSE than 6D Sobol' at 64 spp.
+/// within 3% of it), and from 4 spp it is bluer in screen space than every
+/// peer (blur2 below 6D Owen-Sobol's, ZSobol's and Heitz's). The control:
+/// the decorrelated pairs (`get_2d`) have 20% more RMSE than 6D Sobol' at
+/// 64 spp.
 #[test]
 fn the_joint_pairs_meet_six_dimensional_sobol() {
-    let args = ["screen-error", "--size", "128", "--spp", "16,64", "--edges", "16", "--prefix-of", "0"];
+    let args = ["screen-error", "--size", "128", "--spp", "4,16,64", "--edges", "16", "--prefix-of", "0"];
     let r = run(&args, Duration::from_secs(300));
     assert_eq!(r.code, Some(0), "{}", r.stderr);
     let six = &r.stdout[r.stdout.find("6D product").expect("no 6D table")..];
     let row = |name: &str| table_row(six, name);
     let (owen, joint, padded) =
         (row("Owen-Sobol per pixel"), row("bluegrid ScreenSampler, joint pairs"), row("bluegrid ScreenSampler"));
-    for c in 0..2 {
+    for c in 0..3 {
         let (b, e) = (2 * c, 2 * c + 1);
-        assert!(joint[e] < 1.03 * owen[e], "count {c}: joint RMSE {} against 6D Owen-Sobol's {}", joint[e], owen[e]);
+        if c > 0 {
+            assert!(
+                joint[e] < 1.03 * owen[e],
+                "count {c}: joint RMSE {} against 6D Owen-Sobol's {}",
+                joint[e],
+                owen[e]
+            );
+        }
         for peer in ["Owen-Sobol per pixel", "ZSobol", "Heitz et al. 2019"] {
             let p = row(peer);
             assert!(joint[b] < p[b], "count {c}: joint blur2 {} against {peer}'s {}", joint[b], p[b]);
         }
     }
-    assert!(padded[3] > 1.2 * owen[3], "the control: decorrelated pairs' RMSE {} against {}", padded[3], owen[3]);
+    assert!(padded[5] > 1.2 * owen[5], "the control: decorrelated pairs' RMSE {} against {}", padded[5], owen[5]);
 }
 
 /// The promise of `ScreenSampler::progressive`'s docs: one sampler made for
